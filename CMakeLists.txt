@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(wmrsim VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+option(WMRSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WMRSIM_WERROR "Treat compiler warnings as errors" OFF)
+
+# Strict warnings for the project's own targets only.
+add_library(wmrsim_warnings INTERFACE)
+target_compile_options(wmrsim_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
+  $<$<BOOL:${WMRSIM_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# Double-precision Bullet only: never mix with the single-precision libraries.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_subdirectory(controller)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(tools)
+
+if(WMRSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

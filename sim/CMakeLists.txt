@@ -1,0 +1,29 @@
+# The stepping loop, plants, feedback, scenario loading, logs and metrics.
+add_library(wmr_sim
+  # loop, scenario and outputs
+  atomic_file.cc
+  controller_factory.cc
+  divergence_monitor.cc
+  encoder_model.cc
+  expectations.cc
+  kinematic_plant.cc
+  log_writer.cc
+  metrics.cc
+  odometry_estimator.cc
+  plant_factory.cc
+  robot_model.cc
+  run_loop.cc
+  scenario_loader.cc
+  summary_writer.cc
+  text_file.cc
+  trajectory_factory.cc
+  yaml_reader.cc
+  # physics (Bullet)
+)
+add_library(wmr::sim ALIAS wmr_sim)
+target_include_directories(wmr_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(wmr_sim PUBLIC cxx_std_20)
+target_link_libraries(wmr_sim
+  PUBLIC wmr::controller PkgConfig::URDFDOM PkgConfig::BULLET
+  PUBLIC yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json wmrsim_warnings)

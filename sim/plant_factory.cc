@@ -1,0 +1,19 @@
+#include "sim/plant_factory.h"
+
+#include "sim/input_error.h"
+#include "sim/kinematic_plant.h"
+
+namespace wmr {
+
+std::unique_ptr<Plant> make_plant(const Scenario& scenario) {
+  if (scenario.mode == PlantMode::kKinematic) {
+    return std::make_unique<KinematicPlant>(
+        DifferentialDrive(scenario.robot.wheel_radius, scenario.robot.track_width),
+        scenario.initial_pose, scenario.initial_velocity, scenario.physics.dt);
+  }
+  throw InputError(scenario.source.string() +
+                   ": mode: physics mode is not available in this build yet; use "
+                   "--mode kinematic (got physics)");
+}
+
+}  // namespace wmr

@@ -1,0 +1,206 @@
+#include "sim/robot_model.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include "sim/input_error.h"
+#include "sim/text_file.h"
+
+namespace wmr {
+namespace {
+
+/// Collects urdfdom's parse errors so they can be reported in one line.
+class CapturingOutputHandler final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text;
+    }
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+/// "FILE:LINE: " for the element <tag name="name">, or "FILE: " when not found.
+std::string locate(const std::filesystem::path& file, const std::string& xml,
+                   const std::string& tag, const std::string& name) {
+  const std::regex element("<\\s*" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" + name + "[\"']");
+  std::smatch match;
+  if (std::regex_search(xml, match, element)) {
+    const auto offset = static_cast<std::size_t>(match.position(0));
+    const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(offset), '\n');
+    const auto line_start = xml.rfind('\n', offset);
+    const auto column = offset - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    return file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  }
+  return file.string() + ": ";
+}
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
+  t.rotate(Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z));
+  return t;
+}
+
+/// Pose of a link's frame in the root link's frame with every joint at zero.
+Eigen::Isometry3d link_in_root(const urdf::Link& link) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (const urdf::Link* l = &link; l->parent_joint; l = l->getParent().get()) {
+    t = to_isometry(l->parent_joint->parent_to_joint_origin_transform) * t;
+  }
+  return t;
+}
+
+std::string format_number(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+void check_inertial(const std::filesystem::path& file, const std::string& xml,
+                    const urdf::Link& link) {
+  const std::string where = locate(file, xml, "link", link.name) + "link '" + link.name + "': ";
+  if (!link.inertial) {
+    // A massless frame is fine when it is welded to its parent; a moving or root link
+    // needs mass for the dynamics.
+    if (link.parent_joint && link.parent_joint->type == urdf::Joint::FIXED) return;
+    throw InputError(where + "inertial: missing (every moving link needs mass and inertia)");
+  }
+  const urdf::Inertial& in = *link.inertial;
+  if (!std::isfinite(in.mass) || in.mass <= 0.0) {
+    throw InputError(where + "inertial.mass: must be > 0 (got " + format_number(in.mass) + ")");
+  }
+  Eigen::Matrix3d tensor;
+  tensor << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  if (!tensor.allFinite()) {
+    throw InputError(where + "inertial.inertia: must be finite");
+  }
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor).eigenvalues();
+  // Principal moments of a real body are positive and obey the triangle inequality
+  // I_a + I_b >= I_c; a relative slack of 1e-9 admits rounding in the file.
+  const double slack = 1e-9 * moments.cwiseAbs().maxCoeff();
+  const bool positive = moments.minCoeff() > 0.0;
+  const bool triangle = moments(0) + moments(1) >= moments(2) - slack;
+  if (!positive || !triangle) {
+    throw InputError(where +
+                     "inertial.inertia: not physically valid: principal moments must be > 0 and "
+                     "obey I_a + I_b >= I_c (got " +
+                     format_number(moments(0)) + ", " + format_number(moments(1)) + ", " +
+                     format_number(moments(2)) + ")");
+  }
+}
+
+/// Radius of a drive wheel's contact geometry (its first cylinder or sphere collider).
+double wheel_radius_of(const std::filesystem::path& file, const std::string& xml,
+                       const urdf::Link& wheel) {
+  for (const auto& collision : wheel.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    if (collision->geometry->type == urdf::Geometry::CYLINDER) {
+      return static_cast<const urdf::Cylinder&>(*collision->geometry).radius;
+    }
+    if (collision->geometry->type == urdf::Geometry::SPHERE) {
+      return static_cast<const urdf::Sphere&>(*collision->geometry).radius;
+    }
+  }
+  throw InputError(locate(file, xml, "link", wheel.name) + "link '" + wheel.name +
+                   "': collision: a drive wheel needs a cylinder or sphere collider");
+}
+
+const urdf::Joint& drive_joint(const std::filesystem::path& file, const std::string& xml,
+                               const urdf::ModelInterface& model, const std::string& name,
+                               const char* side) {
+  const auto found = model.joints_.find(name);
+  if (found == model.joints_.end() || !found->second) {
+    std::string names;
+    for (const auto& [joint_name, joint] : model.joints_) {
+      names += (names.empty() ? "" : ", ") + joint_name;
+    }
+    throw InputError(file.string() + ": drive_joints." + side + ": no joint named '" + name +
+                     "' (got joints: " + (names.empty() ? "none" : names) + ")");
+  }
+  const urdf::Joint& joint = *found->second;
+  if (joint.type != urdf::Joint::CONTINUOUS && joint.type != urdf::Joint::REVOLUTE) {
+    throw InputError(locate(file, xml, "joint", name) + "joint '" + name +
+                     "': a drive joint must be continuous or revolute");
+  }
+  return joint;
+}
+
+}  // namespace
+
+RobotModel load_robot_model(const std::filesystem::path& urdf_file,
+                            const DriveJointNames& drive_joints) {
+  const std::string xml = read_text_file(urdf_file);
+
+  CapturingOutputHandler capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  if (!parsed) {
+    const std::string why =
+        capture.first_error().empty() ? "not a valid URDF" : capture.first_error();
+    throw InputError(urdf_file.string() + ": invalid URDF: " + why);
+  }
+
+  for (const auto& [name, link] : parsed->links_) check_inertial(urdf_file, xml, *link);
+
+  const urdf::Joint& left = drive_joint(urdf_file, xml, *parsed, drive_joints.left, "left");
+  const urdf::Joint& right = drive_joint(urdf_file, xml, *parsed, drive_joints.right, "right");
+  const urdf::Link& left_wheel = *parsed->getLink(left.child_link_name);
+  const urdf::Link& right_wheel = *parsed->getLink(right.child_link_name);
+
+  RobotModel model;
+  model.name = parsed->getName();
+  model.source = urdf_file;
+  model.drive_joints = drive_joints;
+
+  const double left_radius = wheel_radius_of(urdf_file, xml, left_wheel);
+  const double right_radius = wheel_radius_of(urdf_file, xml, right_wheel);
+  if (!(left_radius > 0.0) || std::abs(left_radius - right_radius) > 1e-9 * left_radius) {
+    throw InputError(urdf_file.string() + ": drive wheels must share one positive radius (got " +
+                     format_number(left_radius) + " and " + format_number(right_radius) + ")");
+  }
+  model.wheel_radius = left_radius;
+
+  const Eigen::Isometry3d left_pose = link_in_root(left_wheel);
+  const Eigen::Isometry3d right_pose = link_in_root(right_wheel);
+  const Eigen::Vector3d axle = left_pose.translation() - right_pose.translation();
+  model.track_width = axle.norm();
+  if (!(model.track_width > 0.0)) {
+    throw InputError(urdf_file.string() + ": drive wheels must not coincide (track width 0)");
+  }
+  const auto check_axis = [&](const urdf::Joint& joint, const Eigen::Isometry3d& pose) {
+    const Eigen::Vector3d axis =
+        pose.linear() * Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (std::abs(axis.normalized().dot(axle.normalized())) < 1.0 - 1e-6) {
+      throw InputError(locate(urdf_file, xml, "joint", joint.name) + "joint '" + joint.name +
+                       "': axis: must be parallel to the axle between the two drive wheels");
+    }
+  };
+  check_axis(left, left_pose);
+  check_axis(right, right_pose);
+
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  for (const auto& [name, link] : parsed->links_) {
+    if (!link->inertial) continue;
+    const Eigen::Isometry3d com = link_in_root(*link) * to_isometry(link->inertial->origin);
+    model.total_mass += link->inertial->mass;
+    weighted += link->inertial->mass * com.translation();
+  }
+  model.centre_of_mass = weighted / model.total_mass;
+  model.urdf = std::move(parsed);
+  return model;
+}
+
+}  // namespace wmr

@@ -1,0 +1,166 @@
+#include "sim/yaml_reader.h"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/input_error.h"
+
+namespace wmr {
+namespace {
+
+std::string location(const std::filesystem::path& file, const YAML::Mark& mark) {
+  if (mark.is_null()) return file.string();
+  return file.string() + ":" + std::to_string(mark.line + 1) + ":" +
+         std::to_string(mark.column + 1);
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+}  // namespace
+
+std::string shown_value(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      return node.Scalar().empty() ? "an empty string" : node.Scalar();
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+void throw_at(const std::filesystem::path& file, const YAML::Node& node, const std::string& path,
+              const std::string& what) {
+  throw InputError(location(file, node.Mark()) + ": " + (path.empty() ? "(document)" : path) +
+                   ": " + what + " (got " + shown_value(node) + ")");
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(location(file, e.mark) + ": yaml: " + e.msg);
+  }
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string path, const std::filesystem::path& file)
+    : node_(node), path_(std::move(path)), file_(file) {
+  if (!node_.IsMap()) throw_at(file_, node_, path_, "expected a map");
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    const YAML::Node& key = entry.first;
+    if (!key.IsScalar()) throw_at(file_, key, path_, "keys must be plain names");
+    if (!seen.insert(key.Scalar()).second) {
+      throw_at(file_, key, path_of(key.Scalar()), "duplicate key");
+    }
+  }
+}
+
+std::string YamlMap::path_of(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool YamlMap::has(const std::string& key) const {
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key) return true;
+  }
+  return false;
+}
+
+YAML::Node YamlMap::required(const std::string& key) {
+  if (auto value = optional(key)) return *value;
+  throw InputError(
+      location(file_, node_.Mark()) + ": " + path_of(key) + ": missing required key (got " +
+      (path_.empty() ? std::string("a document without it") : path_ + " without it") + ")");
+}
+
+std::optional<YAML::Node> YamlMap::optional(const std::string& key) {
+  asked_.insert(key);
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key) {
+      read_.insert(key);
+      return entry.second;
+    }
+  }
+  return std::nullopt;
+}
+
+void YamlMap::finish() const {
+  const std::vector<std::string> allowed(asked_.begin(), asked_.end());
+  for (const auto& entry : node_) {
+    const std::string& key = entry.first.Scalar();
+    if (read_.count(key) == 0) {
+      throw InputError(location(file_, entry.first.Mark()) + ": " + path_of(key) + ": unknown key" +
+                       (allowed.empty() ? std::string() : ", expected one of " + join(allowed)) +
+                       " (got " + key + ")");
+    }
+  }
+}
+
+double as_finite_number(const std::filesystem::path& file, const YAML::Node& node,
+                        const std::string& path) {
+  if (!node.IsScalar()) throw_at(file, node, path, "expected a number");
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node, value)) {
+    throw_at(file, node, path, "expected a number");
+  }
+  if (!std::isfinite(value)) throw_at(file, node, path, "must be finite");
+  return value;
+}
+
+long long as_integer(const std::filesystem::path& file, const YAML::Node& node,
+                     const std::string& path) {
+  if (!node.IsScalar()) throw_at(file, node, path, "expected an integer");
+  long long value = 0;
+  if (!YAML::convert<long long>::decode(node, value)) {
+    throw_at(file, node, path, "expected an integer");
+  }
+  return value;
+}
+
+bool as_bool(const std::filesystem::path& file, const YAML::Node& node, const std::string& path) {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    throw_at(file, node, path, "expected true or false");
+  }
+  return value;
+}
+
+std::string as_string(const std::filesystem::path& file, const YAML::Node& node,
+                      const std::string& path) {
+  if (!node.IsScalar() || node.Scalar().empty()) throw_at(file, node, path, "expected a string");
+  return node.Scalar();
+}
+
+std::vector<double> as_number_list(const std::filesystem::path& file, const YAML::Node& node,
+                                   const std::string& path, std::size_t size) {
+  if (!node.IsSequence() || node.size() != size) {
+    throw_at(file, node, path, "expected a list of " + std::to_string(size) + " numbers");
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < size; ++i) {
+    values.push_back(as_finite_number(file, node[i], path + "[" + std::to_string(i) + "]"));
+  }
+  return values;
+}
+
+std::size_t as_choice(const std::filesystem::path& file, const YAML::Node& node,
+                      const std::string& path, const std::vector<std::string>& choices) {
+  if (node.IsScalar()) {
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      if (node.Scalar() == choices[i]) return i;
+    }
+  }
+  throw_at(file, node, path, "expected one of " + join(choices));
+}
+
+}  // namespace wmr

@@ -1,0 +1,5 @@
+wmr_add_test(reference_trajectory_test reference_trajectory_test.cc wmr::controller)
+wmr_add_test(tracking_error_test tracking_error_test.cc wmr::controller)
+wmr_add_test(differential_drive_test differential_drive_test.cc wmr::controller)
+wmr_add_test(improved_sliding_mode_controller_test improved_sliding_mode_controller_test.cc wmr::controller)
+wmr_add_test(odometry_test odometry_test.cc wmr::controller)
