@@ -7,9 +7,20 @@
 
 namespace wmr {
 
+namespace {
+
+/// "<folder>/.<name>.tmp": hidden, in the final folder so that rename() stays atomic.
+std::filesystem::path temporary_path_for(const std::filesystem::path& final_path) {
+  std::string name = ".";
+  name += final_path.filename().string();
+  name += ".tmp";
+  return final_path.parent_path() / name;
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(std::filesystem::path final_path)
-    : final_path_(std::move(final_path)),
-      temp_path_(final_path_.parent_path() / ("." + final_path_.filename().string() + ".tmp")) {
+    : final_path_(std::move(final_path)), temp_path_(temporary_path_for(final_path_)) {
   out_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     throw OutputError(temp_path_.string() + ": cannot create (" + std::strerror(errno) + ")");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <sstream>
 
 #include "controller/reference_limits_check.h"
@@ -294,15 +295,29 @@ std::vector<MetricExpectation> read_expect(const YAML::Node& node,
     MetricExpectation e{metric, std::nullopt, std::nullopt};
     if (auto max = bounds.optional("max")) e.max = as_finite_number(file, *max, path + ".max");
     if (auto min = bounds.optional("min")) e.min = as_finite_number(file, *min, path + ".min");
+    bounds.finish();
     if (!e.max && !e.min) throw_at(file, entry.second, path, "expected {max: X} and/or {min: Y}");
     if (e.max && e.min && *e.min > *e.max) {
       throw_at(file, entry.second, path, "min must not exceed max");
     }
-    bounds.finish();
     out.push_back(e);
   }
   map.finish();
   return out;
+}
+
+/// Time after which the reference repeats its speeds: peaks found within it hold for
+/// any duration (a line's speeds never change: one control period will do).
+double repeat_period(const TrajectoryConfig& t) {
+  switch (t.type) {
+    case TrajectoryType::kLine:
+      return 0.0;
+    case TrajectoryType::kCircle:
+      return 2.0 * std::numbers::pi / std::abs(t.angular_speed);
+    case TrajectoryType::kFigureEight:
+      return t.period;
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -310,6 +325,10 @@ std::vector<MetricExpectation> read_expect(const YAML::Node& node,
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
                         const ScenarioLoadOptions& options) {
   const YAML::Node document = parse_yaml(text, file);
+  if (!document.IsDefined() || document.IsNull()) {
+    throw InputError(file.string() +
+                     ":1:1: (document): expected a map of scenario keys (got an empty document)");
+  }
   Section root(document, "", file);
   Scenario sc;
   sc.source = file;

@@ -1,0 +1,142 @@
+// Tests the wmrsim command line end to end: exit codes, messages, and that bad input
+// writes nothing under a final name.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = WMRSIM_SOURCE_DIR;
+
+struct Result {
+  int exit_code{-1};
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class WmrsimCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  Result wmrsim(const std::string& args) {
+    const std::string command = std::string(WMRSIM_BINARY) + " " + args + " > " +
+                                (dir_ / "stdout").string() + " 2> " + (dir_ / "stderr").string();
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
+            slurp(dir_ / "stderr")};
+  }
+  fs::path write_scenario(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string circle_scenario(const std::string& extra) {
+    std::string text = slurp(kSource / "scenarios/paper_circle.yaml");
+    const std::string robot_key = "robot: ../robots/paper_wmr/paper_wmr.urdf";
+    text.replace(text.find(robot_key), robot_key.size(),
+                 "robot: " + (kSource / "robots/paper_wmr/paper_wmr.urdf").string());
+    return text + extra;
+  }
+  fs::path dir_;
+};
+
+TEST_F(WmrsimCli, HelpOnEverySubcommand) {
+  const Result top = wmrsim("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("run"), std::string::npos);
+  const Result run = wmrsim("run --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("--out"), std::string::npos);
+  EXPECT_NE(run.out.find("--mode"), std::string::npos);
+}
+
+TEST_F(WmrsimCli, RunWritesLogAndSummaryAndNoTemporaries) {
+  const fs::path out = dir_ / "run";
+  const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle.yaml").string() +
+                          " --mode kinematic --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out / "log.csv"));
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"ok\""), std::string::npos);
+  EXPECT_NE(summary.find("\"rms_position_error_m\""), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
+  }
+}
+
+TEST_F(WmrsimCli, MissedThresholdExitsOne) {
+  const fs::path scenario =
+      write_scenario("strict.yaml", circle_scenario("  final_position_error_m: {max: 1.0e-9}\n"));
+  const Result r = wmrsim("run " + scenario.string() + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("FAIL"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "o/summary.json").find("\"status\": \"threshold_missed\""),
+            std::string::npos);
+}
+
+TEST_F(WmrsimCli, BadInputExitsTwoAndWritesNothing) {
+  std::string text = circle_scenario("");
+  const std::size_t at = text.find("dt: 0.001");
+  text.replace(at, 9, "dt: -1");
+  const fs::path scenario = write_scenario("bad.yaml", text);
+  // The value's line and column, 1-based, as the message must name them.
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  const auto column = at + 4 - text.rfind('\n', at);
+  const fs::path out = dir_ / "never";
+  const Result r = wmrsim("run " + scenario.string() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "wmrsim: error: " + scenario.string() + ":" + std::to_string(line) + ":" +
+                       std::to_string(column) + ": physics.dt: must be > 0 (got -1)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(WmrsimCli, MissingScenarioFile) {
+  const Result r = wmrsim("run " + (dir_ / "absent.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "wmrsim: error: " + (dir_ / "absent.yaml").string() + ": no such file\n");
+}
+
+TEST_F(WmrsimCli, ScenarioThatIsADirectory) {
+  const Result r = wmrsim("run " + dir_.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "wmrsim: error: " + dir_.string() + ": is a directory, expected a file\n");
+}
+
+TEST_F(WmrsimCli, UnknownOptionIsBadInput) {
+  const Result r = wmrsim("run --speed 3");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(WmrsimCli, UnwritableOutputFolder) {
+  // A regular file where the output folder should go.
+  std::ofstream(dir_ / "occupied") << "x";
+  const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle.yaml").string() +
+                          " --mode kinematic --out " + (dir_ / "occupied").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("wmrsim: error: " + (dir_ / "occupied").string() +
+                            ": cannot create the output folder",
+                        0),
+            0u)
+      << r.err;
+}
+
+}  // namespace
