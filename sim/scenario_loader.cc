@@ -377,7 +377,8 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   }
 
   const auto peaks =
-      reference_peaks(*make_reference_trajectory(sc.trajectory), sc.duration, sc.controller.period);
+      reference_peaks(*make_reference_trajectory(sc.trajectory),
+                      std::min(sc.duration, repeat_period(sc.trajectory)), sc.controller.period);
   if (!reference_within_limits(peaks, sc.controller.limits)) {
     throw_at(file, trajectory_node, "trajectory",
              "the reference exceeds the command limits (peak speed " + number_text(peaks.u_r_max) +

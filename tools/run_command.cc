@@ -1,62 +1,44 @@
 #include "tools/run_command.h"
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <iostream>
+#include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "sim/atomic_file.h"
-#include "sim/expectations.h"
 #include "sim/input_error.h"
-#include "sim/log_writer.h"
-#include "sim/plant_factory.h"
-#include "sim/run_loop.h"
+#include "sim/run_execution.h"
 #include "sim/scenario_loader.h"
 #include "sim/summary_writer.h"
+#include "tools/exit_codes.h"
+#include "tools/stop_on_signal.h"
 
 namespace wmr {
 namespace {
 
-std::atomic<bool> g_stop_requested{false};
-
-extern "C" void request_stop(int /*signal*/) { g_stop_requested.store(true); }
-
-/// Routes SIGINT and SIGTERM to a flag the loop polls, for the lifetime of a run.
-class StopOnSignal {
- public:
-  StopOnSignal() {
-    g_stop_requested.store(false);
-    previous_int_ = std::signal(SIGINT, request_stop);
-    previous_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopOnSignal() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  StopOnSignal(const StopOnSignal&) = delete;
-  StopOnSignal& operator=(const StopOnSignal&) = delete;
-
- private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
+struct RunOptions {
+  std::filesystem::path scenario;
+  std::string out;   // empty: out/<scenario name>
+  std::string mode;  // empty: the scenario's
+  bool allow_huge{false};
+  bool quiet{false};
 };
 
-void print_report(const Scenario& scenario, const RunResult& result,
-                  const std::vector<ExpectationResult>& checks, const std::filesystem::path& out,
-                  double wall) {
+void print_report(const Scenario& scenario, const RunOutcome& outcome,
+                  const std::filesystem::path& out) {
+  const RunResult& result = outcome.result;
   std::printf("wmrsim: %s (%s mode, %s, %s feedback): %s\n", scenario.name.c_str(),
               to_string(scenario.mode), to_string(scenario.controller.type),
               to_string(scenario.feedback), to_string(result.status));
   if (!result.reason.empty()) std::printf("  %s\n", result.reason.c_str());
   std::printf("  %ld steps, %.3f s simulated in %.3f s\n", result.steps, result.simulated_time,
-              wall);
+              outcome.wall_time);
   const Metrics& m = result.metrics;
   std::printf("  rms position error %.4f m, final %.4f m, rms heading error %.4f rad\n",
               m.rms_position_error_m, m.final_position_error_m, m.rms_heading_error_rad);
-  if (!checks.empty()) {
+  if (!outcome.checks.empty()) {
     std::printf("  %-28s %12s %22s  %s\n", "expect", "value", "limit", "verdict");
-    for (const ExpectationResult& c : checks) {
+    for (const ExpectationResult& c : outcome.checks) {
       char limit[64] = "";
       if (c.min && c.max) {
         std::snprintf(limit, sizeof limit, "%g <= x <= %g", *c.min, *c.max);
@@ -73,63 +55,29 @@ void print_report(const Scenario& scenario, const RunResult& result,
               (out / "summary.json").string().c_str());
 }
 
-int exit_code_for(RunStatus status) {
-  switch (status) {
-    case RunStatus::kOk:
-      return kExitOk;
-    case RunStatus::kThresholdMissed:
-      return kExitThresholdMissed;
-    case RunStatus::kDiverged:
-      return kExitDiverged;
-    case RunStatus::kInterrupted:
-      return kExitInterrupted;
-  }
-  return kExitInternalError;
-}
-
-}  // namespace
-
-int run_command(const RunOptions& options) {
+int run(const RunOptions& options) {
   try {
     ScenarioLoadOptions load_options;
-    load_options.mode_override = options.mode;
+    if (!options.mode.empty()) {
+      load_options.mode_override =
+          options.mode == "kinematic" ? PlantMode::kKinematic : PlantMode::kPhysics;
+    }
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(options.scenario, load_options);
-    std::unique_ptr<Plant> plant = make_plant(scenario);
-
-    const std::filesystem::path out =
-        options.out.value_or(std::filesystem::path("out") / scenario.name);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec || !std::filesystem::is_directory(out)) {
-      throw OutputError(out.string() + ": cannot create the output folder" +
-                        (ec ? " (" + ec.message() + ")" : std::string()));
-    }
-
-    const auto started = std::chrono::steady_clock::now();
-    LogWriter log(out / "log.csv", scenario.log.rate);
-    Simulation simulation(scenario, std::move(plant));
-    RunObserver* observers[] = {&log};
-    RunResult result;
+    const std::filesystem::path out = options.out.empty()
+                                          ? std::filesystem::path("out") / scenario.name
+                                          : std::filesystem::path(options.out);
+    RunOutcome outcome;
     {
-      StopOnSignal stop_on_signal;
-      result = simulation.run(observers, &g_stop_requested);
+      StopOnSignal stop;
+      outcome = execute_run(scenario, out, {}, stop.flag());
     }
-    const std::vector<ExpectationResult> checks =
-        evaluate_expectations(scenario.expect, result.metrics);
-    if (result.status == RunStatus::kOk && !all_passed(checks)) {
-      result.status = RunStatus::kThresholdMissed;
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    log.commit();
-    write_file_atomically(out / "summary.json", summary_json(scenario, result, checks, wall));
-    if (!options.quiet) print_report(scenario, result, checks, out, wall);
-    if (result.status == RunStatus::kDiverged) {
+    if (!options.quiet) print_report(scenario, outcome, out);
+    if (outcome.result.status == RunStatus::kDiverged) {
       std::fprintf(stderr, "wmrsim: error: %s: diverged at %s\n", options.scenario.string().c_str(),
-                   result.reason.c_str());
+                   outcome.result.reason.c_str());
     }
-    return exit_code_for(result.status);
+    return exit_code_for(outcome.result.status);
   } catch (const InputError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
     return kExitBadInput;
@@ -140,6 +88,21 @@ int run_command(const RunOptions& options) {
     std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
     return kExitInternalError;
   }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one scenario and write log.csv and summary.json");
+  cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>)");
+  cmd->add_option("--mode", options->mode, "Override the scenario's mode")
+      ->check(CLI::IsMember({"kinematic", "physics"}));
+  cmd->add_flag("--allow-huge", options->allow_huge,
+                "Run a scenario of more than 1e9 physics steps");
+  cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  cmd->final_callback([options, &exit_code] { exit_code = run(*options); });
 }
 
 }  // namespace wmr
