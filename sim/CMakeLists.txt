@@ -20,6 +20,11 @@ add_library(wmr_sim
   trajectory_factory.cc
   yaml_reader.cc
   # physics (Bullet)
+  dc_motor.cc
+  ground_world.cc
+  physics_plant.cc
+  urdf_multibody_builder.cc
+  wheel_speed_driver.cc
 )
 add_library(wmr::sim ALIAS wmr_sim)
 target_include_directories(wmr_sim PUBLIC ${PROJECT_SOURCE_DIR})
@@ -27,4 +32,4 @@ target_compile_features(wmr_sim PUBLIC cxx_std_20)
 target_link_libraries(wmr_sim
   PUBLIC wmr::controller PkgConfig::URDFDOM PkgConfig::BULLET
   PUBLIC yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json wmrsim_warnings)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::TINYXML2 wmrsim_warnings)

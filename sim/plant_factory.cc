@@ -1,7 +1,7 @@
 #include "sim/plant_factory.h"
 
-#include "sim/input_error.h"
 #include "sim/kinematic_plant.h"
+#include "sim/physics_plant.h"
 
 namespace wmr {
 
@@ -11,9 +11,7 @@ std::unique_ptr<Plant> make_plant(const Scenario& scenario) {
         DifferentialDrive(scenario.robot.wheel_radius, scenario.robot.track_width),
         scenario.initial_pose, scenario.initial_velocity, scenario.physics.dt);
   }
-  throw InputError(scenario.source.string() +
-                   ": mode: physics mode is not available in this build yet; use "
-                   "--mode kinematic (got physics)");
+  return std::make_unique<PhysicsPlant>(scenario);
 }
 
 }  // namespace wmr

@@ -1,12 +1,13 @@
 #include "sim/robot_model.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <regex>
+#include <map>
 #include <sstream>
 
 #include "sim/input_error.h"
@@ -30,19 +31,43 @@ class CapturingOutputHandler final : public console_bridge::OutputHandler {
   std::string first_error_;
 };
 
-/// "FILE:LINE: " for the element <tag name="name">, or "FILE: " when not found.
-std::string locate(const std::filesystem::path& file, const std::string& xml,
-                   const std::string& tag, const std::string& name) {
-  const std::regex element("<\\s*" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" + name + "[\"']");
-  std::smatch match;
-  if (std::regex_search(xml, match, element)) {
-    const auto offset = static_cast<std::size_t>(match.position(0));
-    const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(offset), '\n');
-    const auto line_start = xml.rfind('\n', offset);
-    const auto column = offset - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-    return file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+/// Where each named <link> and <joint> of the URDF text starts, for messages.
+class ElementLines {
+ public:
+  ElementLines(const std::filesystem::path& file, const tinyxml2::XMLDocument& document)
+      : file_(file.string()) {
+    const tinyxml2::XMLElement* robot = document.RootElement();
+    for (const auto* e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+      const char* name = e->Attribute("name");
+      if (name != nullptr) lines_.emplace(std::string(e->Name()) + ":" + name, e->GetLineNum());
+    }
   }
-  return file.string() + ": ";
+  /// "FILE:LINE: " of <tag name="name">, or "FILE: " when there is none.
+  std::string at(const std::string& tag, const std::string& name) const {
+    const auto found = lines_.find(tag + ":" + name);
+    if (found == lines_.end()) return file_ + ": ";
+    return file_ + ":" + std::to_string(found->second) + ": ";
+  }
+
+ private:
+  std::string file_;
+  std::map<std::string, int> lines_;
+};
+
+/// Parses the XML first, so that syntax errors are reported with their line.
+void check_xml(const std::filesystem::path& file, const std::string& xml,
+               tinyxml2::XMLDocument& document) {
+  if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw InputError(file.string() + ":" + std::to_string(document.ErrorLineNum()) +
+                     ": invalid XML: " + document.ErrorName());
+  }
+  const tinyxml2::XMLElement* root = document.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "robot") {
+    throw InputError(file.string() + ":" + std::to_string(root ? root->GetLineNum() : 1) +
+                     ": expected a <robot> root element (got " +
+                     (root ? "<" + std::string(root->Name()) + ">" : std::string("no element")) +
+                     ")");
+  }
 }
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
@@ -67,9 +92,8 @@ std::string format_number(double value) {
   return s.str();
 }
 
-void check_inertial(const std::filesystem::path& file, const std::string& xml,
-                    const urdf::Link& link) {
-  const std::string where = locate(file, xml, "link", link.name) + "link '" + link.name + "': ";
+void check_inertial(const ElementLines& lines, const urdf::Link& link) {
+  const std::string where = lines.at("link", link.name) + "link '" + link.name + "': ";
   if (!link.inertial) {
     // A massless frame is fine when it is welded to its parent; a moving or root link
     // needs mass for the dynamics.
@@ -102,8 +126,7 @@ void check_inertial(const std::filesystem::path& file, const std::string& xml,
 }
 
 /// Radius of a drive wheel's contact geometry (its first cylinder or sphere collider).
-double wheel_radius_of(const std::filesystem::path& file, const std::string& xml,
-                       const urdf::Link& wheel) {
+double wheel_radius_of(const ElementLines& lines, const urdf::Link& wheel) {
   for (const auto& collision : wheel.collision_array) {
     if (!collision || !collision->geometry) continue;
     if (collision->geometry->type == urdf::Geometry::CYLINDER) {
@@ -113,11 +136,11 @@ double wheel_radius_of(const std::filesystem::path& file, const std::string& xml
       return static_cast<const urdf::Sphere&>(*collision->geometry).radius;
     }
   }
-  throw InputError(locate(file, xml, "link", wheel.name) + "link '" + wheel.name +
+  throw InputError(lines.at("link", wheel.name) + "link '" + wheel.name +
                    "': collision: a drive wheel needs a cylinder or sphere collider");
 }
 
-const urdf::Joint& drive_joint(const std::filesystem::path& file, const std::string& xml,
+const urdf::Joint& drive_joint(const std::filesystem::path& file, const ElementLines& lines,
                                const urdf::ModelInterface& model, const std::string& name,
                                const char* side) {
   const auto found = model.joints_.find(name);
@@ -131,7 +154,7 @@ const urdf::Joint& drive_joint(const std::filesystem::path& file, const std::str
   }
   const urdf::Joint& joint = *found->second;
   if (joint.type != urdf::Joint::CONTINUOUS && joint.type != urdf::Joint::REVOLUTE) {
-    throw InputError(locate(file, xml, "joint", name) + "joint '" + name +
+    throw InputError(lines.at("joint", name) + "joint '" + name +
                      "': a drive joint must be continuous or revolute");
   }
   return joint;
@@ -142,6 +165,9 @@ const urdf::Joint& drive_joint(const std::filesystem::path& file, const std::str
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const DriveJointNames& drive_joints) {
   const std::string xml = read_text_file(urdf_file);
+  tinyxml2::XMLDocument document;
+  check_xml(urdf_file, xml, document);
+  const ElementLines lines(urdf_file, document);
 
   CapturingOutputHandler capture;
   console_bridge::useOutputHandler(&capture);
@@ -153,10 +179,10 @@ RobotModel load_robot_model(const std::filesystem::path& urdf_file,
     throw InputError(urdf_file.string() + ": invalid URDF: " + why);
   }
 
-  for (const auto& [name, link] : parsed->links_) check_inertial(urdf_file, xml, *link);
+  for (const auto& [name, link] : parsed->links_) check_inertial(lines, *link);
 
-  const urdf::Joint& left = drive_joint(urdf_file, xml, *parsed, drive_joints.left, "left");
-  const urdf::Joint& right = drive_joint(urdf_file, xml, *parsed, drive_joints.right, "right");
+  const urdf::Joint& left = drive_joint(urdf_file, lines, *parsed, drive_joints.left, "left");
+  const urdf::Joint& right = drive_joint(urdf_file, lines, *parsed, drive_joints.right, "right");
   const urdf::Link& left_wheel = *parsed->getLink(left.child_link_name);
   const urdf::Link& right_wheel = *parsed->getLink(right.child_link_name);
 
@@ -165,9 +191,10 @@ RobotModel load_robot_model(const std::filesystem::path& urdf_file,
   model.source = urdf_file;
   model.drive_joints = drive_joints;
 
-  const double left_radius = wheel_radius_of(urdf_file, xml, left_wheel);
-  const double right_radius = wheel_radius_of(urdf_file, xml, right_wheel);
-  if (!(left_radius > 0.0) || std::abs(left_radius - right_radius) > 1e-9 * left_radius) {
+  const double left_radius = wheel_radius_of(lines, left_wheel);
+  const double right_radius = wheel_radius_of(lines, right_wheel);
+  if (!(left_radius > 0.0) || !std::isfinite(left_radius) ||
+      std::abs(left_radius - right_radius) > 1e-9 * left_radius) {
     throw InputError(urdf_file.string() + ": drive wheels must share one positive radius (got " +
                      format_number(left_radius) + " and " + format_number(right_radius) + ")");
   }
@@ -177,14 +204,16 @@ RobotModel load_robot_model(const std::filesystem::path& urdf_file,
   const Eigen::Isometry3d right_pose = link_in_root(right_wheel);
   const Eigen::Vector3d axle = left_pose.translation() - right_pose.translation();
   model.track_width = axle.norm();
-  if (!(model.track_width > 0.0)) {
-    throw InputError(urdf_file.string() + ": drive wheels must not coincide (track width 0)");
+  if (!(model.track_width > 0.0) || !std::isfinite(model.track_width)) {
+    throw InputError(urdf_file.string() +
+                     ": drive-wheel joints must be a finite, non-zero distance apart (got " +
+                     format_number(model.track_width) + " m)");
   }
   const auto check_axis = [&](const urdf::Joint& joint, const Eigen::Isometry3d& pose) {
     const Eigen::Vector3d axis =
         pose.linear() * Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
     if (std::abs(axis.normalized().dot(axle.normalized())) < 1.0 - 1e-6) {
-      throw InputError(locate(urdf_file, xml, "joint", joint.name) + "joint '" + joint.name +
+      throw InputError(lines.at("joint", joint.name) + "joint '" + joint.name +
                        "': axis: must be parallel to the axle between the two drive wheels");
     }
   };

@@ -1,6 +1,7 @@
 #include "sim/run_loop.h"
 
 #include <cmath>
+#include <limits>
 
 #include "sim/controller_factory.h"
 #include "sim/trajectory_factory.h"
@@ -29,8 +30,8 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Plant> plant)
       reference_(make_reference_trajectory(scenario.trajectory)),
       controller_(make_controller(scenario.controller)),
       drive_(scenario.robot.wheel_radius, scenario.robot.track_width),
-      wheel_speed_limit_(scenario.controller.wheel_speed_limit.value_or(
-          scenario.controller.limits.v_max / scenario.robot.wheel_radius)),
+      wheel_speed_limit_(
+          scenario.controller.wheel_speed_limit.value_or(std::numeric_limits<double>::infinity())),
       // Each wheel's encoder gets its own stream, derived from the run's seed.
       odometry_(
           make_encoder(scenario.encoders, scenario.seed * 2 + 1, plant_->state().wheel_angle_l),

@@ -62,6 +62,7 @@ class Section {
   std::vector<double> list(const YAML::Node& node, const std::string& key, std::size_t size) {
     return as_number_list(map_.file(), node, map_.path_of(key), size);
   }
+  bool has(const std::string& key) const { return map_.has(key); }
   YAML::Node required(const std::string& key) { return map_.required(key); }
   std::optional<YAML::Node> optional(const std::string& key) { return map_.optional(key); }
   std::string path_of(const std::string& key) const { return map_.path_of(key); }
@@ -241,8 +242,10 @@ ControllerConfig read_controller(const YAML::Node& node, const std::filesystem::
     l.number("v", c.limits.v_max, positive);
     l.number("w", c.limits.w_max, positive);
     double wheel = 0.0;
-    l.number("wheel", wheel, positive);
-    if (l.node()["wheel"]) c.wheel_speed_limit = wheel;
+    if (l.has("wheel")) {
+      l.number("wheel", wheel, positive);
+      c.wheel_speed_limit = wheel;
+    }
     l.finish();
   }
   s.finish();

@@ -2,35 +2,24 @@
 
 // Shared set-up for the physics plant tests: the paper robot as a Scenario.
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "sim/physics_plant.h"
+#include "sim/robot_model.h"
 #include "sim/scenario.h"
 
 namespace wmr::physics_test {
 
 inline constexpr double kGravity = 9.81;  // [m/s^2], as GroundWorld uses
 
-inline const char* paper_urdf_path() { return WMRSIM_SOURCE_DIR "/robots/paper_wmr/paper_wmr.urdf"; }
-
-/// The paper robot's model, read straight from the URDF (numbers from the URDF header
-/// comment and paper section 3), so these tests do not depend on the scenario loader.
-inline RobotModel paper_robot() {
-  RobotModel robot;
-  robot.source = paper_urdf_path();
-  robot.urdf = urdf::parseURDFFile(robot.source.string());
-  if (!robot.urdf) throw std::runtime_error("cannot parse " + robot.source.string());
-  robot.name = robot.urdf->getName();
-  robot.wheel_radius = 0.085;  // [m]
-  robot.track_width = 0.504;   // [m]
-  robot.total_mass = 34.0;     // [kg]
-  robot.centre_of_mass = Eigen::Vector3d(0.14, 0.0, 0.0);
-  return robot;
+inline const char* paper_urdf_path() {
+  return WMRSIM_SOURCE_DIR "/robots/paper_wmr/paper_wmr.urdf";
 }
+
+/// The paper robot's model through the project's loader (wheel radius 0.085 m, track
+/// 0.504 m, 34 kg: URDF header and paper section 3).
+inline RobotModel paper_robot() { return load_robot_model(paper_urdf_path(), DriveJointNames{}); }
 
 /// A physics scenario on uniform ground of friction `mu`, robot at rest at the origin.
 inline Scenario paper_scenario(double mu = 0.9) {

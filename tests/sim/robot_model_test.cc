@@ -1,13 +1,13 @@
 // Tests URDF loading into RobotModel: the paper's numbers come out, broken robots
 // are refused with a message naming the file and the element.
+#include "sim/robot_model.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "sim/input_error.h"
-#include "sim/robot_model.h"
 
 namespace wmr {
 namespace {
@@ -70,8 +70,11 @@ class BadRobot : public ::testing::Test {
   }
   static std::string wheel_joint(const std::string& name, const std::string& child,
                                  const std::string& y) {
-    return "  <joint name=\"" + name + "\" type=\"continuous\"><parent link=\"base\"/>"
-           "<child link=\"" + child + "\"/><origin xyz=\"0 " + y + " 0\"/>"
+    return "  <joint name=\"" + name +
+           "\" type=\"continuous\"><parent link=\"base\"/>"
+           "<child link=\"" +
+           child + "\"/><origin xyz=\"0 " + y +
+           " 0\"/>"
            "<axis xyz=\"0 1 0\"/></joint>\n";
   }
   static std::string robot(const std::string& base_inertial, const std::string& wheel_inertial) {
@@ -94,28 +97,37 @@ TEST_F(BadRobot, MissingFile) {
 }
 
 TEST_F(BadRobot, NotXml) {
-  const auto path = write("not_xml.urdf", "this is not a robot");
-  EXPECT_TRUE(std::regex_match(error_of(path),
-                               std::regex(std::regex_replace(path.string(), std::regex("[.]"), "\\.") +
-                                          ": invalid URDF: .+")))
-      << error_of(path);
+  // tinyxml2 names the line of the element left open.
+  const auto path = write("not_xml.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  EXPECT_EQ(error_of(path), path.string() + ":2: invalid XML: XML_ERROR_MISMATCHED_ELEMENT");
+  const auto other = write("other_root.urdf", "<sdf version=\"1.6\"/>\n");
+  EXPECT_EQ(error_of(other), other.string() + ":1: expected a <robot> root element (got <sdf>)");
+}
+
+TEST_F(BadRobot, SemanticErrorFromUrdfdom) {
+  // Well-formed XML that urdfdom refuses: a joint whose child link does not exist.
+  const auto path =
+      write("dangling.urdf", "<robot name=\"r\">" + link("base", good_) +
+                                 wheel_joint("left_wheel_joint", "ghost", "0.2") + "</robot>\n");
+  const std::string message = error_of(path);
+  EXPECT_EQ(message.rfind(path.string() + ": invalid URDF: ", 0), 0u) << message;
 }
 
 TEST_F(BadRobot, ZeroMass) {
-  const auto path = write("zero_mass.urdf",
-                          robot(good_, inertial("0", "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\"")));
+  const auto path =
+      write("zero_mass.urdf", robot(good_, inertial("0", "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\"")));
   // urdfdom reads <link> elements in order: lw (line 3) is checked before rw.
   const std::string message = error_of(path);
-  EXPECT_TRUE(message == path.string() + ":3:3: link 'lw': inertial.mass: must be > 0 (got 0)" ||
-              message == path.string() + ":4:3: link 'rw': inertial.mass: must be > 0 (got 0)")
+  EXPECT_TRUE(message == path.string() + ":3: link 'lw': inertial.mass: must be > 0 (got 0)" ||
+              message == path.string() + ":4: link 'rw': inertial.mass: must be > 0 (got 0)")
       << message;
 }
 
 TEST_F(BadRobot, InertiaBreakingTheTriangleInequality) {
-  const auto path = write("triangle.urdf",
-                          robot(inertial("1", "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.5\""), good_));
+  const auto path =
+      write("triangle.urdf", robot(inertial("1", "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.5\""), good_));
   EXPECT_EQ(error_of(path), path.string() +
-                                ":2:3: link 'base': inertial.inertia: not physically valid: "
+                                ":2: link 'base': inertial.inertia: not physically valid: "
                                 "principal moments must be > 0 and obey I_a + I_b >= I_c (got "
                                 "0.1, 0.1, 0.5)");
 }
@@ -123,8 +135,9 @@ TEST_F(BadRobot, InertiaBreakingTheTriangleInequality) {
 TEST_F(BadRobot, MissingInertialOnAMovingLink) {
   const auto path = write("no_inertial.urdf", robot(good_, ""));
   const std::string message = error_of(path);
-  EXPECT_NE(message.find(": link 'lw': inertial: missing (every moving link needs mass and inertia)"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find(": link 'lw': inertial: missing (every moving link needs mass and inertia)"),
+      std::string::npos)
       << message;
 }
 
