@@ -1,0 +1,4 @@
+# Benchmarks: programs that print figures, never timed tests.
+add_executable(physics_benchmark physics_benchmark.cc)
+target_link_libraries(physics_benchmark PRIVATE wmr::sim wmrsim_warnings)
+target_compile_definitions(physics_benchmark PRIVATE WMRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
