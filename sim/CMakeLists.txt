@@ -18,6 +18,7 @@ add_library(wmr_sim
   summary_writer.cc
   text_file.cc
   trajectory_factory.cc
+  utf8.cc
   yaml_reader.cc
   # physics (Bullet)
   dc_motor.cc

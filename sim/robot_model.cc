@@ -12,6 +12,7 @@
 
 #include "sim/input_error.h"
 #include "sim/text_file.h"
+#include "sim/utf8.h"
 
 namespace wmr {
 namespace {
@@ -165,6 +166,10 @@ const urdf::Joint& drive_joint(const std::filesystem::path& file, const ElementL
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const DriveJointNames& drive_joints) {
   const std::string xml = read_text_file(urdf_file);
+  if (const auto bad = first_invalid_utf8(xml)) {
+    throw InputError(urdf_file.string() + ":" + line_and_column(xml, *bad) +
+                     ": not valid UTF-8 text");
+  }
   tinyxml2::XMLDocument document;
   check_xml(urdf_file, xml, document);
   const ElementLines lines(urdf_file, document);

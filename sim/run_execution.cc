@@ -34,9 +34,10 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   }
   outcome.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::string summary =
+      summary_json(scenario, outcome.result, outcome.checks, outcome.wall_time);
   log.commit();
-  write_file_atomically(out / "summary.json",
-                        summary_json(scenario, outcome.result, outcome.checks, outcome.wall_time));
+  write_file_atomically(out / "summary.json", summary);
   return outcome;
 }
 

@@ -71,7 +71,8 @@ std::string summary_json(const Scenario& scenario, const RunResult& result,
   doc["control_period_s"] = scenario.controller.period;
   doc["simulated_time_s"] = result.simulated_time;
   doc["wall_time_s"] = wall_time_seconds;
-  return doc.dump(2) + "\n";
+  // Replace rather than throw on a byte that is not UTF-8 (inputs are checked at load).
+  return doc.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace wmr

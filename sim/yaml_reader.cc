@@ -1,9 +1,13 @@
 #include "sim/yaml_reader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "sim/input_error.h"
+#include "sim/utf8.h"
 
 namespace wmr {
 namespace {
@@ -26,8 +30,16 @@ std::string shown_value(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       return node.Scalar().empty() ? "an empty string" : node.Scalar();
-    case YAML::NodeType::Sequence:
-      return "a sequence";
+    case YAML::NodeType::Sequence: {
+      // Short lists of plain values are shown as written, e.g. [3.0, 2.0].
+      if (node.size() > 8) return "a sequence of " + std::to_string(node.size());
+      std::string shown = "[";
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        if (!node[i].IsScalar()) return "a sequence";
+        shown += (i > 0 ? ", " : "") + node[i].Scalar();
+      }
+      return shown + "]";
+    }
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Null:
@@ -45,6 +57,12 @@ void throw_at(const std::filesystem::path& file, const YAML::Node& node, const s
 }
 
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
+  if (const auto bad = first_invalid_utf8(text)) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[*bad]));
+    throw InputError(file.string() + ":" + line_and_column(text, *bad) +
+                     ": yaml: not valid UTF-8 (got byte " + hex + ")");
+  }
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -111,6 +129,14 @@ double as_finite_number(const std::filesystem::path& file, const YAML::Node& nod
   if (!node.IsScalar()) throw_at(file, node, path, "expected a number");
   double value = 0.0;
   if (!YAML::convert<double>::decode(node, value)) {
+    // A decimal number too large for a double is out of range, not a wrong type.
+    const std::string& text = node.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    std::strtod(text.c_str(), &end);
+    if (errno == ERANGE && end != nullptr && *end == '\0') {
+      throw_at(file, node, path, "number out of range");
+    }
     throw_at(file, node, path, "expected a number");
   }
   if (!std::isfinite(value)) throw_at(file, node, path, "must be finite");

@@ -1,14 +1,21 @@
 // Tests the wmrsim command line end to end: exit codes, messages, and that bad input
 // writes nothing under a final name.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -85,7 +92,7 @@ TEST_F(WmrsimCli, RunWritesLogAndSummaryAndNoTemporaries) {
 
 TEST_F(WmrsimCli, MissedThresholdExitsOne) {
   const fs::path scenario =
-      write_scenario("strict.yaml", circle_scenario("  final_position_error_m: {max: 1.0e-9}\n"));
+      write_scenario("strict.yaml", circle_scenario("  max_position_error_m: {max: 1.0e-9}\n"));
   const Result r = wmrsim("run " + scenario.string() + " --out " + (dir_ / "o").string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("FAIL"), std::string::npos);
@@ -137,6 +144,61 @@ TEST_F(WmrsimCli, UnwritableOutputFolder) {
                         0),
             0u)
       << r.err;
+}
+
+// Starts wmrsim with `args`, lets it run for `wait`, sends `signal`, returns the exit
+// status of the process.
+int run_and_signal(const std::vector<std::string>& args, std::chrono::milliseconds wait,
+                   int signal) {
+  std::vector<std::string> argv_text{WMRSIM_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, WMRSIM_BINARY, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  std::this_thread::sleep_for(wait);
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST_F(WmrsimCli, SigtermWritesTheLogSoFarAndExits130) {
+  // A 600 s physics run takes far longer than the half second it is given.
+  std::string text = circle_scenario("");
+  text.replace(text.find("duration: 20.0"), 14, "duration: 600.0");
+  const fs::path scenario = write_scenario("long.yaml", text);
+  const fs::path out = dir_ / "interrupted";
+  for (const int signal : {SIGTERM, SIGINT}) {
+    fs::remove_all(out);
+    const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
+                                      std::chrono::milliseconds(700), signal);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const std::string summary = slurp(out / "summary.json");
+    EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+    const std::string log = slurp(out / "log.csv");
+    EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 2);  // header, rows, final row
+    EXPECT_LT(std::count(log.begin(), log.end(), '\n'), 6001);
+  }
+}
+
+TEST_F(WmrsimCli, KillNineLeavesNoPartialFileUnderAFinalName) {
+  std::string text = circle_scenario("");
+  text.replace(text.find("duration: 20.0"), 14, "duration: 600.0");
+  const fs::path scenario = write_scenario("long.yaml", text);
+  const fs::path out = dir_ / "killed";
+  const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
+                                    std::chrono::milliseconds(500), SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_FALSE(fs::exists(out / "log.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / ".log.csv.tmp"));  // the unfinished log, under its temp name
 }
 
 }  // namespace
