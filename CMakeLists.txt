@@ -8,6 +8,7 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WMRSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WMRSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(WMRSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 # Strict warnings for the project's own targets only.
 add_library(wmrsim_warnings INTERFACE)
@@ -26,10 +27,19 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 # Double-precision Bullet only: never mix with the single-precision libraries.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
+if(WMRSIM_FUZZ)
+  # Coverage for libFuzzer plus address and undefined-behaviour checks on our code.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)
+if(WMRSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(WMRSIM_BUILD_TESTS)
   enable_testing()

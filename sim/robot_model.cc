@@ -71,6 +71,51 @@ void check_xml(const std::filesystem::path& file, const std::string& xml,
   }
 }
 
+/// The link named by the single <tag link="..."/> child of a <joint>.
+std::string joint_link(const std::filesystem::path& file, const tinyxml2::XMLElement& joint,
+                       const char* tag) {
+  const std::string where = file.string() + ":" + std::to_string(joint.GetLineNum()) + ": joint '" +
+                            (joint.Attribute("name") ? joint.Attribute("name") : "") + "': " + tag;
+  const tinyxml2::XMLElement* element = joint.FirstChildElement(tag);
+  if (element == nullptr || element->Attribute("link") == nullptr) {
+    throw InputError(where + ": missing <" + tag + " link=\"...\"/>");
+  }
+  if (element->NextSiblingElement(tag) != nullptr) {
+    throw InputError(where + ": more than one <" + tag + ">");
+  }
+  return element->Attribute("link");
+}
+
+/// The joints must form a tree: each link the child of at most one joint, no joint
+/// joining a link to itself, no cycle. Checked before urdfdom sees the model, whose
+/// links would otherwise keep each other alive (and whose parents could be walked
+/// forever).
+void check_joint_tree(const std::filesystem::path& file, const tinyxml2::XMLDocument& document) {
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  const tinyxml2::XMLElement* robot = document.RootElement();
+  for (const auto* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const std::string parent = joint_link(file, *joint, "parent");
+    const std::string child = joint_link(file, *joint, "child");
+    const std::string where = file.string() + ":" + std::to_string(joint->GetLineNum()) +
+                              ": joint '" +
+                              (joint->Attribute("name") ? joint->Attribute("name") : "") + "': ";
+    if (parent == child) throw InputError(where + "joins link '" + child + "' to itself");
+    if (!parent_of.emplace(child, parent).second) {
+      throw InputError(where + "link '" + child + "' already has a parent joint");
+    }
+  }
+  for (const auto& [child, first_parent] : parent_of) {
+    std::string link = first_parent;
+    for (std::size_t hops = 0; parent_of.count(link) != 0; ++hops) {
+      if (hops > parent_of.size()) {
+        throw InputError(file.string() + ": joints form a cycle through link '" + child + "'");
+      }
+      link = parent_of.at(link);
+    }
+  }
+}
+
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translate(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
@@ -165,13 +210,18 @@ const urdf::Joint& drive_joint(const std::filesystem::path& file, const ElementL
 
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const DriveJointNames& drive_joints) {
-  const std::string xml = read_text_file(urdf_file);
+  return parse_robot_model(read_text_file(urdf_file), urdf_file, drive_joints);
+}
+
+RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path& urdf_file,
+                             const DriveJointNames& drive_joints) {
   if (const auto bad = first_invalid_utf8(xml)) {
     throw InputError(urdf_file.string() + ":" + line_and_column(xml, *bad) +
                      ": not valid UTF-8 text");
   }
   tinyxml2::XMLDocument document;
   check_xml(urdf_file, xml, document);
+  check_joint_tree(urdf_file, document);
   const ElementLines lines(urdf_file, document);
 
   CapturingOutputHandler capture;

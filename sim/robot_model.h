@@ -35,4 +35,8 @@ struct RobotModel {
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const DriveJointNames& drive_joints);
 
+/// The same from URDF text already read; `urdf_file` names it in messages.
+RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path& urdf_file,
+                             const DriveJointNames& drive_joints);
+
 }  // namespace wmr

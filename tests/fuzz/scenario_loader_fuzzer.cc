@@ -1,0 +1,22 @@
+// libFuzzer target: the scenario loader must turn any bytes into a Scenario or an
+// InputError, never a crash, hang or other exception.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "sim/input_error.h"
+#include "sim/scenario_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // Anchored in scenarios/ so that the seed corpus's robot paths resolve.
+  static const std::filesystem::path file =
+      std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios/fuzzed.yaml";
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    wmr::parse_scenario(text, file);
+  } catch (const wmr::InputError&) {
+    // The expected outcome for broken input.
+  }
+  return 0;
+}
