@@ -20,6 +20,10 @@ add_library(wmr_sim
   trajectory_factory.cc
   utf8.cc
   yaml_reader.cc
+  # sweeps
+  sweep_loader.cc
+  sweep_results.cc
+  sweep_seed.cc
   # physics (Bullet)
   dc_motor.cc
   ground_world.cc

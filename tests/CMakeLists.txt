@@ -13,5 +13,6 @@ endfunction()
 
 add_subdirectory(controller)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(tools)
 add_subdirectory(bench)

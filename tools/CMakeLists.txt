@@ -1,11 +1,24 @@
 # The wmrsim command line: one file per subcommand.
 add_library(wmr_tools
+  check_command.cc
+  compare_command.cc
+  comparison_table.cc
   exit_codes.cc
+  junit_report.cc
+  merge_command.cc
+  plot_script.cc
   run_command.cc
-  stop_on_signal.cc)
+  run_report.cc
+  shard_selection.cc
+  stop_on_signal.cc
+  sweep_command.cc
+  sweep_progress.cc)
 add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr_tools PUBLIC wmr::sim CLI11::CLI11 PRIVATE wmrsim_warnings)
+target_link_libraries(wmr_tools PUBLIC wmr::sim wmr::render CLI11::CLI11 PRIVATE wmrsim_warnings)
+# The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
+set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
+  "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py\"")
 
 add_executable(wmrsim wmrsim_main.cc)
 target_link_libraries(wmrsim PRIVATE wmr::tools wmrsim_warnings)

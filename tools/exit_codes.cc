@@ -16,4 +16,27 @@ int exit_code_for(RunStatus status) {
   return kExitInternalError;
 }
 
+namespace {
+
+int severity(int code) {
+  switch (code) {
+    case kExitOk:
+      return 0;
+    case kExitThresholdMissed:
+      return 1;
+    case kExitDiverged:
+      return 2;
+    case kExitBadInput:
+      return 3;
+    case kExitInterrupted:
+      return 5;
+    default:
+      return 4;  // kExitInternalError and anything unexpected
+  }
+}
+
+}  // namespace
+
+int worse_exit_code(int a, int b) { return severity(b) > severity(a) ? b : a; }
+
 }  // namespace wmr

@@ -17,4 +17,11 @@ enum ExitCode : int {
 /// The exit code a run's final status maps to.
 int exit_code_for(RunStatus status);
 
+/// The code a command that ran several scenarios exits with: the more severe of two,
+/// ranked 0 < 1 (threshold missed) < 3 (diverged) < 2 (bad input) < 4 (internal
+/// error) < 130 (interrupted). A scenario that could not be checked at all (bad input)
+/// hides whatever it would have shown, so it outranks a divergence; a divergence makes
+/// the metrics meaningless, so it outranks a missed threshold. Unknown codes rank as 4.
+int worse_exit_code(int a, int b);
+
 }  // namespace wmr

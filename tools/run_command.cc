@@ -4,13 +4,17 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
+#include "render/frame_recorder.h"
 #include "sim/atomic_file.h"
 #include "sim/input_error.h"
 #include "sim/run_execution.h"
 #include "sim/scenario_loader.h"
 #include "sim/summary_writer.h"
 #include "tools/exit_codes.h"
+#include "tools/plot_script.h"
+#include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
 
 namespace wmr {
@@ -22,6 +26,9 @@ struct RunOptions {
   std::string mode;  // empty: the scenario's
   bool allow_huge{false};
   bool quiet{false};
+  bool frames{false};  // frames/000000.png ... (render/)
+  bool video{false};   // video.mp4 (render/)
+  bool plots{false};   // plots/*.png via tools/plot_run.py
 };
 
 void print_report(const Scenario& scenario, const RunOutcome& outcome,
@@ -70,14 +77,33 @@ int run(const RunOptions& options) {
     RunOutcome outcome;
     {
       StopOnSignal stop;
-      outcome = execute_run(scenario, out, {}, stop.flag());
+      std::unique_ptr<FrameRecorder> recorder;
+      std::vector<RunObserver*> observers;
+      if (options.frames || options.video) {
+        recorder = std::make_unique<FrameRecorder>(scenario, out,
+                                                   FrameOutputs{options.frames, options.video});
+        observers.push_back(recorder.get());
+      }
+      outcome = execute_run(scenario, out, observers, stop.flag());
+      if (recorder) recorder->finish();
     }
     if (!options.quiet) print_report(scenario, outcome, out);
     if (outcome.result.status == RunStatus::kDiverged) {
       std::fprintf(stderr, "wmrsim: error: %s: diverged at %s\n", options.scenario.string().c_str(),
                    outcome.result.reason.c_str());
     }
-    return exit_code_for(outcome.result.status);
+    int code = exit_code_for(outcome.result.status);
+    if (options.plots && outcome.result.status != RunStatus::kInterrupted) {
+      try {
+        write_run_plots(out);
+      } catch (const PlotError& e) {
+        // The tracking verdict stands; missing plots only turn success into failure.
+        std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        if (code == kExitOk) code = kExitInternalError;
+      }
+    }
+    write_run_report(scenario, outcome, out);  // last: it links the plots and video present
+    return code;
   } catch (const InputError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
     return kExitBadInput;
@@ -102,6 +128,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--allow-huge", options->allow_huge,
                 "Run a scenario of more than 1e9 physics steps");
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  cmd->add_flag("--frames", options->frames,
+                "Also write frames/000000.png ... at render.fps of simulated time");
+  cmd->add_flag("--video", options->video, "Also write video.mp4 (H.264) at render.fps");
+  cmd->add_flag("--plots", options->plots, "Also write plots/*.png (the paper's figures)");
   cmd->final_callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -2,14 +2,22 @@
 // its own tools/<name>_command.cc and sets the exit code.
 #include <CLI/CLI.hpp>
 
+#include "tools/check_command.h"
+#include "tools/compare_command.h"
 #include "tools/exit_codes.h"
+#include "tools/merge_command.h"
 #include "tools/run_command.h"
+#include "tools/sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"wmrsim: trajectory-tracking testbed for differential-drive robots"};
   app.require_subcommand(1);
   int exit_code = wmr::kExitBadInput;
   wmr::add_run_command(app, exit_code);
+  wmr::add_check_command(app, exit_code);
+  wmr::add_compare_command(app, exit_code);
+  wmr::add_sweep_command(app, exit_code);
+  wmr::add_merge_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -21,8 +21,13 @@
     </inertial>
     <visual>
       <origin xyz="0.12 0 0.12" rpy="0 0 0"/>
-      <geometry><box size="0.70 0.44 0.20"/></geometry>
+      <geometry><mesh filename="meshes/chassis_shell.obj"/></geometry>
       <material name="chassis_blue"/>
+    </visual>
+    <visual>
+      <origin xyz="0.12 0 0.2205" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/heading_arrow.obj"/></geometry>
+      <material name="hub_white"/>
     </visual>
     <collision>
       <origin xyz="0.12 0 0.12" rpy="0 0 0"/>
@@ -39,9 +44,19 @@
       <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.08" iyz="0" izz="0.36"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.085" length="0.04"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_tyre.obj"/></geometry>
       <material name="tyre_black"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_hub.obj"/></geometry>
+      <material name="hub_white"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_marker.obj"/></geometry>
+      <material name="marker_orange"><color rgba="0.95 0.45 0.05 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
@@ -62,9 +77,19 @@
       <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.08" iyz="0" izz="0.36"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.085" length="0.04"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_tyre.obj"/></geometry>
       <material name="tyre_black"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_hub.obj"/></geometry>
+      <material name="hub_white"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/wheel_marker.obj"/></geometry>
+      <material name="marker_orange"><color rgba="0.95 0.45 0.05 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>

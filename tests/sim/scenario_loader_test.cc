@@ -1,5 +1,7 @@
 // Tests scenario loading: a valid file loads into the structs, and every defect class
 // gives its whole one-line message "FILE:LINE:COL: key.path: what (got X)".
+#include "sim/scenario_loader.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "sim/input_error.h"
-#include "sim/scenario_loader.h"
 
 namespace wmr {
 namespace {
@@ -20,17 +21,17 @@ const std::string kRobot =
 // A valid scenario, one key per line so that tests can replace a line by number.
 std::vector<std::string> base_lines() {
   return {
-      "name: t",                                                     // 1
-      "robot: " + kRobot,                                            // 2
-      "mode: kinematic",                                             // 3
-      "duration: 5.0",                                               // 4
-      "physics:",                                                    // 5
-      "  dt: 0.001",                                                 // 6
-      "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}",  // 7
-      "initial_pose: [0.0, -0.5, 0.0]",                              // 8
-      "controller:",                                                 // 9
-      "  type: improved_smc",                                        // 10
-      "  period: 0.1",                                               // 11
+      "name: t",                                                            // 1
+      "robot: " + kRobot,                                                   // 2
+      "mode: kinematic",                                                    // 3
+      "duration: 5.0",                                                      // 4
+      "physics:",                                                           // 5
+      "  dt: 0.001",                                                        // 6
+      "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}",         // 7
+      "initial_pose: [0.0, -0.5, 0.0]",                                     // 8
+      "controller:",                                                        // 9
+      "  type: improved_smc",                                               // 10
+      "  period: 0.1",                                                      // 11
       "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}",  // 12
   };
 }
@@ -91,8 +92,8 @@ TEST_F(ScenarioLoader, ModeOverrideChangesTheFeedbackDefault) {
 
 TEST_F(ScenarioLoader, ResolvesTheRobotAgainstTheScenarioFolder) {
   const auto dir = std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios";
-  const Scenario s = parse_scenario(
-      with_line(2, "robot: ../robots/paper_wmr/paper_wmr.urdf"), dir / "virtual.yaml");
+  const Scenario s = parse_scenario(with_line(2, "robot: ../robots/paper_wmr/paper_wmr.urdf"),
+                                    dir / "virtual.yaml");
   EXPECT_TRUE(std::filesystem::equivalent(s.robot_file, kRobot));
 }
 
@@ -126,13 +127,13 @@ TEST_F(ScenarioLoader, WrongType) {
   EXPECT_EQ(error_of(with_line(6, "  dt: fast")),
             "s.yaml:6:7: physics.dt: expected a number (got fast)");
   EXPECT_EQ(error_of(with_line(8, "initial_pose: [0.0, -0.5]")),
-            "s.yaml:8:15: initial_pose: expected a list of 3 numbers (got a sequence)");
+            "s.yaml:8:15: initial_pose: expected a list of 3 numbers (got [0.0, -0.5])");
   EXPECT_EQ(error_of(with_line(7, "trajectory: circle")),
             "s.yaml:7:13: trajectory: expected a map (got circle)");
   EXPECT_EQ(error_of(with_line(8, "initial_pose: {x: 1}")),
             "s.yaml:8:15: initial_pose: expected a list of 3 numbers (got a map)");
   EXPECT_EQ(error_of(with_line(1, "name: [a, b]")),
-            "s.yaml:1:7: name: expected a string (got a sequence)");
+            "s.yaml:1:7: name: expected a string (got [a, b])");
 }
 
 TEST_F(ScenarioLoader, BadValues) {
@@ -145,14 +146,16 @@ TEST_F(ScenarioLoader, BadValues) {
   EXPECT_EQ(error_of(with_line(11, "  period: 0.0005")),
             "s.yaml:11:11: controller.period: must be a positive multiple of physics.dt = "
             "0.001 (got 0.0005)");
-  EXPECT_EQ(error_of(with_line(12, "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: -1, h2: 1.0}")),
-            "s.yaml:12:53: controller.gains.h1: must be >= 0 (got -1)");
+  EXPECT_EQ(
+      error_of(with_line(12, "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: -1, h2: 1.0}")),
+      "s.yaml:12:53: controller.gains.h1: must be >= 0 (got -1)");
   EXPECT_EQ(error_of(with_line(4, "duration: 0.0001")),
             "s.yaml:4:11: duration: must be at least one physics.dt (got 0.0001)");
 }
 
 TEST_F(ScenarioLoader, NotANumber) {
-  EXPECT_EQ(error_of(with_line(6, "  dt: .nan")), "s.yaml:6:7: physics.dt: must be finite (got .nan)");
+  EXPECT_EQ(error_of(with_line(6, "  dt: .nan")),
+            "s.yaml:6:7: physics.dt: must be finite (got .nan)");
   EXPECT_EQ(error_of(with_line(4, "duration: .inf")),
             "s.yaml:4:11: duration: must be finite (got .inf)");
 }
@@ -194,9 +197,10 @@ TEST_F(ScenarioLoader, MissingOrUnreadableRobot) {
 
 TEST_F(ScenarioLoader, RobotWithoutTheNamedDriveJoints) {
   EXPECT_EQ(error_of(with_extra("drive_joints: {left: left_wheel_joint, right: caster_joint}")),
-            kRobot + ": drive_joints.right: no joint named 'caster_joint' (got joints: "
-                     "caster_swivel_joint, caster_wheel_joint, left_wheel_joint, "
-                     "right_wheel_joint)");
+            kRobot +
+                ": drive_joints.right: no joint named 'caster_joint' (got joints: "
+                "caster_swivel_joint, caster_wheel_joint, left_wheel_joint, "
+                "right_wheel_joint)");
 }
 
 TEST_F(ScenarioLoader, YamlSyntaxError) {

@@ -1,0 +1,186 @@
+#include "render/frame_recorder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+#include "render/frame_schedule.h"
+#include "render/png_writer.h"
+#include "render/video_encoder.h"
+#include "sim/atomic_file.h"
+
+namespace wmr {
+namespace {
+
+constexpr std::size_t kMaxQueuedFrames = 4;
+
+std::string frame_name(long index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06ld.png", index);
+  return name;
+}
+
+void create_folder(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec || !std::filesystem::is_directory(folder)) {
+    throw OutputError(folder.string() + ": cannot create the output folder" +
+                      (ec ? " (" + ec.message() + ")" : std::string()));
+  }
+}
+
+// Frames of an earlier, longer run would otherwise sit after this run's last frame.
+void remove_numbered_frames(const std::filesystem::path& folder) {
+  static const std::regex kFrame("[0-9]{6}\\.png");
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    if (std::regex_match(entry.path().filename().string(), kFrame)) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+}  // namespace
+
+struct FrameRecorder::Outputs {
+  GroundTrail truth;
+  GroundTrail odometry;
+  std::unique_ptr<VideoEncoder> video;
+  bool started{false};
+  long index{0};
+};
+
+FrameRecorder::FrameRecorder(const Scenario& scenario, std::filesystem::path out,
+                             FrameOutputs outputs)
+    : scenario_(scenario),
+      out_(std::move(out)),
+      outputs_(outputs),
+      frames_expected_(frame_count(scenario.duration, scenario.render.fps)),
+      renderer_(std::make_unique<SceneRenderer>(
+          scenario, make_offscreen_gl_context(scenario.render.width, scenario.render.height))),
+      files_(std::make_unique<Outputs>()) {
+  renderer_->context().release();
+  worker_ = std::thread([this] { worker_loop(); });
+}
+
+FrameRecorder::~FrameRecorder() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+    queue_.clear();
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+long FrameRecorder::frames_written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
+void FrameRecorder::rethrow_worker_failure() {
+  std::lock_guard lock(mutex_);
+  if (failure_) std::rethrow_exception(failure_);
+}
+
+void FrameRecorder::on_step(const StepRecord& record) {
+  const PlantState& plant = *record.plant;
+  truth_.add(plant.pose.x, plant.pose.y);
+  odometry_.add(record.odometry.x, record.odometry.y);
+  while (next_frame_ < frames_expected_ &&
+         frame_step(next_frame_, scenario_.render.fps, scenario_.physics.dt) <= record.step) {
+    Job job;
+    job.state.t = record.t;
+    job.state.pose = plant.pose;
+    job.state.wheel_angle_l = plant.wheel_angle_l;
+    job.state.wheel_angle_r = plant.wheel_angle_r;
+    job.state.reference = record.reference.pose;
+    job.state.position_error =
+        std::hypot(record.reference.pose.x - plant.pose.x, record.reference.pose.y - plant.pose.y);
+    job.state.v = plant.v;
+    job.state.w = plant.w;
+    job.truth.assign(truth_.points().begin() + static_cast<std::ptrdiff_t>(truth_sent_),
+                     truth_.points().end());
+    job.odometry.assign(odometry_.points().begin() + static_cast<std::ptrdiff_t>(odometry_sent_),
+                        odometry_.points().end());
+    truth_sent_ = truth_.points().size();
+    odometry_sent_ = odometry_.points().size();
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || failure_; });
+      if (failure_) std::rethrow_exception(failure_);
+      queue_.push_back(std::move(job));
+    }
+    changed_.notify_all();
+    ++next_frame_;
+  }
+}
+
+void FrameRecorder::finish() {
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return queue_.empty() || failure_; });
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  rethrow_worker_failure();
+  if (files_->video) files_->video->finish();
+}
+
+void FrameRecorder::worker_loop() {
+  try {
+    renderer_->context().make_current();
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
+        if (queue_.empty()) break;
+        job = std::move(queue_.front());
+      }
+      write_frame(job);
+      {
+        std::lock_guard lock(mutex_);
+        queue_.pop_front();
+        ++written_;
+      }
+      changed_.notify_all();
+    }
+    renderer_->context().release();
+  } catch (...) {
+    {
+      std::lock_guard lock(mutex_);
+      failure_ = std::current_exception();
+    }
+    changed_.notify_all();
+  }
+}
+
+void FrameRecorder::write_frame(const Job& job) {
+  Outputs& files = *files_;
+  if (!files.started) {
+    create_folder(out_);
+    if (outputs_.frames) {
+      create_folder(out_ / "frames");
+      remove_numbered_frames(out_ / "frames");
+    }
+    if (outputs_.video) {
+      files.video = std::make_unique<VideoEncoder>(out_ / "video.mp4", scenario_.render.width,
+                                                   scenario_.render.height, scenario_.render.fps);
+    }
+    files.started = true;
+  }
+  for (std::size_t i = 0; i + 1 < job.truth.size(); i += 2) {
+    files.truth.add(job.truth[i], job.truth[i + 1]);
+  }
+  for (std::size_t i = 0; i + 1 < job.odometry.size(); i += 2) {
+    files.odometry.add(job.odometry[i], job.odometry[i + 1]);
+  }
+  const RgbImage& image = renderer_->render(job.state, files.truth, files.odometry);
+  if (outputs_.frames) write_png_atomically(out_ / "frames" / frame_name(files.index), image);
+  if (files.video) files.video->add_frame(image);
+  ++files.index;
+}
+
+}  // namespace wmr

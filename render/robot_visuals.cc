@@ -1,0 +1,158 @@
+#include "render/robot_visuals.h"
+
+#include <map>
+
+#include "render/mesh_loader.h"
+#include "render/render_error.h"
+
+namespace wmr {
+namespace {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  out.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  return out;
+}
+
+std::filesystem::path resolve_mesh(const std::string& filename, const std::filesystem::path& urdf,
+                                   const std::string& link) {
+  constexpr std::string_view kFile = "file://";
+  if (filename.starts_with(kFile)) return filename.substr(kFile.size());
+  if (filename.find("://") != std::string::npos) {
+    throw RenderError(urdf.string() + ": link " + link + ": cannot resolve mesh '" + filename +
+                      "' (use a path relative to the URDF or file://)");
+  }
+  const std::filesystem::path path(filename);
+  return path.is_absolute() ? path : urdf.parent_path() / path;
+}
+
+// A strip that stands out on the wheel: light on a dark wheel, dark on a light one.
+Eigen::Vector4f contrasting(const Eigen::Vector4f& colour) {
+  const float luminance = 0.2126f * colour[0] + 0.7152f * colour[1] + 0.0722f * colour[2];
+  return luminance < 0.5f ? Eigen::Vector4f(0.95f, 0.95f, 0.95f, 1.0f)
+                          : Eigen::Vector4f(0.1f, 0.1f, 0.1f, 1.0f);
+}
+
+}  // namespace
+
+RobotVisuals::RobotVisuals(const RobotModel& model) {
+  const urdf::ModelInterface& urdf_model = *model.urdf;
+  std::map<std::string, int> index;
+  // Breadth-first from the root so that parents precede children.
+  std::vector<urdf::LinkConstSharedPtr> order{urdf_model.getRoot()};
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    index[order[i]->name] = static_cast<int>(i);
+    for (const urdf::LinkSharedPtr& child : order[i]->child_links) order.push_back(child);
+  }
+  links_.resize(order.size());
+  std::vector<bool> turns(order.size(), false);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const urdf::JointConstSharedPtr& joint = order[i]->parent_joint;
+    if (!joint) continue;
+    LinkNode& node = links_[i];
+    node.parent = index.at(joint->parent_link_name);
+    node.joint_origin = to_isometry(joint->parent_to_joint_origin_transform);
+    node.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (node.axis.norm() > 0) node.axis.normalize();
+    if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
+      node.motion = 1;
+      turns[i] = true;
+    } else if (joint->type == urdf::Joint::PRISMATIC) {
+      node.motion = 2;
+    }
+    if (joint->name == model.drive_joints.left) node.drive = 1;
+    if (joint->name == model.drive_joints.right) node.drive = 2;
+    if (node.drive == 1) {
+      // Axle height: the wheel centre sits one radius above the ground.
+      base_height_ = model.wheel_radius - node.joint_origin.translation().z();
+    }
+  }
+
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const urdf::Link& link = *order[i];
+    for (const urdf::VisualSharedPtr& visual : link.visual_array) {
+      if (!visual || !visual->geometry) continue;
+      VisualPart part;
+      part.link = static_cast<int>(i);
+      part.link_to_visual = to_isometry(visual->origin);
+      std::optional<Eigen::Vector4f> mesh_colour;
+      bool marked_cylinder = false;
+      double cylinder_radius = 0, cylinder_length = 0;
+      switch (visual->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(*visual->geometry);
+          part.mesh = make_box_mesh(Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z));
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*visual->geometry);
+          part.mesh = make_cylinder_mesh(cylinder.radius, cylinder.length, 40);
+          marked_cylinder = turns[i];
+          cylinder_radius = cylinder.radius;
+          cylinder_length = cylinder.length;
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& sphere = static_cast<const urdf::Sphere&>(*visual->geometry);
+          part.mesh = make_sphere_mesh(sphere.radius, 24, 12);
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
+          const std::filesystem::path file = resolve_mesh(mesh.filename, model.source, link.name);
+          try {
+            LoadedMesh loaded =
+                load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
+            part.mesh = std::move(loaded.mesh);
+            mesh_colour = loaded.colour;
+          } catch (const RenderError& e) {
+            throw RenderError(model.source.string() + ": link " + link.name + ": " + e.what());
+          }
+          break;
+        }
+      }
+      if (visual->material) {
+        const urdf::Color& c = visual->material->color;
+        part.colour = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+      } else if (mesh_colour) {
+        part.colour = *mesh_colour;
+      }
+      if (marked_cylinder) {
+        VisualPart marker = part;
+        marker.mesh = make_cylinder_marker_mesh(cylinder_radius, cylinder_length);
+        marker.colour = contrasting(part.colour);
+        parts_.push_back(std::move(part));
+        parts_.push_back(std::move(marker));
+      } else {
+        parts_.push_back(std::move(part));
+      }
+    }
+  }
+}
+
+std::vector<Eigen::Isometry3d> RobotVisuals::link_poses(const Pose2& pose, double wheel_angle_l,
+                                                        double wheel_angle_r) const {
+  std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(pose.x, pose.y, base_height_);
+  base.linear() = Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const LinkNode& node = links_[i];
+    if (node.parent < 0) {
+      poses[i] = base;
+      continue;
+    }
+    const double q = node.drive == 1 ? wheel_angle_l : node.drive == 2 ? wheel_angle_r : 0.0;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (node.motion == 1) motion.linear() = Eigen::AngleAxisd(q, node.axis).toRotationMatrix();
+    if (node.motion == 2) motion.translation() = q * node.axis;
+    poses[i] = poses[static_cast<std::size_t>(node.parent)] * node.joint_origin * motion;
+  }
+  return poses;
+}
+
+}  // namespace wmr

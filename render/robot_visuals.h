@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "controller/pose.h"
+#include "render/triangle_mesh.h"
+#include "sim/robot_model.h"
+
+namespace wmr {
+
+/// One URDF <visual>: its triangles in the visual's frame and its colour.
+struct VisualPart {
+  int link{0};                                                      // index into link_poses()
+  Eigen::Isometry3d link_to_visual{Eigen::Isometry3d::Identity()};  // the <origin>
+  TriangleMesh mesh;
+  Eigen::Vector4f colour{0.6f, 0.6f, 0.6f, 1.0f};  // linear RGBA in [0, 1]
+};
+
+/// The robot as drawn: every <visual> of the URDF (meshes through assimp, boxes,
+/// cylinders and spheres tessellated) and the kinematic tree that places them.
+///
+/// Colour: the <visual>'s URDF material, else the mesh file's own, else grey. Mesh
+/// file names are relative to the URDF's folder, or `file://` absolute paths.
+/// A <cylinder> on a link that a revolute or continuous joint turns gets a radial
+/// marker strip in a contrasting colour, so that its rotation can be seen.
+class RobotVisuals {
+ public:
+  /// Throws RenderError naming the link and file when a mesh cannot be loaded or a
+  /// mesh reference (e.g. package://) cannot be resolved.
+  explicit RobotVisuals(const RobotModel& model);
+
+  const std::vector<VisualPart>& parts() const { return parts_; }
+
+  /// World pose of every link when base_link stands on flat ground at `pose` (its
+  /// height above the ground fixed so the drive wheels touch it) and the drive joints
+  /// are at `wheel_angle_l`, `wheel_angle_r` [rad]; every other joint at 0.
+  std::vector<Eigen::Isometry3d> link_poses(const Pose2& pose, double wheel_angle_l,
+                                            double wheel_angle_r) const;
+
+  double base_height() const { return base_height_; }  // base_link above the ground [m]
+
+ private:
+  struct LinkNode {
+    int parent{-1};  // index of the parent link, -1 for the root; parents come first
+    Eigen::Isometry3d joint_origin{Eigen::Isometry3d::Identity()};
+    Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};
+    int motion{0};  // 0 fixed, 1 rotation about axis, 2 translation along axis
+    int drive{0};   // 0 none, 1 the left drive joint, 2 the right one
+  };
+
+  std::vector<LinkNode> links_;
+  std::vector<VisualPart> parts_;
+  double base_height_{0.0};
+};
+
+}  // namespace wmr

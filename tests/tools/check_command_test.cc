@@ -1,0 +1,141 @@
+// Tests the CI gate: expect: evaluation, the exit-code precedence of `wmrsim check`,
+// and its run end to end (lines, JUnit read back with tinyxml2, folder expansion).
+#include "tools/check_command.h"
+
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim/expectations.h"
+#include "sim/input_error.h"
+#include "tests/tools/cli_test_support.h"
+#include "tools/exit_codes.h"
+
+namespace wmr {
+namespace {
+
+using wmr::testing::CliTest;
+using wmr::testing::kSource;
+using wmr::testing::slurp;
+
+TEST(Expectations, BoundsAreInclusiveAndNanFails) {
+  Metrics m;
+  m.rms_position_error_m = 0.1;
+  m.settling_time_s = 2.0;
+  const std::vector<MetricExpectation> expect{
+      {"rms_position_error_m", 0.1, std::nullopt},  // value == max: passes
+      {"rms_position_error_m", 0.09, std::nullopt},
+      {"settling_time_s", 3.0, 2.0},  // value == min: passes
+      {"settling_time_s", std::nullopt, 2.5}};
+  const auto results = evaluate_expectations(expect, m);
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_TRUE(results[0].passed);
+  EXPECT_FALSE(results[1].passed);
+  EXPECT_DOUBLE_EQ(results[1].value, 0.1);
+  EXPECT_TRUE(results[2].passed);
+  EXPECT_FALSE(results[3].passed);
+  EXPECT_FALSE(all_passed(results));
+
+  m.rms_position_error_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(evaluate_expectations({{"rms_position_error_m", 1.0, std::nullopt}}, m)[0].passed);
+}
+
+TEST(ExitCodes, MostSevereWinsInDocumentedOrder) {
+  // 0 < 1 (missed) < 3 (diverged) < 2 (bad input) < 4 (internal) < 130 (interrupted).
+  EXPECT_EQ(worse_exit_code(kExitOk, kExitThresholdMissed), kExitThresholdMissed);
+  EXPECT_EQ(worse_exit_code(kExitThresholdMissed, kExitDiverged), kExitDiverged);
+  EXPECT_EQ(worse_exit_code(kExitDiverged, kExitThresholdMissed), kExitDiverged);
+  EXPECT_EQ(worse_exit_code(kExitDiverged, kExitBadInput), kExitBadInput);
+  EXPECT_EQ(worse_exit_code(kExitBadInput, kExitDiverged), kExitBadInput);
+  EXPECT_EQ(worse_exit_code(kExitBadInput, kExitInternalError), kExitInternalError);
+  EXPECT_EQ(worse_exit_code(kExitInternalError, kExitInterrupted), kExitInterrupted);
+  EXPECT_EQ(exit_code_for(RunStatus::kThresholdMissed), kExitThresholdMissed);
+  EXPECT_EQ(exit_code_for(RunStatus::kDiverged), kExitDiverged);
+}
+
+class CheckCommand : public CliTest {};
+
+TEST_F(CheckCommand, MissedThresholdExitsOneWithJunitFailure) {
+  circle_scenario("tight.yaml", 5.0,
+                  "{rms_position_error_m: {max: 0.001}, final_position_error_m: {max: 10}}");
+  const auto r = wmrsim("check tight.yaml --junit junit.xml --out o");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 scenarios: 0 passed, 1 failed"), std::string::npos) << r.out;
+
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
+  const auto* suites = doc.FirstChildElement("testsuites");
+  EXPECT_EQ(suites->IntAttribute("tests"), 1);
+  EXPECT_EQ(suites->IntAttribute("failures"), 1);
+  const auto* test_case = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  EXPECT_STREQ(test_case->Attribute("name"), "tight");
+  EXPECT_GT(test_case->DoubleAttribute("time"), 0.0);
+  const auto* failure = test_case->FirstChildElement("failure");
+  ASSERT_NE(failure, nullptr);
+  // Names the metric, its value and the limit; only the missed one.
+  const std::string message = failure->Attribute("message");
+  EXPECT_EQ(message.rfind("rms_position_error_m = 0.", 0), 0u) << message;
+  EXPECT_NE(message.find("> max 0.001"), std::string::npos) << message;
+  EXPECT_EQ(message.find("final_position_error_m"), std::string::npos) << message;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "o/tight/summary.json"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "o/tight/report.md"));
+}
+
+TEST_F(CheckCommand, FolderRunsItsYamlSortedAndBadInputOutranksAMiss) {
+  circle_scenario("suite/b_pass.yaml", 3.0, "{rms_position_error_m: {max: 1.0}}");
+  circle_scenario("suite/a_miss.yaml", 3.0, "{rms_position_error_m: {max: 0.001}}");
+  std::ofstream(dir_ / "suite/c_bad.yaml") << "name: c_bad\nduration: -1\n";
+  std::ofstream(dir_ / "suite/notes.txt") << "not a scenario\n";
+  const auto r = wmrsim("check suite --junit junit.xml --out o");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("wmrsim: error: suite/c_bad.yaml:"), std::string::npos) << r.err;
+
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
+  const auto* suites = doc.FirstChildElement("testsuites");
+  EXPECT_EQ(suites->IntAttribute("tests"), 3);
+  EXPECT_EQ(suites->IntAttribute("failures"), 1);
+  EXPECT_EQ(suites->IntAttribute("errors"), 1);
+  const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  EXPECT_STREQ(c->Attribute("name"), "a_miss");
+  EXPECT_NE(c->FirstChildElement("failure"), nullptr);
+  c = c->NextSiblingElement("testcase");
+  EXPECT_STREQ(c->Attribute("name"), "b_pass");
+  EXPECT_EQ(c->FirstChildElement(), nullptr);
+  c = c->NextSiblingElement("testcase");
+  EXPECT_STREQ(c->Attribute("name"), "c_bad");
+  const auto* error = c->FirstChildElement("error");
+  ASSERT_NE(error, nullptr);
+  EXPECT_STREQ(error->Attribute("type"), "bad_input");
+}
+
+TEST_F(CheckCommand, AllPassingExitsZero) {
+  circle_scenario("ok.yaml", 3.0, "{rms_position_error_m: {max: 1.0}}");
+  const auto r = wmrsim("check ok.yaml --out o");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 scenarios: 1 passed, 0 failed, 0 diverged, 0 errors"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(CheckCommand, FolderWithoutScenariosIsBadInputAndWritesNothing) {
+  std::filesystem::create_directories(dir_ / "empty");
+  const auto r = wmrsim("check empty --junit junit.xml --out o");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "wmrsim: error: empty: no *.yaml scenario in this folder\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "junit.xml"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "o"));
+}
+
+TEST(ExpandScenarioInputs, KeepsFilesInOrderAndSortsFolders) {
+  const auto files = expand_scenario_inputs({(kSource / "scenarios").string(), "x.yaml"});
+  ASSERT_GE(files.size(), 3u);
+  EXPECT_EQ(files.back(), std::filesystem::path("x.yaml"));
+  EXPECT_TRUE(std::is_sorted(files.begin(), files.end() - 1));
+  EXPECT_THROW(expand_scenario_inputs({(kSource / "tests/tools").string()}), InputError);
+}
+
+}  // namespace
+}  // namespace wmr

@@ -1,0 +1,89 @@
+// Tests `wmrsim compare`: one row per controller in the order asked, the CSV and
+// markdown tables, the overlaid plots, default gains, and bad --controllers.
+#include "tools/compare_command.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/tools/cli_test_support.h"
+#include "tools/comparison_table.h"
+
+namespace wmr {
+namespace {
+
+using wmr::testing::CliTest;
+using wmr::testing::png_size;
+using wmr::testing::slurp;
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+class CompareCommand : public CliTest {};
+
+TEST_F(CompareCommand, OneRowPerControllerAndOverlaidPlots) {
+  circle_scenario("circle.yaml", 6.0, "{rms_position_error_m: {max: 0.0001}}");
+  const auto r =
+      wmrsim("compare circle.yaml --controllers kanayama,improved_smc,classic_smc --out c");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;  // expect: is not applied by compare
+  const auto csv = lines(slurp(dir_ / "c/comparison.csv"));
+  ASSERT_EQ(csv.size(), 4u);
+  EXPECT_EQ(csv[0],
+            "controller,status,rms_position_error_m,max_position_error_m,rms_heading_error_rad,"
+            "max_heading_error_rad,settling_time_s,control_total_variation,"
+            "max_lateral_velocity_mps");
+  EXPECT_EQ(csv[1].rfind("kanayama,ok,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[2].rfind("improved_smc,ok,", 0), 0u) << csv[2];
+  EXPECT_EQ(csv[3].rfind("classic_smc,ok,", 0), 0u) << csv[3];
+  const std::string md = slurp(dir_ / "c/comparison.md");
+  EXPECT_NE(md.find("| improved_smc | ok |"), std::string::npos) << md;
+  EXPECT_NE(md.find("RMS position error [m]"), std::string::npos) << md;
+  for (const char* plot : {"compare_trajectory.png", "compare_error.png"}) {
+    EXPECT_EQ(png_size(dir_ / "c/plots" / plot), std::make_pair(1200u, 750u)) << plot;
+    EXPECT_NE(md.find(std::string("](plots/") + plot + ")"), std::string::npos) << md;
+  }
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "c/kanayama/log.csv"));
+}
+
+TEST_F(CompareCommand, UnknownControllerIsBadInputAndWritesNothing) {
+  circle_scenario("circle.yaml", 2.0, "");
+  const auto r = wmrsim("compare circle.yaml --controllers improved_smc,pid --out c");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "wmrsim: error: --controllers: unknown controller, expected a comma-separated list "
+            "of improved_smc, classic_smc, kanayama (got \"pid\")\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "c"));
+}
+
+TEST(ComparisonController, KeepsTheScenariosGainsForItsOwnLawAndDefaultsOthers) {
+  Scenario s;
+  s.controller.type = ControllerType::kImprovedSmc;
+  s.controller.improved_smc.c = 1.5;
+  s.controller.period = 0.05;
+  const ControllerConfig own = comparison_controller(s, ControllerType::kImprovedSmc);
+  EXPECT_DOUBLE_EQ(own.improved_smc.c, 1.5);
+  const ControllerConfig kanayama = comparison_controller(s, ControllerType::kKanayama);
+  EXPECT_EQ(kanayama.type, ControllerType::kKanayama);
+  EXPECT_DOUBLE_EQ(kanayama.period, 0.05);
+  EXPECT_DOUBLE_EQ(kanayama.kanayama.ktheta, 2.0);  // 2 sqrt(ky): critically damped
+}
+
+TEST(ComparisonTable, RowsInOrderWithShortestNumbers) {
+  Metrics m;
+  m.rms_position_error_m = 0.125;
+  const std::string csv = comparison_csv({{"kanayama", "ok", m}, {"classic_smc", "diverged", {}}});
+  const auto rows = lines(csv);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1], "kanayama,ok,0.125,0,0,0,0,0,0");
+  EXPECT_EQ(rows[2], "classic_smc,diverged,0,0,0,0,0,0,0");
+  EXPECT_EQ(lines(comparison_markdown({{"kanayama", "ok", m}})).size(), 3u);
+}
+
+}  // namespace
+}  // namespace wmr

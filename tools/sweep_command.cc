@@ -1,0 +1,277 @@
+#include "tools/sweep_command.h"
+
+#include <sched.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/atomic_file.h"
+#include "sim/expectations.h"
+#include "sim/input_error.h"
+#include "sim/plant_factory.h"
+#include "sim/run_execution.h"
+#include "sim/run_loop.h"
+#include "sim/summary_writer.h"
+#include "sim/sweep_loader.h"
+#include "sim/sweep_results.h"
+#include "tools/exit_codes.h"
+#include "tools/shard_selection.h"
+#include "tools/stop_on_signal.h"
+#include "tools/sweep_progress.h"
+
+namespace wmr {
+namespace {
+
+struct SweepOptions {
+  std::filesystem::path sweep;
+  std::string out;    // empty: out/<sweep name>
+  std::string shard;  // empty: from the environment, else the whole sweep
+  std::optional<std::uint64_t> shard_count;
+  int jobs{0};  // 0: one per CPU this process may use
+  bool keep_logs{false};
+  bool quiet{false};
+};
+
+// Worker exit codes: how a run ended, read by the parent for the progress counts.
+constexpr int kWorkerOk = 0;
+constexpr int kWorkerFailed = 1;       // diverged or error: a row was written
+constexpr int kWorkerInterrupted = 2;  // stopped by a signal: no row, rerun to finish
+constexpr int kWorkerNoRow = 3;        // the row could not be written
+
+int available_cpus() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return 1;
+}
+
+/// Runs one scenario in a forked worker and writes its row; returns the worker's exit
+/// code. Never throws: a run that fails is a row with status "error".
+int run_in_worker(const SweepRun& run, const std::filesystem::path& out, bool keep_logs,
+                  const std::atomic<bool>* stop) {
+  std::string status;
+  std::optional<Metrics> metrics;
+  try {
+    RunResult result;
+    if (keep_logs) {
+      char folder[32];
+      std::snprintf(folder, sizeof folder, "%06llu", static_cast<unsigned long long>(run.index));
+      result = execute_run(run.scenario, out / "runs" / folder, {}, stop).result;
+    } else {
+      // Metrics only: no log.csv or summary.json per run, which at 1000s of runs
+      // would cost more disk and time than the table they feed.
+      Simulation simulation(run.scenario, make_plant(run.scenario));
+      result = simulation.run({}, stop);
+      if (result.status == RunStatus::kOk &&
+          !all_passed(evaluate_expectations(run.scenario.expect, result.metrics))) {
+        result.status = RunStatus::kThresholdMissed;
+      }
+    }
+    if (result.status == RunStatus::kInterrupted) return kWorkerInterrupted;
+    status = to_string(result.status);
+    metrics = result.metrics;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
+                 static_cast<unsigned long long>(run.index), e.what());
+    status = kRunStatusError;
+  }
+  try {
+    write_run_row(out, run.index, results_row(run, metrics, status));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
+                 static_cast<unsigned long long>(run.index), e.what());
+    return kWorkerNoRow;
+  }
+  return status == "ok" || status == "threshold_missed" ? kWorkerOk : kWorkerFailed;
+}
+
+/// Runs `pending` on up to `jobs` forked workers, one fork per run: each worker gets
+/// the parent's validated scenario by copy-on-write and a fresh Bullet world, a crash
+/// takes down one run only, and fork costs well under a millisecond against runs of a
+/// tenth of a second and more. Returns false when a signal stopped the sweep.
+bool run_pending(const Sweep& sweep, const std::vector<std::size_t>& pending,
+                 const std::filesystem::path& out, int jobs, bool keep_logs,
+                 SweepProgress& progress, const std::atomic<bool>* stop, bool& any_failed) {
+  // SIGCHLD stays blocked in the parent and is waited for with a timeout, so that the
+  // loop also wakes for the stop flag and the progress clock.
+  sigset_t child_signal, previous_mask;
+  sigemptyset(&child_signal);
+  sigaddset(&child_signal, SIGCHLD);
+  sigprocmask(SIG_BLOCK, &child_signal, &previous_mask);
+  const pid_t parent = ::getpid();
+  std::map<pid_t, std::size_t> active;  // worker -> run position in sweep.runs
+  std::size_t next = 0;
+  bool launch_failed = false;
+  while (true) {
+    while (!stop->load() && !launch_failed && next < pending.size() &&
+           active.size() < static_cast<std::size_t>(jobs)) {
+      std::fflush(nullptr);  // no buffered output duplicated into the worker
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        std::perror("wmrsim: fork");
+        launch_failed = true;
+        break;
+      }
+      if (pid == 0) {
+        // Die with the parent: a killed sweep leaves no orphan racing its rerun.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(kWorkerInterrupted);
+        sigprocmask(SIG_SETMASK, &previous_mask, nullptr);
+        ::_exit(run_in_worker(sweep.runs[pending[next]], out, keep_logs, stop));
+      }
+      active.emplace(pid, pending[next]);
+      ++next;
+    }
+    if (active.empty()) break;
+    if (stop->load()) {
+      for (const auto& [pid, run] : active) ::kill(pid, SIGTERM);
+    }
+    const timespec timeout{0, 200'000'000};
+    sigtimedwait(&child_signal, nullptr, &timeout);
+    int status = 0;
+    pid_t pid = 0;
+    while ((pid = ::waitpid(-1, &status, WNOHANG)) > 0) {
+      const auto found = active.find(pid);
+      if (found == active.end()) continue;
+      const SweepRun& run = sweep.runs[found->second];
+      active.erase(found);
+      if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        if (code == kWorkerOk || code == kWorkerFailed) {
+          progress.run_finished(code == kWorkerFailed);
+          any_failed = any_failed || code == kWorkerFailed;
+        } else if (code == kWorkerNoRow) {
+          any_failed = true;
+        }
+      } else if (WIFSIGNALED(status)) {
+        const int signal = WTERMSIG(status);
+        // Killed from outside (or by us): not a result, the rerun does it again.
+        if (signal == SIGKILL || signal == SIGTERM || signal == SIGINT) continue;
+        std::fprintf(stderr, "\nwmrsim: error: run %llu: worker died of signal %d\n",
+                     static_cast<unsigned long long>(run.index), signal);
+        try {
+          write_run_row(out, run.index, results_row(run, std::nullopt, kRunStatusCrashed));
+          progress.run_finished(true);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        }
+        any_failed = true;
+      }
+    }
+    progress.tick();
+  }
+  sigprocmask(SIG_SETMASK, &previous_mask, nullptr);
+  return !stop->load() && !launch_failed;
+}
+
+int sweep(const SweepOptions& options) {
+  try {
+    const Shard shard = select_shard(options.shard, options.shard_count, [](const char* name) {
+      return static_cast<const char*>(std::getenv(name));
+    });
+    if (options.jobs < 0)
+      throw InputError("--jobs: must be >= 1 (got " + std::to_string(options.jobs) + ")");
+    const int jobs = options.jobs == 0 ? available_cpus() : options.jobs;
+    const Sweep sweep = load_sweep(options.sweep);
+    const std::filesystem::path out = options.out.empty()
+                                          ? std::filesystem::path("out") / sweep.name
+                                          : std::filesystem::path(options.out);
+    const SweepManifest manifest = manifest_of(sweep);
+    prepare_sweep_folder(out, manifest);
+
+    std::map<std::uint64_t, std::string> finished = read_run_rows(out);
+    std::vector<std::size_t> pending;
+    std::uint64_t owned = 0, resumed = 0;
+    for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+      if (!shard.owns(sweep.runs[i].index)) continue;
+      ++owned;
+      if (finished.count(sweep.runs[i].index) != 0) {
+        ++resumed;
+      } else {
+        pending.push_back(i);
+      }
+    }
+    std::string label = sweep.name;
+    if (shard.count > 1) {
+      label += " shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count);
+    }
+    bool any_failed = false;
+    bool complete = false;
+    {
+      SweepProgress progress(label, owned, resumed);
+      StopOnSignal stop;
+      complete = run_pending(sweep, pending, out, jobs, options.keep_logs, progress, stop.flag(),
+                             any_failed);
+      progress.finish();
+    }
+
+    finished = read_run_rows(out);
+    std::map<std::uint64_t, std::string> mine;
+    for (const auto& [index, row] : finished) {
+      if (shard.owns(index) && index < sweep.runs.size()) mine.emplace(index, row);
+      const std::string status = row_status(row);
+      if (shard.owns(index) && (status == kRunStatusError || status == kRunStatusCrashed)) {
+        any_failed = true;
+      }
+    }
+    if (mine.size() != owned) {
+      std::fprintf(stderr,
+                   "wmrsim: sweep %s: stopped with %zu of %llu runs done; run the same command "
+                   "again to resume\n",
+                   label.c_str(), mine.size(), static_cast<unsigned long long>(owned));
+      return complete ? kExitInternalError : kExitInterrupted;
+    }
+    const std::filesystem::path table =
+        out / (shard.count == 1 ? std::string("results.csv")
+                                : "results-shard-" + std::to_string(shard.index) + "-of-" +
+                                      std::to_string(shard.count) + ".csv");
+    write_results_table(table, manifest.header, mine);
+    if (!options.quiet) {
+      std::printf("wmrsim: sweep %s: %zu runs, wrote %s\n", label.c_str(), mine.size(),
+                  table.string().c_str());
+    }
+    return any_failed ? kExitInternalError : kExitOk;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
+    return kExitInternalError;
+  }
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run a parameter sweep or Monte Carlo study in parallel and write results.csv");
+  cmd->add_option("sweep", options->sweep, "Sweep YAML file")->required();
+  cmd->add_option("--out", options->out, "Output folder (default: out/<sweep name>)");
+  cmd->add_option("--jobs,-j", options->jobs,
+                  "Parallel workers (default: the CPUs this process may use)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", options->shard,
+                  "Run shard I of N (runs with index % N == I); default from "
+                  "SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX, else the whole sweep");
+  cmd->add_option("--shard-count", options->shard_count,
+                  "Shard count with JOB_COMPLETION_INDEX (else WMRSIM_SHARD_COUNT)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--keep-logs", options->keep_logs,
+                "Also write each run's log.csv and summary.json under runs/<index>/");
+  cmd->add_flag("--quiet", options->quiet, "Print nothing but progress and errors");
+  cmd->final_callback([options, &exit_code] { exit_code = sweep(*options); });
+}
+
+}  // namespace wmr
