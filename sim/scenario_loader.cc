@@ -327,19 +327,11 @@ double repeat_period(const TrajectoryConfig& t) {
 
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
                         const ScenarioLoadOptions& options) {
-  const YAML::Node document = parse_yaml(text, file);
-  if (!document.IsDefined() || document.IsNull()) {
-    throw InputError(file.string() +
-                     ":1:1: (document): expected a map of scenario keys (got an empty document)");
-  }
+  const YAML::Node document = parse_yaml_document(text, file, "scenario");
   Section root(document, "", file);
   Scenario sc;
   sc.source = file;
-  const YAML::Node name_node = root.required("name");
-  sc.name = as_string(file, name_node, "name");
-  if (sc.name.find_first_of("/\\") != std::string::npos || sc.name == "." || sc.name == "..") {
-    throw_at(file, name_node, "name", "must be a plain name (it names the output folder)");
-  }
+  sc.name = as_plain_name(file, root.required("name"), "name");
 
   if (auto mode = root.optional_choice("mode", {"kinematic", "physics"})) {
     sc.mode = static_cast<PlantMode>(*mode);

@@ -216,20 +216,11 @@ std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
 }  // namespace
 
 Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
-  const YAML::Node document = parse_yaml(text, file);
-  if (!document.IsDefined() || document.IsNull()) {
-    throw InputError(file.string() +
-                     ":1:1: (document): expected a map of sweep keys (got an empty document)");
-  }
+  const YAML::Node document = parse_yaml_document(text, file, "sweep");
   YamlMap root(document, "", file);
   Sweep sweep;
   sweep.source = file;
-  const YAML::Node name_node = root.required("name");
-  sweep.name = as_string(file, name_node, "name");
-  if (sweep.name.find_first_of("/\\") != std::string::npos || sweep.name == "." ||
-      sweep.name == "..") {
-    throw_at(file, name_node, "name", "must be a plain name (it names the output folder)");
-  }
+  sweep.name = as_plain_name(file, root.required("name"), "name");
   const YAML::Node base_node = root.required("base");
   sweep.base = file.parent_path() / as_string(file, base_node, "base");
   if (!std::filesystem::is_regular_file(sweep.base)) {

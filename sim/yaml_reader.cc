@@ -70,6 +70,25 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
   }
 }
 
+YAML::Node parse_yaml_document(const std::string& text, const std::filesystem::path& file,
+                               const std::string& what) {
+  YAML::Node document = parse_yaml(text, file);
+  if (!document.IsDefined() || document.IsNull()) {
+    throw InputError(file.string() + ":1:1: (document): expected a map of " + what +
+                     " keys (got an empty document)");
+  }
+  return document;
+}
+
+std::string as_plain_name(const std::filesystem::path& file, const YAML::Node& node,
+                          const std::string& path) {
+  std::string name = as_string(file, node, path);
+  if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..") {
+    throw_at(file, node, path, "must be a plain name (it names the output folder)");
+  }
+  return name;
+}
+
 YamlMap::YamlMap(const YAML::Node& node, std::string path, const std::filesystem::path& file)
     : node_(node), path_(std::move(path)), file_(file) {
   if (!node_.IsMap()) throw_at(file_, node_, path_, "expected a map");

@@ -64,4 +64,14 @@ std::size_t as_choice(const std::filesystem::path& file, const YAML::Node& node,
 /// Parses YAML text; a syntax error becomes "FILE:LINE:COL: yaml: <reason>".
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file);
 
+/// Parses a whole document that must not be empty; `what` names its kind in the
+/// message ("scenario", "sweep").
+YAML::Node parse_yaml_document(const std::string& text, const std::filesystem::path& file,
+                               const std::string& what);
+
+/// A name that is used as a folder name: a non-empty string without '/' or '\' that
+/// is not "." or "..".
+std::string as_plain_name(const std::filesystem::path& file, const YAML::Node& node,
+                          const std::string& path);
+
 }  // namespace wmr

@@ -1,6 +1,7 @@
 # The wmrsim command line: one file per subcommand.
 add_library(wmr_tools
   check_command.cc
+  command_guard.cc
   compare_command.cc
   comparison_table.cc
   exit_codes.cc

@@ -11,6 +11,7 @@
 #include "sim/run_execution.h"
 #include "sim/scenario_loader.h"
 #include "sim/summary_writer.h"
+#include "tools/command_guard.h"
 #include "tools/comparison_table.h"
 #include "tools/exit_codes.h"
 #include "tools/plot_script.h"
@@ -81,7 +82,7 @@ std::string markdown_document(const Scenario& scenario, const std::vector<Compar
 }
 
 int compare(const CompareOptions& options) {
-  try {
+  return guarded_exit_code([&]() -> int {
     const std::vector<ControllerType> types = parse_controllers(options.controllers);
     ScenarioLoadOptions load_options;
     if (!options.mode.empty()) {
@@ -129,16 +130,7 @@ int compare(const CompareOptions& options) {
                 rows.size(), (out / "comparison.md").string().c_str(),
                 (out / "comparison.csv").string().c_str());
     return code;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
-    return kExitInternalError;
-  }
+  });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "sim/atomic_file.h"
 #include "sim/input_error.h"
 #include "sim/sweep_results.h"
+#include "tools/command_guard.h"
 #include "tools/exit_codes.h"
 
 namespace wmr {
@@ -19,7 +20,7 @@ struct MergeOptions {
 };
 
 int merge(const MergeOptions& options) {
-  try {
+  return guarded_exit_code([&]() -> int {
     std::optional<SweepManifest> manifest;
     std::map<std::uint64_t, std::string> rows;
     for (const std::filesystem::path& dir : options.folders) {
@@ -69,16 +70,7 @@ int merge(const MergeOptions& options) {
                   rows.size(), options.folders.size(), table.string().c_str());
     }
     return kExitOk;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
-    return kExitInternalError;
-  }
+  });
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "sim/run_execution.h"
 #include "sim/scenario_loader.h"
 #include "sim/summary_writer.h"
+#include "tools/command_guard.h"
 #include "tools/exit_codes.h"
 #include "tools/plot_script.h"
 #include "tools/run_report.h"
@@ -63,7 +64,7 @@ void print_report(const Scenario& scenario, const RunOutcome& outcome,
 }
 
 int run(const RunOptions& options) {
-  try {
+  return guarded_exit_code([&]() -> int {
     ScenarioLoadOptions load_options;
     if (!options.mode.empty()) {
       load_options.mode_override =
@@ -104,16 +105,7 @@ int run(const RunOptions& options) {
     }
     write_run_report(scenario, outcome, out);  // last: it links the plots and video present
     return code;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
-    return kExitInternalError;
-  }
+  });
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "sim/summary_writer.h"
 #include "sim/sweep_loader.h"
 #include "sim/sweep_results.h"
+#include "tools/command_guard.h"
 #include "tools/exit_codes.h"
 #include "tools/shard_selection.h"
 #include "tools/stop_on_signal.h"
@@ -173,7 +174,7 @@ bool run_pending(const Sweep& sweep, const std::vector<std::size_t>& pending,
 }
 
 int sweep(const SweepOptions& options) {
-  try {
+  return guarded_exit_code([&]() -> int {
     const Shard shard = select_shard(options.shard, options.shard_count, [](const char* name) {
       return static_cast<const char*>(std::getenv(name));
     });
@@ -239,16 +240,7 @@ int sweep(const SweepOptions& options) {
                   table.string().c_str());
     }
     return any_failed ? kExitInternalError : kExitOk;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
-    return kExitInternalError;
-  }
+  });
 }
 
 }  // namespace

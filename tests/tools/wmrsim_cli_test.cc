@@ -17,24 +17,15 @@
 #include <thread>
 #include <vector>
 
+#include "tests/tools/cli_test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = WMRSIM_SOURCE_DIR;
-
-struct Result {
-  int exit_code{-1};
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using wmr::testing::kSource;
+using wmr::testing::slurp;
+using Result = wmr::testing::CommandResult;
 
 class WmrsimCli : public ::testing::Test {
  protected:

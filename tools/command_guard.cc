@@ -1,0 +1,27 @@
+#include "tools/command_guard.h"
+
+#include <cstdio>
+#include <exception>
+
+#include "sim/atomic_file.h"
+#include "sim/input_error.h"
+#include "tools/exit_codes.h"
+
+namespace wmr {
+
+int guarded_exit_code(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
+    return kExitInternalError;
+  }
+}
+
+}  // namespace wmr
