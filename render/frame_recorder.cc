@@ -137,15 +137,17 @@ void FrameRecorder::worker_loop() {
         std::unique_lock lock(mutex_);
         changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
         if (queue_.empty()) break;
+        // Taken off the queue under the lock: the destructor may clear the queue while
+        // this frame is being written.
         job = std::move(queue_.front());
+        queue_.pop_front();
       }
+      changed_.notify_all();  // room for the producer
       write_frame(job);
       {
         std::lock_guard lock(mutex_);
-        queue_.pop_front();
         ++written_;
       }
-      changed_.notify_all();
     }
     renderer_->context().release();
   } catch (...) {

@@ -9,7 +9,7 @@
 
 namespace wmr {
 
-/// Streams log.csv (DESIGN.md "Output directory"): a header, then one row per
+/// Streams log.csv (README "What a run writes"): a header, then one row per
 /// control period (LogRate::kControl) or per physics step (kPhysics), and always the
 /// final record. SI units, radians, headings wrapped to (-pi, pi]. Numbers are
 /// written in their shortest exact decimal form, so a rerun gives identical bytes.

@@ -50,7 +50,7 @@ struct RunResult {
   Metrics metrics;
 };
 
-/// The fixed-step loop of one run (DESIGN.md "Data flow"): every physics step the
+/// The fixed-step loop of one run: every physics step the
 /// plant advances by dt; every control period h = n dt the encoders are read, the
 /// controller maps (reference(t), feedback pose) to (v, w), the limits and the
 /// differential drive turn that into wheel-speed set-points held until the next

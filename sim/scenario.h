@@ -50,16 +50,16 @@ struct PhysicsConfig {
 ///   paper's 1.5 m/s = 17.65 rad/s; holding 17.65 rad/s takes 17.6 V of back-EMF, so
 ///   6.4 V (27 %) stay for acceleration and load: at 1.5 m/s the motor can still give
 ///   the full current-limited 10 N m per wheel (tests: physics_wheel_speed_driver_test).
-/// - Current limit 10 A (was 20): 10 N m per wheel, about 70 N at the contact once the
+/// - Current limit 10 A: 10 N m per wheel, about 70 N at the contact once the
 ///   wheel's own inertia is fed, just under the 75 N that mu = 0.8 (the default ground)
 ///   carries on a drive wheel's 94 N. A full set-point step from rest therefore
 ///   accelerates at ~4 m/s^2 without spinning the wheels on default ground; at 20 A every
 ///   step the controller makes at start-up would spin them.
-/// - Driver gains kp = 5, ki = 50 (were 2, 20): the driven wheel sees
+/// - Driver gains kp = 5, ki = 50: the driven wheel sees
 ///   J w' = (N k_t / R) V - B w with B = N^2 k_t k_e / R = 2 N m s/rad and J ~ 0.2 kg m^2
 ///   (wheel + half the robot's mass at r^2); the PI zero ki / kp = 10 rad/s sits on the
 ///   open-loop pole B / J, leaving a closed loop of time constant
-///   J / (B + kp N k_t / R) ~ 0.017 s (was ~0.05 s), well inside the paper's 0.1 s
+///   J / (B + kp N k_t / R) ~ 0.017 s, well inside the paper's 0.1 s
 ///   control period; at 1 kHz the fastest pole (a wheel in the air, J = 0.08) stays at
 ///   0.14 rad per sample.
 struct MotorConfig {

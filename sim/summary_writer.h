@@ -16,7 +16,7 @@ const char* to_string(PlantMode mode);
 const char* to_string(ControllerType type);
 const char* to_string(FeedbackSource feedback);
 
-/// The summary.json document of a run (DESIGN.md "Output directory").
+/// The summary.json document of a run (README "What a run writes").
 std::string summary_json(const Scenario& scenario, const RunResult& result,
                          const std::vector<ExpectationResult>& expectations,
                          double wall_time_seconds);

@@ -19,7 +19,7 @@ class btMultiBodyLinkCollider;
 
 namespace wmr {
 
-/// How the drive wheels touch the ground (DESIGN.md, "Bullet: what is known to work").
+/// How the drive wheels touch the ground.
 /// Measured on the paper robot (tests/sim/physics_straight_line_test.cc and the turn in
 /// physics_rolling_test.cc): heading drift over 5 m under equal torques is 8.0 deg for the
 /// rigid cylinder, 0.02-0.06 deg for the soft cylinder and < 0.001 deg for the sphere; on a
@@ -36,8 +36,8 @@ enum class WheelContactModel {
 
 struct MultibodyBuildOptions {
   WheelContactModel wheel_contact{WheelContactModel::kSphere};
-  double wheel_contact_stiffness{5e5};     // [N/m], soft cylinder only (DESIGN.md: 3e5-1e6)
-  double wheel_contact_damping{4e3};       // [N s/m], soft cylinder only (DESIGN.md: 3e3-5e3)
+  double wheel_contact_stiffness{5e5};     // [N/m], soft cylinder only (3e5-1e6 works)
+  double wheel_contact_damping{4e3};       // [N s/m], soft cylinder only (3e3-5e3 works)
   double collider_friction{1.0};           // robot side of mu = mu_robot * mu_ground [-]
   double max_coordinate_velocity{1000.0};  // joint speed clamp [rad/s] (Bullet: 100)
   double collision_margin{0.001};          // box and cylinder margin [m] (Bullet's 0.04 exceeds the

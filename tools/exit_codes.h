@@ -4,7 +4,7 @@
 
 namespace wmr {
 
-/// Process exit codes (DESIGN.md "Interface contract").
+/// Process exit codes (README "What a run writes").
 enum ExitCode : int {
   kExitOk = 0,
   kExitThresholdMissed = 1,

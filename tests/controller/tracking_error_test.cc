@@ -1,4 +1,4 @@
-// Tests the tracking error in the robot frame and its dynamics (control-law.md).
+// Tests the tracking error in the robot frame and its dynamics (eq. 18).
 #include "controller/tracking_error.h"
 
 #include <gtest/gtest.h>

@@ -43,7 +43,7 @@ TEST(PhysicsStraightLineTest, SoftCylinderWheelsAlsoDriveStraight) {
   EXPECT_LT(std::abs(drift.heading_deg), 0.5);
 }
 
-// DESIGN.md: a rigid cylinder's contact flips between its rims and veers. Measured here
+// A rigid cylinder's contact flips between its rims and veers. Measured here
 // (not asserted: it documents why the model is not used).
 TEST(PhysicsStraightLineTest, MeasuresTheRigidCylinderVeer) {
   const Drift drift = drift_over_five_metres(WheelContactModel::kRigidCylinder);
