@@ -12,6 +12,7 @@ add_library(wmr_sim
   odometry_estimator.cc
   plant_factory.cc
   robot_model.cc
+  robot_model_cache.cc
   run_execution.cc
   run_loop.cc
   scenario_loader.cc

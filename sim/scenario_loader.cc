@@ -424,7 +424,9 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   }
   root.finish();
 
-  sc.robot = load_robot_model(sc.robot_file, sc.drive_joints);
+  sc.robot = options.robot_cache != nullptr
+                 ? options.robot_cache->get(sc.robot_file, sc.drive_joints)
+                 : load_robot_model(sc.robot_file, sc.drive_joints);
   return sc;
 }
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "sim/robot_model_cache.h"
 #include "sim/scenario.h"
 
 namespace wmr {
@@ -11,6 +12,7 @@ namespace wmr {
 struct ScenarioLoadOptions {
   std::optional<PlantMode> mode_override;  // --mode on the command line
   bool allow_huge_runs{false};             // accept more than kMaxPhysicsSteps steps
+  RobotModelCache* robot_cache{nullptr};   // when set, URDFs are loaded through it
 };
 
 /// Physics steps above which a scenario is refused unless allow_huge_runs is set.

@@ -18,7 +18,7 @@ namespace wmr {
 namespace {
 
 // Past this a sweep is almost surely a typo (and would hold every scenario in memory).
-constexpr std::uint64_t kMaxRuns = 1000000;
+constexpr std::uint64_t kMaxRuns = 100000;  // each run is validated at load
 // A truncated normal redraws at most this often before the sweep is refused.
 constexpr int kMaxRedraws = 1000;
 
@@ -384,6 +384,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
   for (const std::string& p : sweep.parameters) fingerprint = fnv1a(fingerprint, p);
   const std::uint64_t total = grid_points * samples;
   sweep.runs.reserve(total);
+  RobotModelCache robots;
+  ScenarioLoadOptions load_options;
+  load_options.robot_cache = &robots;
   for (std::uint64_t index = 0; index < total; ++index) {
     SweepRun run;
     run.index = index;
@@ -424,7 +427,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
     emitter << document_copy;
     const std::string scenario_text = emitter.c_str();
     try {
-      run.scenario = parse_scenario(scenario_text, sweep.base);
+      run.scenario = parse_scenario(scenario_text, sweep.base, load_options);
     } catch (const InputError& e) {
       const LoaderMessage m = split_message(e.what(), sweep.base);
       for (auto o = applied.rbegin(); o != applied.rend(); ++o) {

@@ -1,5 +1,6 @@
-// Tests the broken-input corpus in tests/data/bad: each file makes `wmrsim run` exit 2
-// with exactly the one-line message in expected_errors.tsv and write nothing.
+// Tests the broken-input corpus in tests/data/bad: each scenario makes `wmrsim run`, and
+// each sweep in bad/sweeps makes `wmrsim sweep`, exit 2 with exactly the one-line
+// message of the folder's expected_errors.tsv, and write nothing.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -17,9 +18,9 @@ namespace fs = std::filesystem;
 
 const fs::path kCorpus = fs::path(WMRSIM_SOURCE_DIR) / "tests/data/bad";
 
-std::vector<std::pair<std::string, std::string>> expected_errors() {
+std::vector<std::pair<std::string, std::string>> expected_errors(const fs::path& corpus) {
   std::vector<std::pair<std::string, std::string>> cases;
-  std::ifstream in(kCorpus / "expected_errors.tsv");
+  std::ifstream in(corpus / "expected_errors.tsv");
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -36,30 +37,31 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-TEST(BadInputCorpus, EveryFileIsListedAndTheCorpusIsLargeEnough) {
-  const auto cases = expected_errors();
-  std::size_t scenarios = 0;
-  for (const auto& entry : fs::directory_iterator(kCorpus)) {
+std::size_t listed_files(const fs::path& corpus) {
+  const auto cases = expected_errors(corpus);
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
     if (entry.path().extension() != ".yaml") continue;
-    ++scenarios;
+    ++files;
     const std::string name = entry.path().filename().string();
     bool listed = false;
     for (const auto& [file, message] : cases) listed = listed || file == name;
     EXPECT_TRUE(listed) << name << " has no expected message";
   }
-  EXPECT_EQ(scenarios, cases.size());
-  EXPECT_GE(cases.size(), 25u);
+  EXPECT_EQ(files, cases.size()) << corpus;
+  return files;
 }
 
-TEST(BadInputCorpus, EachGivesItsMessageExitTwoAndWritesNothing) {
-  const fs::path scratch = fs::path(::testing::TempDir()) / "bad_input";
+// Runs `wmrsim SUBCOMMAND FILE --out DIR` for every file of the corpus from inside it,
+// so that messages name files as the table does.
+void expect_corpus_messages(const fs::path& corpus, const std::string& subcommand) {
+  const fs::path scratch = fs::path(::testing::TempDir()) / ("bad_input_" + subcommand);
   fs::remove_all(scratch);
   fs::create_directories(scratch);
-  for (const auto& [file, message] : expected_errors()) {
+  for (const auto& [file, message] : expected_errors(corpus)) {
     const fs::path out = scratch / ("out_" + file);
-    // Run from the corpus folder so that messages name files as the table does.
-    const std::string command = "cd '" + kCorpus.string() + "' && '" + WMRSIM_BINARY + "' run '" +
-                                file + "' --out '" + out.string() + "' > '" +
+    const std::string command = "cd '" + corpus.string() + "' && '" + WMRSIM_BINARY + "' " +
+                                subcommand + " '" + file + "' --out '" + out.string() + "' > '" +
                                 (scratch / "stdout").string() + "' 2> '" +
                                 (scratch / "stderr").string() + "'";
     const int status = std::system(command.c_str());
@@ -69,6 +71,20 @@ TEST(BadInputCorpus, EachGivesItsMessageExitTwoAndWritesNothing) {
     EXPECT_EQ(slurp(scratch / "stdout"), "") << file;
     EXPECT_FALSE(fs::exists(out)) << file << " wrote " << out;
   }
+}
+
+TEST(BadInputCorpus, EveryFileIsListedAndTheCorpusIsLargeEnough) {
+  const std::size_t scenarios = listed_files(kCorpus);
+  const std::size_t sweeps = listed_files(kCorpus / "sweeps");
+  EXPECT_GE(scenarios + sweeps, 25u);
+}
+
+TEST(BadInputCorpus, EachScenarioGivesItsMessageExitTwoAndWritesNothing) {
+  expect_corpus_messages(kCorpus, "run");
+}
+
+TEST(BadInputCorpus, EachSweepGivesItsMessageExitTwoAndWritesNothing) {
+  expect_corpus_messages(kCorpus / "sweeps", "sweep");
 }
 
 }  // namespace
