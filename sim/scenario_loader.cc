@@ -398,7 +398,17 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
     }
     l.finish();
   }
-  if (auto render = root.optional("render")) read_render(*render, sc.render, file);
+  if (auto render = root.optional("render")) {
+    read_render(*render, sc.render, file);
+    // Frames are only made on request, but a request for this many is never meant.
+    const double frames = sc.duration * sc.render.fps;
+    if (frames > kMaxPhysicsSteps && !options.allow_huge_runs) {
+      const YAML::Node& block = *render;
+      throw_at(file, block["fps"] ? block["fps"] : block, "render.fps",
+               "asks for " + number_text(frames) + " frames over the duration, more than " +
+                   number_text(kMaxPhysicsSteps) + "; pass --allow-huge to run it anyway");
+    }
+  }
   if (auto metrics = root.optional("metrics")) {
     Section m(*metrics, "metrics", file);
     m.number("settling_tolerance", sc.metrics.settling_tolerance, positive);

@@ -15,7 +15,8 @@ struct ScenarioLoadOptions {
   RobotModelCache* robot_cache{nullptr};   // when set, URDFs are loaded through it
 };
 
-/// Physics steps above which a scenario is refused unless allow_huge_runs is set.
+/// Physics steps (or rendered frames) above which a scenario is refused unless
+/// allow_huge_runs is set.
 inline constexpr double kMaxPhysicsSteps = 1e9;
 
 /// Loads, validates and resolves a scenario file (keys in README.md). Strict: an
