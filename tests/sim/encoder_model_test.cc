@@ -1,10 +1,10 @@
 // Tests the encoder model: quantisation, quadrature resolution, seeded faults.
+#include "sim/encoder_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "sim/encoder_model.h"
 
 namespace wmr {
 namespace {
