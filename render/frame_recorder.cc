@@ -94,9 +94,9 @@ void FrameRecorder::on_step(const StepRecord& record) {
     job.state.pose = plant.pose;
     job.state.wheel_angle_l = plant.wheel_angle_l;
     job.state.wheel_angle_r = plant.wheel_angle_r;
-    job.state.reference = record.reference.pose;
-    job.state.position_error =
-        std::hypot(record.reference.pose.x - plant.pose.x, record.reference.pose.y - plant.pose.y);
+    job.state.reference = record.reference().pose;
+    job.state.position_error = std::hypot(record.reference().pose.x - plant.pose.x,
+                                          record.reference().pose.y - plant.pose.y);
     job.state.v = plant.v;
     job.state.w = plant.w;
     job.truth.assign(truth_.points().begin() + static_cast<std::ptrdiff_t>(truth_sent_),

@@ -46,11 +46,12 @@ void LogWriter::on_step(const StepRecord& r) {
   const PlantState& s = *r.plant;
   RowFormatter row(file_.stream());
   row << r.t << s.pose.x << s.pose.y << wrap_angle(s.pose.theta) << r.odometry.x << r.odometry.y
-      << wrap_angle(r.odometry.theta) << r.reference.pose.x << r.reference.pose.y
-      << r.reference.pose.theta << r.reference.u_r << r.reference.w_r << r.command.v << r.command.w
-      << s.v << s.w << r.error.x_e << r.error.y_e << r.error.phi_e << r.control.s1 << r.control.s2
-      << s.wheel_w_l << s.wheel_w_r << s.torque_l << s.torque_r << s.slip_l << s.slip_r << s.v_lat
-      << std::hypot(r.reference.pose.x - s.pose.x, r.reference.pose.y - s.pose.y)
+      << wrap_angle(r.odometry.theta) << r.reference().pose.x << r.reference().pose.y
+      << r.reference().pose.theta << r.reference().u_r << r.reference().w_r << r.command.v
+      << r.command.w << s.v << s.w << r.error().x_e << r.error().y_e << r.error().phi_e
+      << r.control.s1 << r.control.s2 << s.wheel_w_l << s.wheel_w_r << s.torque_l << s.torque_r
+      << s.slip_l << s.slip_r << s.v_lat
+      << std::hypot(r.reference().pose.x - s.pose.x, r.reference().pose.y - s.pose.y)
       << std::hypot(r.odometry.x - s.pose.x, r.odometry.y - s.pose.y) << r.setpoints.left
       << r.setpoints.right << r.control.command.v << r.control.command.w
       << (r.control.denominator_guarded ? 1.0 : 0.0) << s.normal_force_l << s.normal_force_r

@@ -16,6 +16,25 @@ EncoderModel make_encoder(const EncoderConfig& config, std::uint64_t seed, doubl
 
 }  // namespace
 
+const ReferenceSample& StepRecord::reference() const {
+  if (!reference_) reference_ = trajectory_->sample(t);
+  return *reference_;
+}
+
+const TrackingError& StepRecord::error() const {
+  if (!error_) error_ = tracking_error(reference().pose, plant->pose);
+  return *error_;
+}
+
+void StepRecord::reset_to(long step_index, double time, const ReferenceTrajectory* trajectory) {
+  step = step_index;
+  t = time;
+  trajectory_ = trajectory;
+  reference_.reset();
+  error_.reset();
+  control_tick = false;
+}
+
 long total_steps(const Scenario& scenario) {
   return std::lround(scenario.duration / scenario.physics.dt);
 }
@@ -47,7 +66,7 @@ void Simulation::control_step(StepRecord& record) {
   record.odometry = odometry_.update(state);
   const Pose2 feedback =
       scenario_.feedback == FeedbackSource::kOdometry ? record.odometry : state.pose;
-  record.control = controller_->update(record.reference, feedback);
+  record.control = controller_->update(record.reference(), feedback);
 
   const BodyVelocity limited = saturate(record.control.command, scenario_.controller.limits);
   record.setpoints = drive_.limited_wheel_speeds(limited, wheel_speed_limit_);
@@ -69,16 +88,12 @@ RunResult Simulation::run(std::span<RunObserver* const> observers, const std::at
   record.odometry = odometry_.pose();
   record.plant = &plant_->state();
   const auto begin_record = [&](long step) {
-    record.step = step;
-    record.t = static_cast<double>(step) * dt;
-    record.reference = reference_->sample(record.t);
-    record.error = tracking_error(record.reference.pose, plant_->state().pose);
-    record.control_tick = false;
+    record.reset_to(step, static_cast<double>(step) * dt, reference_.get());
   };
   const auto publish_record = [&] {
     const PlantState& state = plant_->state();
     if (record.control_tick || record.final) {
-      metrics_.add_pose_sample(record.t, record.reference.pose, state.pose, record.odometry);
+      metrics_.add_pose_sample(record.t, record.reference().pose, state.pose, record.odometry);
     }
     metrics_.add_physics_step(state);
     for (RunObserver* observer : observers) observer->on_step(record);

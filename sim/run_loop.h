@@ -24,13 +24,25 @@ struct StepRecord {
   double t{0.0};                     // [s]
   const PlantState* plant{nullptr};  // ground truth and physical measures
   Pose2 odometry;                    // encoder odometry pose (latest control-period read)
-  ReferenceSample reference;         // the reference at t
-  TrackingError error;               // ground truth against the reference (a = 0)
-  ControllerOutput control;          // the law's latest output (unsaturated)
-  BodyVelocity command;              // latest command sent to the wheels, after limits
-  WheelSpeeds setpoints;             // latest wheel-speed set-points [rad/s]
-  bool control_tick{false};          // the controller ran at this instant
-  bool final{false};                 // the last record of the run
+
+  /// The reference at t, and the ground truth's error against it (a = 0). Computed on
+  /// first use: most physics steps are seen by no observer that needs them.
+  const ReferenceSample& reference() const;
+  const TrackingError& error() const;
+
+  ControllerOutput control;  // the law's latest output (unsaturated)
+  BodyVelocity command;      // latest command sent to the wheels, after limits
+  WheelSpeeds setpoints;     // latest wheel-speed set-points [rad/s]
+  bool control_tick{false};  // the controller ran at this instant
+  bool final{false};         // the last record of the run
+
+  /// Moves the record to `step_index` at time `time` of the run that `trajectory` drives.
+  void reset_to(long step_index, double time, const ReferenceTrajectory* trajectory);
+
+ private:
+  const ReferenceTrajectory* trajectory_{nullptr};
+  mutable std::optional<ReferenceSample> reference_;
+  mutable std::optional<TrackingError> error_;
 };
 
 /// Receives every record of a run, in order. Called on the loop's thread.
