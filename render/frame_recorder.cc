@@ -7,7 +7,7 @@
 #include "render/frame_schedule.h"
 #include "render/png_writer.h"
 #include "render/video_encoder.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 namespace wmr {
 namespace {

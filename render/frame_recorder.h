@@ -11,8 +11,8 @@
 
 #include "render/ground_trail.h"
 #include "render/scene_renderer.h"
-#include "sim/run_loop.h"
-#include "sim/scenario.h"
+#include "sim/run/simulation.h"
+#include "sim/scenario/scenario.h"
 
 namespace wmr {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "render/render_error.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 namespace wmr {
 

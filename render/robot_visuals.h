@@ -6,7 +6,7 @@
 
 #include "controller/pose.h"
 #include "render/triangle_mesh.h"
-#include "sim/robot_model.h"
+#include "sim/bullet/robot_model.h"
 
 namespace wmr {
 

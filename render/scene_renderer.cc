@@ -8,8 +8,6 @@
 #include <numbers>
 
 #include "render/triangle_mesh.h"
-#include "sim/summary_writer.h"
-#include "sim/trajectory_factory.h"
 
 namespace wmr {
 namespace {
@@ -252,7 +250,7 @@ void SceneRenderer::draw_overlay(const FrameState& state) {
   // Status, top left.
   const std::string lines[] = {
       format("t = %.2f s", state.t),
-      std::string(to_string(scenario_.controller.type)) + ", " + to_string(scenario_.mode),
+      scenario_.controller.type + ", " + to_string(scenario_.mode),
       format("position error %.3f m", state.position_error),
       format("v %+.2f m/s  w %+.2f rad/s", state.v, state.w)};
   int width = 0;

@@ -11,7 +11,7 @@
 #include "render/rgb_image.h"
 #include "render/robot_visuals.h"
 #include "render/text_painter.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace wmr {
 

@@ -11,7 +11,7 @@ extern "C" {
 #include <system_error>
 
 #include "render/render_error.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 namespace wmr {
 namespace {

@@ -4,9 +4,11 @@ add_library(wmr_tools
   command_guard.cc
   compare_command.cc
   comparison_table.cc
+  mode_option.cc
   exit_codes.cc
   junit_report.cc
   merge_command.cc
+  reference_command.cc
   plot_script.cc
   run_command.cc
   run_report.cc

@@ -7,13 +7,13 @@
 #include <memory>
 #include <optional>
 
-#include "sim/atomic_file.h"
-#include "sim/input_error.h"
-#include "sim/run_execution.h"
-#include "sim/scenario_loader.h"
-#include "sim/summary_writer.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
+#include "sim/execution/run_execution.h"
+#include "sim/scenario/scenario_loader.h"
 #include "tools/exit_codes.h"
 #include "tools/junit_report.h"
+#include "tools/mode_option.h"
 #include "tools/plot_script.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
@@ -28,7 +28,7 @@ struct CheckOptions {
   std::vector<std::string> inputs;
   std::string junit;  // empty: no JUnit file
   std::string out{"out/check"};
-  std::string mode;  // empty: each scenario's
+  std::optional<PlantMode> mode;  // unset: each scenario's
   bool plots{false};
   bool allow_huge{false};
 };
@@ -66,10 +66,7 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
   int code = kExitOk;
   try {
     ScenarioLoadOptions load_options;
-    if (!options.mode.empty()) {
-      load_options.mode_override =
-          options.mode == "kinematic" ? PlantMode::kKinematic : PlantMode::kPhysics;
-    }
+    load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(file, load_options);
     test_case.name = scenario.name;
@@ -239,8 +236,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", options->junit, "Write a JUnit XML report to this file");
   cmd->add_option("--out", options->out, "Output root: one folder per scenario name")
       ->capture_default_str();
-  cmd->add_option("--mode", options->mode, "Override every scenario's mode")
-      ->check(CLI::IsMember({"kinematic", "physics"}));
+  add_mode_option(*cmd, options->mode, "Override every scenario's mode");
   cmd->add_flag("--plots", options->plots, "Also write plots/*.png for each run");
   cmd->add_flag("--allow-huge", options->allow_huge,
                 "Run scenarios of more than 1e9 physics steps");

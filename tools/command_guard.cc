@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "sim/atomic_file.h"
-#include "sim/input_error.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
 #include "tools/exit_codes.h"
 
 namespace wmr {

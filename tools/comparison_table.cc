@@ -1,8 +1,9 @@
 #include "tools/comparison_table.h"
 
-#include <charconv>
 #include <cstdio>
 #include <string_view>
+
+#include "sim/io/number_text.h"
 
 namespace wmr {
 namespace {
@@ -12,12 +13,6 @@ double metric_value(const Metrics& metrics, std::string_view name) {
     if (n == name) return value;
   }
   return 0.0;  // unreachable: comparison_columns() names metrics only
-}
-
-std::string shortest(double value) {
-  char text[32];
-  const auto [end, error] = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, end);
 }
 
 }  // namespace
@@ -43,7 +38,7 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
     csv += row.controller + "," + row.status;
     for (const ComparisonColumn& c : comparison_columns()) {
       csv += ',';  // not "," + text: GCC 12 -Wrestrict false positive
-      csv += shortest(metric_value(row.metrics, c.metric));
+      csv += shortest_text(metric_value(row.metrics, c.metric));
     }
     csv += '\n';
   }

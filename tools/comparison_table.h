@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/metrics.h"
+#include "sim/run/metrics.h"
 
 namespace wmr {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/run_loop.h"
+#include "sim/run/simulation.h"
 
 namespace wmr {
 

@@ -4,9 +4,9 @@
 #include <memory>
 #include <vector>
 
-#include "sim/atomic_file.h"
-#include "sim/input_error.h"
-#include "sim/sweep_results.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
+#include "sim/scenario/sweep_results.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
 

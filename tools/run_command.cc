@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "render/frame_recorder.h"
-#include "sim/atomic_file.h"
-#include "sim/input_error.h"
-#include "sim/run_execution.h"
-#include "sim/scenario_loader.h"
-#include "sim/summary_writer.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
+#include "sim/execution/run_execution.h"
+#include "sim/scenario/scenario_loader.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
+#include "tools/mode_option.h"
 #include "tools/plot_script.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
@@ -24,7 +24,7 @@ namespace {
 struct RunOptions {
   std::filesystem::path scenario;
   std::string out;   // empty: out/<scenario name>
-  std::string mode;  // empty: the scenario's
+  std::optional<PlantMode> mode;  // unset: the scenario's
   bool allow_huge{false};
   bool quiet{false};
   bool frames{false};  // frames/000000.png ... (render/)
@@ -36,12 +36,12 @@ void print_report(const Scenario& scenario, const RunOutcome& outcome,
                   const std::filesystem::path& out) {
   const RunResult& result = outcome.result;
   std::printf("wmrsim: %s (%s mode, %s, %s feedback): %s\n", scenario.name.c_str(),
-              to_string(scenario.mode), to_string(scenario.controller.type),
+              to_string(scenario.mode), scenario.controller.type.c_str(),
               to_string(scenario.feedback), to_string(result.status));
   if (!result.reason.empty()) std::printf("  %s\n", result.reason.c_str());
   std::printf("  %ld steps, %.3f s simulated in %.3f s\n", result.steps, result.simulated_time,
               outcome.wall_time);
-  const Metrics& m = result.metrics;
+  const Metrics& m = outcome.metrics;
   std::printf("  rms position error %.4f m, final %.4f m, rms heading error %.4f rad\n",
               m.rms_position_error_m, m.final_position_error_m, m.rms_heading_error_rad);
   if (!outcome.checks.empty()) {
@@ -66,10 +66,7 @@ void print_report(const Scenario& scenario, const RunOutcome& outcome,
 int run(const RunOptions& options) {
   return guarded_exit_code([&]() -> int {
     ScenarioLoadOptions load_options;
-    if (!options.mode.empty()) {
-      load_options.mode_override =
-          options.mode == "kinematic" ? PlantMode::kKinematic : PlantMode::kPhysics;
-    }
+    load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(options.scenario, load_options);
     const std::filesystem::path out = options.out.empty()
@@ -115,8 +112,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("run", "Run one scenario and write log.csv and summary.json");
   cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>)");
-  cmd->add_option("--mode", options->mode, "Override the scenario's mode")
-      ->check(CLI::IsMember({"kinematic", "physics"}));
+  add_mode_option(*cmd, options->mode, "Override the scenario's mode");
   cmd->add_flag("--allow-huge", options->allow_huge,
                 "Run a scenario of more than 1e9 physics steps");
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");

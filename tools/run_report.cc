@@ -4,8 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/atomic_file.h"
-#include "sim/summary_writer.h"
+#include "sim/io/atomic_file.h"
 #include "tools/plot_script.h"
 
 namespace wmr {
@@ -50,7 +49,7 @@ std::string run_report_markdown(const Scenario& scenario, const RunOutcome& outc
   md += "| scenario file | `" + scenario.source.string() + "` |\n";
   md += "| robot | " + scenario.robot.name + " |\n";
   md += std::string("| mode | ") + to_string(scenario.mode) + " |\n";
-  md += std::string("| controller | ") + to_string(scenario.controller.type) + " |\n";
+  md += "| controller | " + scenario.controller.type + " |\n";
   md += std::string("| feedback | ") + to_string(scenario.feedback) + " |\n";
   md += std::string("| status | **") + to_string(result.status) + "**" +
         (result.reason.empty() ? "" : ": " + result.reason) + " |\n";
@@ -59,7 +58,7 @@ std::string run_report_markdown(const Scenario& scenario, const RunOutcome& outc
   md += "| wall time | " + number(outcome.wall_time) + " s |\n\n";
 
   md += "## Metrics\n\n| metric | value | expect | verdict |\n| --- | ---: | --- | --- |\n";
-  for (const auto& [name, value] : metric_values(result.metrics)) {
+  for (const auto& [name, value] : metric_values(outcome.metrics)) {
     const auto check = std::find_if(outcome.checks.begin(), outcome.checks.end(),
                                     [&, n = name](const auto& c) { return c.metric == n; });
     md += "| `" + std::string(name) + "` | " + number(value) + " | ";

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/expectations.h"
-#include "sim/run_execution.h"
-#include "sim/scenario.h"
+#include "sim/run/expectations.h"
+#include "sim/execution/run_execution.h"
+#include "sim/scenario/scenario.h"
 
 namespace wmr {
 

@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "sim/input_error.h"
+#include "sim/io/input_error.h"
 
 namespace wmr {
 namespace {

@@ -14,15 +14,13 @@
 #include <optional>
 #include <vector>
 
-#include "sim/atomic_file.h"
-#include "sim/expectations.h"
-#include "sim/input_error.h"
-#include "sim/plant_factory.h"
-#include "sim/run_execution.h"
-#include "sim/run_loop.h"
-#include "sim/summary_writer.h"
-#include "sim/sweep_loader.h"
-#include "sim/sweep_results.h"
+#include "sim/io/atomic_file.h"
+#include "sim/run/expectations.h"
+#include "sim/io/input_error.h"
+#include "sim/execution/run_execution.h"
+#include "sim/run/simulation.h"
+#include "sim/scenario/sweep_loader.h"
+#include "sim/scenario/sweep_results.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
 #include "tools/shard_selection.h"
@@ -61,24 +59,18 @@ int run_in_worker(const SweepRun& run, const std::filesystem::path& out, bool ke
   std::string status;
   std::optional<Metrics> metrics;
   try {
-    RunResult result;
+    // Without --keep-logs, metrics only: no log.csv or summary.json per run, which at
+    // 1000s of runs would cost more disk and time than the table they feed.
+    std::filesystem::path folder;
     if (keep_logs) {
-      char folder[32];
-      std::snprintf(folder, sizeof folder, "%06llu", static_cast<unsigned long long>(run.index));
-      result = execute_run(run.scenario, out / "runs" / folder, {}, stop).result;
-    } else {
-      // Metrics only: no log.csv or summary.json per run, which at 1000s of runs
-      // would cost more disk and time than the table they feed.
-      Simulation simulation(run.scenario, make_plant(run.scenario));
-      result = simulation.run({}, stop);
-      if (result.status == RunStatus::kOk &&
-          !all_passed(evaluate_expectations(run.scenario.expect, result.metrics))) {
-        result.status = RunStatus::kThresholdMissed;
-      }
+      char name[32];
+      std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(run.index));
+      folder = out / "runs" / name;
     }
-    if (result.status == RunStatus::kInterrupted) return kWorkerInterrupted;
-    status = to_string(result.status);
-    metrics = result.metrics;
+    const RunOutcome outcome = execute_run(run.scenario, folder, {}, stop);
+    if (outcome.result.status == RunStatus::kInterrupted) return kWorkerInterrupted;
+    status = to_string(outcome.result.status);
+    metrics = outcome.metrics;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
                  static_cast<unsigned long long>(run.index), e.what());

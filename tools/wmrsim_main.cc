@@ -6,6 +6,7 @@
 #include "tools/compare_command.h"
 #include "tools/exit_codes.h"
 #include "tools/merge_command.h"
+#include "tools/reference_command.h"
 #include "tools/run_command.h"
 #include "tools/sweep_command.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   wmr::add_compare_command(app, exit_code);
   wmr::add_sweep_command(app, exit_code);
   wmr::add_merge_command(app, exit_code);
+  wmr::add_reference_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "sim/log_writer.h"
-#include "sim/physics_plant.h"
-#include "sim/plant_factory.h"
-#include "sim/run_loop.h"
-#include "sim/scenario_loader.h"
+#include "sim/io/log_writer.h"
+#include "sim/bullet/physics_plant.h"
+#include "sim/execution/plant_factory.h"
+#include "sim/execution/run_execution.h"
+#include "sim/scenario/scenario_loader.h"
 
 namespace {
 
@@ -43,15 +43,14 @@ int main(int argc, char** argv) {
   wmr::ScenarioLoadOptions options;
   options.mode_override = wmr::PlantMode::kPhysics;
   const wmr::Scenario scenario = wmr::load_scenario(scenario_file, options);
-  const long steps = wmr::total_steps(scenario);
+  const long steps = wmr::total_steps(wmr::run_config(scenario));
   const auto log_path = std::filesystem::temp_directory_path() / "wmrsim_benchmark_log.csv";
 
   // PlantState holds the torques of the step just taken: replay them shifted by one.
   TorqueRecorder recorder;
   {
-    wmr::Simulation simulation(scenario, wmr::make_plant(scenario));
     wmr::RunObserver* observers[] = {&recorder};
-    simulation.run(observers);
+    wmr::make_simulation(scenario)->run(observers);
   }
   recorder.torques.erase(recorder.torques.begin());
   recorder.torques.emplace_back(recorder.torques.back());
@@ -63,15 +62,14 @@ int main(int argc, char** argv) {
     {
       const auto start = Clock::now();
       wmr::LogWriter log(log_path, scenario.log.rate);
-      wmr::Simulation simulation(scenario, wmr::make_plant(scenario));
       wmr::RunObserver* observers[] = {&log};
-      simulation.run(observers);
+      wmr::make_simulation(scenario)->run(observers);
       log.commit();
       best_loop = std::min(best_loop, seconds_since(start));
     }
     {
       const auto start = Clock::now();
-      wmr::PhysicsPlant plant(scenario);
+      wmr::PhysicsPlant plant(wmr::physics_plant_config(scenario));
       for (long k = 0; k < steps; ++k) {
         const auto& [left, right] = recorder.torques[static_cast<std::size_t>(k)];
         plant.set_joint_torques(left, right);

@@ -18,8 +18,8 @@
 #include "render/gl_context.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
-#include "sim/run_execution.h"
-#include "sim/scenario_loader.h"
+#include "sim/execution/run_execution.h"
+#include "sim/scenario/scenario_loader.h"
 
 namespace {
 

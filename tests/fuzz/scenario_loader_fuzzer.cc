@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/input_error.h"
-#include "sim/scenario_loader.h"
+#include "sim/io/input_error.h"
+#include "sim/scenario/scenario_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Anchored in scenarios/ so that the seed corpus's robot paths resolve.

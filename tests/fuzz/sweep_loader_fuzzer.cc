@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/input_error.h"
-#include "sim/sweep_loader.h"
+#include "sim/io/input_error.h"
+#include "sim/scenario/sweep_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Anchored in scenarios/sweeps/ so that the seed corpus's base paths resolve.

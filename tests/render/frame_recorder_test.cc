@@ -9,7 +9,7 @@
 #include <string>
 
 #include "render/png_writer.h"
-#include "sim/run_execution.h"
+#include "sim/execution/run_execution.h"
 #include "tests/render/render_test_support.h"
 
 namespace wmr {

@@ -6,7 +6,7 @@
 
 #include "render/rgb_image.h"
 #include "render/scene_renderer.h"
-#include "sim/scenario_loader.h"
+#include "sim/scenario/scenario_loader.h"
 
 namespace wmr::testing {
 

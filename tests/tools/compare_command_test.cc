@@ -63,15 +63,15 @@ TEST_F(CompareCommand, UnknownControllerIsBadInputAndWritesNothing) {
 
 TEST(ComparisonController, KeepsTheScenariosGainsForItsOwnLawAndDefaultsOthers) {
   Scenario s;
-  s.controller.type = ControllerType::kImprovedSmc;
-  s.controller.improved_smc.c = 1.5;
+  s.controller.type = "improved_smc";
+  s.controller.gains.set("c", 1.5);
   s.controller.period = 0.05;
-  const ControllerConfig own = comparison_controller(s, ControllerType::kImprovedSmc);
-  EXPECT_DOUBLE_EQ(own.improved_smc.c, 1.5);
-  const ControllerConfig kanayama = comparison_controller(s, ControllerType::kKanayama);
-  EXPECT_EQ(kanayama.type, ControllerType::kKanayama);
+  const ControllerConfig own = comparison_controller(s, "improved_smc");
+  EXPECT_DOUBLE_EQ(own.gains.number("c"), 1.5);
+  const ControllerConfig kanayama = comparison_controller(s, "kanayama");
+  EXPECT_EQ(kanayama.type, "kanayama");
   EXPECT_DOUBLE_EQ(kanayama.period, 0.05);
-  EXPECT_DOUBLE_EQ(kanayama.kanayama.ktheta, 2.0);  // 2 sqrt(ky): critically damped
+  EXPECT_DOUBLE_EQ(kanayama.gains.number("ktheta"), 2.0);  // 2 sqrt(ky): critically damped
 }
 
 TEST(ComparisonTable, RowsInOrderWithShortestNumbers) {

@@ -18,8 +18,8 @@
 #include <thread>
 #include <vector>
 
-#include "sim/input_error.h"
-#include "sim/sweep_seed.h"
+#include "sim/io/input_error.h"
+#include "sim/scenario/sweep_seed.h"
 #include "tests/tools/cli_test_support.h"
 #include "tools/shard_selection.h"
 

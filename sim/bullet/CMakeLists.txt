@@ -1,0 +1,14 @@
+# The robot in Bullet: URDF model and multibody builder, ground, DC motors, wheel-speed
+# drivers and the physics plant. No YAML.
+add_library(wmr_bullet
+  dc_motor.cc
+  ground_world.cc
+  physics_plant.cc
+  robot_model.cc
+  robot_model_cache.cc
+  urdf_multibody_builder.cc
+  wheel_speed_driver.cc)
+add_library(wmr::bullet ALIAS wmr_bullet)
+target_link_libraries(wmr_bullet
+  PUBLIC wmr::plant wmr::io PkgConfig::URDFDOM PkgConfig::BULLET
+  PRIVATE PkgConfig::TINYXML2 wmrsim_warnings)

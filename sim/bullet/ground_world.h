@@ -1,0 +1,53 @@
+#pragma once
+
+#include <memory>
+
+#include "sim/bullet/physics_config.h"
+
+class btCollisionObject;
+class btMultiBodyDynamicsWorld;
+
+namespace wmr {
+
+/// Coulomb coefficient of the ground at (x, y) [m]: the last friction patch that
+/// contains the point (bounds included), else physics.ground_friction.
+double ground_friction_at(const PhysicsConfig& physics, double x, double y);
+
+/// A Bullet multibody world with gravity -9.81 m/s^2 along z and a static ground plane
+/// z = 0 whose friction varies over the plane (PhysicsConfig::friction_patches).
+///
+/// Friction patches are applied per contact point, not as geometry: after collision
+/// detection and before the solver runs, every ground contact point gets
+///   mu = mu_other_body * ground_friction_at(x, y)   (x, y: the point on the ground),
+/// so Bullet's "product of the two coefficients" rule holds everywhere and a wheel
+/// crossing a patch edge meets no step or seam (thin boxes on the plane would add a
+/// second, overlapping contact and an edge to climb).
+///
+/// Determinism: the world, solver and ground are created fresh per instance, solver
+/// order randomisation stays off and overlapping pairs are sorted, so the same inputs
+/// give bit-identical results. Not thread-safe; one world per thread.
+class GroundWorld {
+ public:
+  /// Throws std::invalid_argument when dt <= 0, a friction is negative or a patch is
+  /// empty (x_min > x_max or y_min > y_max).
+  explicit GroundWorld(const PhysicsConfig& physics);
+  ~GroundWorld();
+  GroundWorld(const GroundWorld&) = delete;
+  GroundWorld& operator=(const GroundWorld&) = delete;
+
+  btMultiBodyDynamicsWorld& world();
+  const btMultiBodyDynamicsWorld& world() const;
+  const btCollisionObject& ground() const;
+  const PhysicsConfig& physics() const { return physics_; }
+
+  /// One physics step of physics.dt: stepSimulation(dt, 0, dt), i.e. exactly one
+  /// internal step, after which Bullet clears the applied forces and joint torques.
+  void step();
+
+ private:
+  struct Bullet;
+  PhysicsConfig physics_;
+  std::unique_ptr<Bullet> bullet_;
+};
+
+}  // namespace wmr

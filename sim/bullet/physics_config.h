@@ -1,0 +1,23 @@
+#pragma once
+
+#include <vector>
+
+namespace wmr {
+
+/// An axis-aligned rectangle of the ground with its own friction coefficient.
+struct FrictionPatch {
+  double x_min{0.0};     // [m]
+  double x_max{0.0};     // [m]
+  double y_min{0.0};     // [m]
+  double y_max{0.0};     // [m]
+  double friction{0.8};  // Coulomb coefficient of the ground there [-], >= 0
+};
+
+/// The world the robot drives in (dt also paces the kinematic plant).
+struct PhysicsConfig {
+  double dt{0.001};                             // physics step [s], > 0
+  double ground_friction{0.8};                  // Coulomb coefficient of the ground [-], >= 0
+  std::vector<FrictionPatch> friction_patches;  // later entries win where they overlap
+};
+
+}  // namespace wmr

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <memory>
+
+#include <optional>
+
+#include "controller/pose.h"
+#include "sim/bullet/dc_motor.h"
+#include "sim/bullet/ground_world.h"
+#include "sim/bullet/robot_model.h"
+#include "sim/bullet/urdf_multibody_builder.h"
+#include "sim/plant/plant.h"
+
+namespace wmr {
+
+/// What a PhysicsPlant is built from.
+struct PhysicsPlantConfig {
+  RobotModel robot;                      // the parsed URDF, drive joints and wheel radius
+  PhysicsConfig physics;                 // dt, ground friction and patches
+  MotorConfig motors;                    // both drive wheels' motor and driver
+  std::optional<PayloadConfig> payload;  // extra mass on the chassis
+  Pose2 initial_pose;                    // axle centre on the ground at t = 0 [m, m, rad]
+  BodyVelocity initial_velocity;         // at t = 0 [m/s, rad/s]
+};
+
+
+/// The robot in Bullet: a btMultiBody from the URDF on a ground plane with friction
+/// patches, each drive wheel turned by a DC motor (DcMotor) under a PI wheel-speed
+/// driver (WheelSpeedDriver).
+///
+/// One step(), of physics.dt:
+///   driver (every round(1 / (driver_rate dt)) steps, at least every step; speed
+///   feed-forward k_ff = k_e N; output window DcMotor::usable_voltage, so the current
+///   limit cannot wind its integral up)
+///     -> voltage -> motor -> wheel torque -> joint torque (applied once)
+///     -> stepSimulation(dt, 0, dt) -> state().
+///
+/// Actuation modes, chosen by the last setter called (the Plant interface's default is
+/// the driver):
+///   set_wheel_speed_setpoints  driver + motors (the run loop's mode)
+///   set_motor_voltages         motors at the given armature voltages, no driver
+///   set_joint_torques          bare world: the torques go straight to the joints, no
+///                              motor (currents and voltages report 0)
+/// All three take the "forward positive" wheel convention of WheelSpeeds; the URDF axis
+/// sign is handled here.
+///
+/// Initial state: config.initial_pose is the axle centre on the ground plane; the
+/// base is placed so that the drive wheels touch z = 0 and every joint is at 0 except a
+/// swivel (a joint of the base about its z axis, e.g. a caster), which is turned to
+/// trail along the initial velocity of its pivot. config.initial_velocity (v, w) sets
+/// the base velocity and the drive-wheel speeds (v -/+ w b/2) / r for rolling without
+/// slip; other joints start at rest (the caster wheel spins up from friction within a
+/// few steps; its inertia is 1e-4 of the robot's).
+///
+/// Deterministic: a fresh Bullet world per plant, fixed insertion order.
+/// Not thread-safe; distinct plants may run on distinct threads.
+class PhysicsPlant final : public Plant {
+ public:
+  /// Throws InputError for an invalid robot, physics or motor configuration.
+  explicit PhysicsPlant(const PhysicsPlantConfig& config,
+                        const MultibodyBuildOptions& options = MultibodyBuildOptions{});
+  ~PhysicsPlant() override;
+  PhysicsPlant(const PhysicsPlant&) = delete;
+  PhysicsPlant& operator=(const PhysicsPlant&) = delete;
+
+  void set_wheel_speed_setpoints(const WheelSpeeds& setpoints) override;
+  /// Open-loop armature voltages [V] (clamped to the supply), held until changed.
+  void set_motor_voltages(double left, double right);
+  /// Joint torques [N m], held until changed; bypasses driver and motors.
+  void set_joint_torques(double left, double right);
+
+  void step() override;
+  const PlantState& state() const override;
+
+  double time() const;  // simulated time since construction [s]
+  double dt() const;    // physics step [s]
+
+  /// The built robot and its world, for tests and diagnostics.
+  const UrdfMultibody& robot() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wmr

@@ -1,0 +1,385 @@
+#include "sim/bullet/urdf_multibody_builder.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+#include "sim/io/input_error.h"
+
+namespace wmr {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// A rigid contribution to a merged body, in the body (primary link) frame.
+struct MassPart {
+  double mass{0.0};  // [kg]
+  Vector3d com;      // [m]
+  Matrix3d inertia;  // about its own COM, body axes [kg m^2]
+};
+
+struct CollisionPart {
+  urdf::GeometrySharedPtr geometry;
+  Isometry3d pose_in_body;
+  bool drive_wheel{false};
+};
+
+// One Bullet body (the base or a link): a URDF link with its fixed descendants merged.
+struct BodyPlan {
+  std::string link_name;
+  int parent{-1};                   // plan index of the parent body, -1 for the base
+  urdf::JointConstSharedPtr joint;  // joint to the parent, null for the base
+  Isometry3d joint_in_parent_body{Isometry3d::Identity()};
+  std::vector<MassPart> masses;
+  std::vector<CollisionPart> collisions;
+  double mass{0.0};                                   // [kg]
+  Isometry3d inertial_frame{Isometry3d::Identity()};  // COM + principal axes in body frame
+  Vector3d principal_inertia{Vector3d::Zero()};       // [kg m^2]
+};
+
+Isometry3d to_isometry(const urdf::Pose& pose) {
+  const Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  Isometry3d t = Isometry3d::Identity();
+  t.linear() = q.normalized().toRotationMatrix();
+  t.translation() = Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+btTransform to_bullet(const Isometry3d& t) {
+  const Matrix3d& r = t.linear();
+  const btMatrix3x3 basis(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1),
+                          r(2, 2));
+  return btTransform(basis,
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+[[noreturn]] void fail(const RobotModel& robot, const std::string& what) {
+  std::ostringstream message;
+  message << robot.source.string() << ": " << what;
+  throw InputError(message.str());
+}
+
+bool is_moving_joint(int type) {
+  return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS ||
+         type == urdf::Joint::PRISMATIC;
+}
+
+class Planner {
+ public:
+  Planner(const RobotModel& robot) : robot_(robot) {}
+
+  std::vector<BodyPlan> plan() {
+    const urdf::LinkConstSharedPtr root = robot_.urdf->getRoot();
+    if (!root) fail(robot_, "URDF has no root link");
+    plans_.push_back(BodyPlan{});
+    plans_[0].link_name = root->name;
+    collect(*root, 0, Isometry3d::Identity());
+    return std::move(plans_);
+  }
+
+ private:
+  void collect(const urdf::Link& link, int body, const Isometry3d& link_in_body) {
+    const std::size_t index = static_cast<std::size_t>(body);
+    if (link.inertial && link.inertial->mass > 0.0) {
+      const urdf::Inertial& in = *link.inertial;
+      const Isometry3d inertial_in_body = link_in_body * to_isometry(in.origin);
+      Matrix3d local;
+      local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Matrix3d& r = inertial_in_body.linear();
+      plans_[index].masses.push_back(
+          {in.mass, inertial_in_body.translation(), r * local * r.transpose()});
+    }
+    const bool drive_wheel = link_is_drive_wheel(link);
+    for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+      if (!collision || !collision->geometry) continue;
+      plans_[index].collisions.push_back(
+          {collision->geometry, link_in_body * to_isometry(collision->origin), drive_wheel});
+    }
+    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+      const urdf::LinkConstSharedPtr child = robot_.urdf->getLink(joint->child_link_name);
+      if (!child) fail(robot_, "joint " + joint->name + ": child link missing");
+      const Isometry3d joint_in_body =
+          link_in_body * to_isometry(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        collect(*child, body, joint_in_body);
+      } else if (is_moving_joint(joint->type)) {
+        BodyPlan plan;
+        plan.link_name = child->name;
+        plan.parent = body;
+        plan.joint = joint;
+        plan.joint_in_parent_body = joint_in_body;
+        plans_.push_back(std::move(plan));
+        collect(*child, static_cast<int>(plans_.size()) - 1, Isometry3d::Identity());
+      } else {
+        fail(robot_, "joint " + joint->name +
+                         ": only fixed, continuous, revolute and prismatic joints are supported");
+      }
+    }
+  }
+
+  bool link_is_drive_wheel(const urdf::Link& link) const {
+    const urdf::JointConstSharedPtr parent = link.parent_joint;
+    return parent &&
+           (parent->name == robot_.drive_joints.left || parent->name == robot_.drive_joints.right);
+  }
+
+  const RobotModel& robot_;
+  std::vector<BodyPlan> plans_;
+};
+
+// Mass, COM and principal inertial frame of a merged body.
+void combine_mass(const RobotModel& robot, BodyPlan& plan) {
+  double mass = 0.0;
+  Vector3d weighted = Vector3d::Zero();
+  for (const MassPart& part : plan.masses) {
+    mass += part.mass;
+    weighted += part.mass * part.com;
+  }
+  if (!(mass > 0.0)) {
+    fail(robot, "link " + plan.link_name +
+                    ": a moving link (or the base) needs mass > 0 (got 0 after merging fixed "
+                    "children)");
+  }
+  const Vector3d com = weighted / mass;
+  Matrix3d inertia = Matrix3d::Zero();
+  for (const MassPart& part : plan.masses) {
+    const Vector3d p = part.com - com;
+    inertia +=
+        part.inertia + part.mass * (p.squaredNorm() * Matrix3d::Identity() - p * p.transpose());
+  }
+  Matrix3d axes = Matrix3d::Identity();
+  Vector3d principal = inertia.diagonal();
+  const double off_diagonal =
+      std::abs(inertia(0, 1)) + std::abs(inertia(0, 2)) + std::abs(inertia(1, 2));
+  if (off_diagonal > 1e-12 * inertia.trace()) {
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> solver(inertia);
+    axes = solver.eigenvectors();
+    principal = solver.eigenvalues();
+    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+  }
+  if (!(principal.minCoeff() > 0.0)) {
+    std::ostringstream what;
+    what << "link " << plan.link_name << ": inertia is not positive definite (principal moments "
+         << principal.transpose() << ")";
+    fail(robot, what.str());
+  }
+  plan.mass = mass;
+  plan.principal_inertia = principal;
+  plan.inertial_frame = Isometry3d::Identity();
+  plan.inertial_frame.linear() = axes;
+  plan.inertial_frame.translation() = com;
+}
+
+btVector3 to_bullet(const Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<PayloadConfig>& payload,
+                             const btTransform& base_link_in_world,
+                             const MultibodyBuildOptions& options, btMultiBodyDynamicsWorld& world)
+    : world_(&world) {
+  if (!robot.urdf) fail(robot, "robot model holds no parsed URDF");
+  for (const std::string& name : {robot.drive_joints.left, robot.drive_joints.right}) {
+    const urdf::JointConstSharedPtr joint = robot.urdf->getJoint(name);
+    if (!joint) fail(robot, "drive joint " + name + " not found");
+    if (joint->type != urdf::Joint::CONTINUOUS && joint->type != urdf::Joint::REVOLUTE) {
+      fail(robot, "drive joint " + name + ": must be continuous or revolute");
+    }
+  }
+
+  std::vector<BodyPlan> plans = Planner(robot).plan();
+  if (payload && payload->mass > 0.0) {
+    const Vector3d inertia(payload->inertia[0], payload->inertia[1], payload->inertia[2]);
+    plans[0].masses.push_back(
+        {payload->mass, Vector3d(payload->position[0], payload->position[1], payload->position[2]),
+         inertia.asDiagonal()});
+  }
+  for (BodyPlan& plan : plans) combine_mass(robot, plan);
+
+  const int link_count = static_cast<int>(plans.size()) - 1;
+  body_ = std::make_unique<btMultiBody>(link_count, plans[0].mass,
+                                        to_bullet(plans[0].principal_inertia),
+                                        /*fixedBase=*/false, /*canSleep=*/false);
+  base_inertial_frame_ = to_bullet(plans[0].inertial_frame);
+  body_->setBaseWorldTransform(base_link_in_world * base_inertial_frame_);
+
+  joint_names_.resize(static_cast<std::size_t>(link_count));
+  link_in_base_.resize(static_cast<std::size_t>(link_count));
+  axis_in_joint_.resize(static_cast<std::size_t>(link_count));
+  for (int i = 1; i <= link_count; ++i) {
+    const BodyPlan& plan = plans[static_cast<std::size_t>(i)];
+    const BodyPlan& parent = plans[static_cast<std::size_t>(plan.parent)];
+    const int link = i - 1;
+    const std::size_t slot = static_cast<std::size_t>(link);
+    // The construction of Bullet's own URDF importer (URDF2Bullet): link frames are
+    // principal inertial frames, the joint frame sits between them.
+    const btTransform parent_to_joint = to_bullet(plan.joint_in_parent_body);
+    const btTransform offset_in_parent =
+        to_bullet(parent.inertial_frame).inverse() * parent_to_joint;
+    const btTransform offset_in_this = to_bullet(plan.inertial_frame).inverse();
+    const btQuaternion rot_parent_to_this =
+        offset_in_this.getRotation() * offset_in_parent.inverse().getRotation();
+    const urdf::Vector3& a = plan.joint->axis;
+    const btVector3 axis = btVector3(a.x, a.y, a.z).normalized();
+    const btVector3 axis_in_this = quatRotate(offset_in_this.getRotation(), axis);
+    const int parent_link = plan.parent - 1;
+    const btVector3 inertia = to_bullet(plan.principal_inertia);
+    if (plan.joint->type == urdf::Joint::PRISMATIC) {
+      body_->setupPrismatic(link, plan.mass, inertia, parent_link, rot_parent_to_this, axis_in_this,
+                            offset_in_parent.getOrigin(), -offset_in_this.getOrigin(), true);
+    } else {
+      body_->setupRevolute(link, plan.mass, inertia, parent_link, rot_parent_to_this, axis_in_this,
+                           offset_in_parent.getOrigin(), -offset_in_this.getOrigin(), true);
+    }
+    joint_names_[slot] = plan.joint->name;
+    axis_in_joint_[slot] = axis;
+    link_in_base_[slot] = (parent_link < 0 ? btTransform::getIdentity()
+                                           : link_in_base_[static_cast<std::size_t>(parent_link)]) *
+                          parent_to_joint;
+    if (plan.joint->name == robot.drive_joints.left) left_wheel_link_ = link;
+    if (plan.joint->name == robot.drive_joints.right) right_wheel_link_ = link;
+  }
+  body_->finalizeMultiDof();
+  body_->setCanSleep(false);
+  body_->setLinearDamping(0.0);
+  body_->setAngularDamping(0.0);
+  body_->setMaxCoordinateVelocity(options.max_coordinate_velocity);
+  body_->setHasSelfCollision(false);
+  body_->setUseGyroTerm(true);
+
+  left_wheel_sign_ = joint_axis_in_base(left_wheel_link_).y() >= 0.0 ? 1.0 : -1.0;
+  right_wheel_sign_ = joint_axis_in_base(right_wheel_link_).y() >= 0.0 ? 1.0 : -1.0;
+
+  // Colliders: one compound per body, children placed relative to its inertial frame.
+  for (int i = 0; i <= link_count; ++i) {
+    const BodyPlan& plan = plans[static_cast<std::size_t>(i)];
+    if (plan.collisions.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+    bool soft = false;
+    for (const CollisionPart& part : plan.collisions) {
+      std::unique_ptr<btCollisionShape> shape;
+      const urdf::Geometry& geometry = *part.geometry;
+      const bool wheel_sphere =
+          part.drive_wheel && options.wheel_contact == WheelContactModel::kSphere;
+      if (geometry.type == urdf::Geometry::BOX) {
+        const urdf::Vector3& d = dynamic_cast<const urdf::Box&>(geometry).dim;
+        shape = std::make_unique<btBoxShape>(btVector3(d.x / 2, d.y / 2, d.z / 2));
+        shape->setMargin(options.collision_margin);
+      } else if (geometry.type == urdf::Geometry::CYLINDER) {
+        const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
+        if (wheel_sphere) {
+          shape = std::make_unique<btSphereShape>(cylinder.radius);
+        } else {
+          shape = std::make_unique<btCylinderShapeZ>(
+              btVector3(cylinder.radius, cylinder.radius, cylinder.length / 2));
+          shape->setMargin(options.collision_margin);
+          soft = soft ||
+                 (part.drive_wheel && options.wheel_contact == WheelContactModel::kSoftCylinder);
+        }
+      } else if (geometry.type == urdf::Geometry::SPHERE) {
+        shape = std::make_unique<btSphereShape>(dynamic_cast<const urdf::Sphere&>(geometry).radius);
+      } else {
+        fail(robot, "link " + plan.link_name +
+                        ": mesh collision geometry is not supported (use box, cylinder or sphere)");
+      }
+      compound->addChildShape(to_bullet(plan.inertial_frame.inverse() * part.pose_in_body),
+                              shape.get());
+      shapes_.push_back(std::move(shape));
+    }
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(options.collider_friction);
+    collider->setRestitution(0.0);
+    collider->setRollingFriction(0.0);
+    collider->setSpinningFriction(0.0);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    if (soft) {
+      collider->setContactStiffnessAndDamping(options.wheel_contact_stiffness,
+                                              options.wheel_contact_damping);
+    }
+    if (i == 0) {
+      body_->setBaseCollider(collider.get());
+    } else {
+      body_->getLink(i - 1).m_collider = collider.get();
+    }
+    shapes_.push_back(std::move(compound));
+    colliders_.push_back(std::move(collider));
+  }
+  update_transforms();
+  world.addMultiBody(body_.get());
+  for (const auto& collider : colliders_) {
+    world.addCollisionObject(collider.get(), btBroadphaseProxy::DefaultFilter,
+                             btBroadphaseProxy::AllFilter);
+  }
+  for (int link = 0; link < link_count; ++link) {
+    const BodyPlan& plan = plans[static_cast<std::size_t>(link + 1)];
+    if (plan.joint->type == urdf::Joint::CONTINUOUS || !plan.joint->limits) continue;
+    const double lower = plan.joint->limits->lower;
+    const double upper = plan.joint->limits->upper;
+    if (!(lower < upper)) continue;  // urdfdom's 0..0 default: no limit was given
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(body_.get(), link, lower, upper);
+    world.addMultiBodyConstraint(limit.get());
+    joint_limits_.push_back(std::move(limit));
+  }
+}
+
+UrdfMultibody::~UrdfMultibody() {
+  for (const auto& limit : joint_limits_) world_->removeMultiBodyConstraint(limit.get());
+  for (const auto& collider : colliders_) world_->removeCollisionObject(collider.get());
+  if (body_) world_->removeMultiBody(body_.get());
+}
+
+btTransform UrdfMultibody::base_link_world_transform() const {
+  return body_->getBaseWorldTransform() * base_inertial_frame_.inverse();
+}
+
+std::optional<int> UrdfMultibody::link_of_joint(const std::string& joint_name) const {
+  for (std::size_t i = 0; i < joint_names_.size(); ++i) {
+    if (joint_names_[i] == joint_name) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+btVector3 UrdfMultibody::joint_axis_in_base(int link) const {
+  const std::size_t slot = static_cast<std::size_t>(link);
+  return link_in_base_[slot].getBasis() * axis_in_joint_[slot];
+}
+
+btVector3 UrdfMultibody::joint_pivot_in_base(int link) const {
+  return link_in_base_[static_cast<std::size_t>(link)].getOrigin();
+}
+
+int UrdfMultibody::parent_link(int link) const { return body_->getParent(link); }
+
+std::optional<int> UrdfMultibody::link_of_collider(const btCollisionObject* object) const {
+  const btMultiBodyLinkCollider* collider = btMultiBodyLinkCollider::upcast(object);
+  if (collider == nullptr || collider->m_multiBody != body_.get()) return std::nullopt;
+  return collider->m_link;
+}
+
+double UrdfMultibody::total_mass() const {
+  double mass = body_->getBaseMass();
+  for (int i = 0; i < body_->getNumLinks(); ++i) mass += body_->getLinkMass(i);
+  return mass;
+}
+
+void UrdfMultibody::update_transforms() {
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  body_->forwardKinematics(world_to_local, local_origin);
+  body_->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+}
+
+}  // namespace wmr

@@ -1,0 +1,128 @@
+#pragma once
+
+#include <LinearMath/btTransform.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/bullet/payload_config.h"
+#include "sim/bullet/robot_model.h"
+
+class btCollisionObject;
+class btCollisionShape;
+class btMultiBody;
+class btMultiBodyConstraint;
+class btMultiBodyDynamicsWorld;
+class btMultiBodyLinkCollider;
+
+namespace wmr {
+
+/// How the drive wheels touch the ground.
+/// Measured on the paper robot (tests/sim/physics_straight_line_test.cc and the turn in
+/// physics_rolling_test.cc): heading drift over 5 m under equal torques is 8.0 deg for the
+/// rigid cylinder, 0.02-0.06 deg for the soft cylinder and < 0.001 deg for the sphere; on a
+/// 1 m circle the soft cylinder shows a steady 2.5 % / 1.5 % slip ratio (its contact
+/// sits on a rim 0.02 m from the mid-plane, so it rolls on a path 0.02 m off the wheel's,
+/// and its normal forces flicker between the rims) where the sphere shows 0.0 %. Hence
+/// the sphere is the default.
+enum class WheelContactModel {
+  kSphere,         // a rigid sphere of the cylinder's radius: one contact point under the hub
+  kSoftCylinder,   // the URDF cylinder with compliant contact (stiffness, damping below)
+  kRigidCylinder,  // the URDF cylinder, rigid: contact flips between the rims (kept to
+                   // measure that veer, not for use)
+};
+
+struct MultibodyBuildOptions {
+  WheelContactModel wheel_contact{WheelContactModel::kSphere};
+  double wheel_contact_stiffness{5e5};     // [N/m], soft cylinder only (3e5-1e6 works)
+  double wheel_contact_damping{4e3};       // [N s/m], soft cylinder only (3e3-5e3 works)
+  double collider_friction{1.0};           // robot side of mu = mu_robot * mu_ground [-]
+  double max_coordinate_velocity{1000.0};  // joint speed clamp [rad/s] (Bullet: 100)
+  double collision_margin{0.001};          // box and cylinder margin [m] (Bullet's 0.04 exceeds the
+                                           // paper wheel's 0.02 m half-width)
+};
+
+/// A URDF robot as a floating-base btMultiBody inside a world, owning its shapes,
+/// colliders and joint-limit constraints (removed from the world on destruction; the
+/// world must outlive this object).
+///
+/// Built from urdfdom, depth first in urdfdom's child order (deterministic):
+/// - the root link is the base; continuous and revolute joints become revolute links
+///   (revolute limits as btMultiBodyJointLimitConstraint), prismatic joints prismatic
+///   links; fixed joints are merged into their parent: masses add, the COM is the mass
+///   average, inertias are moved to the common COM by the parallel-axis theorem,
+///   c = sum m_k c_k / M,  I = sum R_k I_k R_k^T + m_k (|p_k|^2 E - p_k p_k^T),  p_k = c_k - c,
+///   and collision shapes keep their pose in the merged frame;
+/// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
+///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
+/// - an optional payload adds a point-like rigid mass to the base (same merge rule);
+/// - boxes, cylinders and spheres become colliders; meshes are rejected;
+/// - damping 0, no sleeping, self-collision off, restitution 0, no rolling friction.
+/// Joint <dynamics> (damping, friction) is ignored: motor friction lives in DcMotor.
+class UrdfMultibody {
+ public:
+  /// `base_link_in_world`: pose of the root link frame. Throws InputError naming the
+  /// link or joint for: a drive joint missing or not continuous/revolute, a floating or
+  /// planar joint, a moving link (or the base) without mass, a mesh collider, a
+  /// non-positive-definite merged inertia.
+  UrdfMultibody(const RobotModel& robot, const std::optional<PayloadConfig>& payload,
+                const btTransform& base_link_in_world, const MultibodyBuildOptions& options,
+                btMultiBodyDynamicsWorld& world);
+  ~UrdfMultibody();
+  UrdfMultibody(const UrdfMultibody&) = delete;
+  UrdfMultibody& operator=(const UrdfMultibody&) = delete;
+
+  btMultiBody& body() { return *body_; }
+  const btMultiBody& body() const { return *body_; }
+
+  /// Bullet link indices of the drive wheels.
+  int left_wheel_link() const { return left_wheel_link_; }
+  int right_wheel_link() const { return right_wheel_link_; }
+  /// +1 when a positive joint rotation rolls that wheel forward (axis along +y of the
+  /// base), -1 when the URDF axis points the other way.
+  double left_wheel_sign() const { return left_wheel_sign_; }
+  double right_wheel_sign() const { return right_wheel_sign_; }
+
+  /// Pose of the base's Bullet frame (its principal inertial frame) in the root link frame.
+  const btTransform& base_inertial_frame() const { return base_inertial_frame_; }
+  /// Pose of the root link frame in the world.
+  btTransform base_link_world_transform() const;
+
+  /// Bullet link index of a URDF joint that became a link; nullopt for merged/unknown.
+  std::optional<int> link_of_joint(const std::string& joint_name) const;
+  /// Axis of a link's joint in the root link frame at zero joint positions.
+  btVector3 joint_axis_in_base(int link) const;
+  /// Pivot of a link's joint in the root link frame at zero joint positions [m].
+  btVector3 joint_pivot_in_base(int link) const;
+  /// Parent Bullet link index (-1: base).
+  int parent_link(int link) const;
+
+  /// Bullet link index (-1: base) when `object` is one of this robot's colliders.
+  std::optional<int> link_of_collider(const btCollisionObject* object) const;
+
+  double total_mass() const;  // [kg], payload included
+
+  /// Recomputes the link and collider transforms after joint positions or the base pose
+  /// were set directly.
+  void update_transforms();
+
+ private:
+  btMultiBodyDynamicsWorld* world_;
+  std::unique_ptr<btMultiBody> body_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
+  std::vector<std::string> joint_names_;   // per Bullet link
+  std::vector<btTransform> link_in_base_;  // per Bullet link: its joint frame in the root
+                                           // link frame at zero joint positions
+  std::vector<btVector3> axis_in_joint_;   // per Bullet link: joint axis in its joint frame
+  btTransform base_inertial_frame_;
+  int left_wheel_link_{-1};
+  int right_wheel_link_{-1};
+  double left_wheel_sign_{1.0};
+  double right_wheel_sign_{1.0};
+};
+
+}  // namespace wmr

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <memory>
+
+#include "sim/bullet/physics_plant.h"
+#include "sim/plant/plant.h"
+#include "sim/scenario/scenario.h"
+
+namespace wmr {
+
+/// The plant of the scenario's mode: the kinematic model or the Bullet robot.
+/// Throws InputError when the robot or its configuration cannot be built.
+std::unique_ptr<Plant> make_plant(const Scenario& scenario);
+
+/// The Bullet plant's part of a scenario.
+PhysicsPlantConfig physics_plant_config(const Scenario& scenario);
+
+}  // namespace wmr

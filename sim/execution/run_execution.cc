@@ -1,0 +1,71 @@
+#include "sim/execution/run_execution.h"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+
+#include "sim/execution/plant_factory.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/log_writer.h"
+#include "sim/run/metrics_observer.h"
+
+namespace wmr {
+
+RunDescription describe_run(const Scenario& scenario) {
+  return {scenario.name,
+          scenario.source.string(),
+          scenario.robot.name,
+          to_string(scenario.mode),
+          scenario.controller.type,
+          to_string(scenario.feedback),
+          scenario.seed,
+          scenario.physics.dt,
+          scenario.controller.period};
+}
+
+std::unique_ptr<Simulation> make_simulation(const Scenario& scenario) {
+  return std::make_unique<Simulation>(run_config(scenario), make_plant(scenario),
+                                      make_reference_trajectory(scenario.trajectory),
+                                      make_controller(scenario.controller));
+}
+
+RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& out,
+                       std::span<RunObserver* const> extra_observers,
+                       const std::atomic<bool>* stop) {
+  const std::unique_ptr<Simulation> simulation = make_simulation(scenario);
+  const bool writes = !out.empty();
+  if (writes) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec || !std::filesystem::is_directory(out)) {
+      throw OutputError(out.string() + ": cannot create the output folder" +
+                        (ec ? " (" + ec.message() + ")" : std::string()));
+    }
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  std::optional<LogWriter> log;
+  MetricsObserver metrics(scenario.metrics.settling_tolerance);
+  std::vector<RunObserver*> observers{&metrics};
+  if (writes) observers.push_back(&log.emplace(out / "log.csv", scenario.log.rate));
+  observers.insert(observers.end(), extra_observers.begin(), extra_observers.end());
+
+  RunOutcome outcome;
+  outcome.result = simulation->run(observers, stop);
+  outcome.metrics = metrics.finish();
+  outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);
+  if (outcome.result.status == RunStatus::kOk && !all_passed(outcome.checks)) {
+    outcome.result.status = RunStatus::kThresholdMissed;
+  }
+  outcome.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (writes) {
+    const std::string summary = summary_json(describe_run(scenario), outcome.result,
+                                             outcome.metrics, outcome.checks, outcome.wall_time);
+    log->commit();
+    write_file_atomically(out / "summary.json", summary);
+  }
+  return outcome;
+}
+
+}  // namespace wmr

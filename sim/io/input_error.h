@@ -1,0 +1,55 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace wmr {
+
+/// Where in an input file something is wrong, and what.
+struct InputLocation {
+  std::filesystem::path file;
+  int line{0};                       // 1-based; 0 when unknown (then column is ignored)
+  int column{0};                     // 1-based
+  std::string key_path;              // e.g. "controller.gains.h1"; "" for the whole document
+  std::string message;               // what is wrong, e.g. "must be > 0"
+  std::optional<std::string> value;  // the offending value as written, when there is one
+};
+
+/// Bad input: a file, key or value the user must fix (exit code 2). The message is
+/// complete, e.g. "scenario.yaml:4:7: physics.dt: must be > 0 (got -0.001)"; a located
+/// error also keeps its parts, so that a caller can place it elsewhere (a sweep puts a
+/// base scenario's error at the override that caused it).
+class InputError : public std::runtime_error {
+ public:
+  /// An error whose text is already complete (e.g. "robot.urdf: link wheel: ...").
+  explicit InputError(const std::string& text) : std::runtime_error(text) {}
+  /// "FILE:LINE:COL: key.path: message (got value)".
+  explicit InputError(InputLocation where)
+      : std::runtime_error(format(where)), where_(std::move(where)) {}
+
+  /// The parts of a located error; nullopt for a free-text one.
+  const std::optional<InputLocation>& location() const { return where_; }
+
+  /// "FILE:LINE:COL" ("FILE" when the line is unknown).
+  static std::string place(const InputLocation& where) {
+    if (where.line <= 0) return where.file.string();
+    return where.file.string() + ":" + std::to_string(where.line) + ":" +
+           std::to_string(where.column);
+  }
+  /// "key.path: message (got value)": the error without its place.
+  static std::string unplaced(const InputLocation& where) {
+    return (where.key_path.empty() ? std::string("(document)") : where.key_path) + ": " +
+           where.message + (where.value ? " (got " + *where.value + ")" : std::string());
+  }
+
+ private:
+  static std::string format(const InputLocation& where) {
+    return place(where) + ": " + unplaced(where);
+  }
+
+  std::optional<InputLocation> where_;
+};
+
+}  // namespace wmr

@@ -1,0 +1,36 @@
+#include "sim/io/number_text.h"
+
+#include <array>
+#include <charconv>
+#include <sstream>
+
+namespace wmr {
+namespace {
+
+// Room for any double in its shortest form ("-2.2250738585072014e-308" is 24 chars).
+using ShortestBuffer = std::array<char, 32>;
+
+std::size_t format_shortest(ShortestBuffer& text, double value) {
+  const auto [end, error] = std::to_chars(text.data(), text.data() + text.size(), value);
+  return static_cast<std::size_t>(end - text.data());
+}
+
+}  // namespace
+
+std::string shortest_text(double value) {
+  ShortestBuffer text{};
+  return std::string(text.data(), format_shortest(text, value));
+}
+
+void write_shortest(std::ostream& out, double value) {
+  ShortestBuffer text{};
+  out.write(text.data(), static_cast<std::streamsize>(format_shortest(text, value)));
+}
+
+std::string readable_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace wmr

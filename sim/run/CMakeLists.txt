@@ -1,0 +1,13 @@
+# The stepping loop and what it feeds: encoders, odometry, divergence, metrics and
+# expectations. No YAML, no Bullet.
+add_library(wmr_run
+  divergence_monitor.cc
+  encoder_model.cc
+  expectations.cc
+  metrics.cc
+  metrics_observer.cc
+  odometry_estimator.cc
+  simulation.cc
+  step_record.cc)
+add_library(wmr::run ALIAS wmr_run)
+target_link_libraries(wmr_run PUBLIC wmr::plant PRIVATE wmrsim_warnings)

@@ -1,0 +1,45 @@
+#include "sim/run/encoder_model.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace wmr {
+
+EncoderModel::EncoderModel(int counts_per_revolution, double noise_counts,
+                           double missed_count_probability, std::uint64_t seed,
+                           double initial_angle)
+    : counts_per_revolution_(counts_per_revolution),
+      noise_counts_(noise_counts),
+      missed_count_probability_(missed_count_probability),
+      random_(seed),
+      last_true_counts_(0) {
+  last_true_counts_ = quantised(initial_angle);
+}
+
+std::int64_t EncoderModel::quantised(double wheel_angle) const {
+  return static_cast<std::int64_t>(
+      std::floor(wheel_angle / (2.0 * std::numbers::pi) * counts_per_revolution_));
+}
+
+std::int64_t EncoderModel::read(double wheel_angle) {
+  const std::int64_t true_counts = quantised(wheel_angle);
+  const std::int64_t delta = true_counts - last_true_counts_;
+  last_true_counts_ = true_counts;
+  if (missed_count_probability_ > 0.0 && delta != 0) {
+    std::binomial_distribution<std::int64_t> lost(delta < 0 ? -delta : delta,
+                                                  missed_count_probability_);
+    missed_ += delta < 0 ? -lost(random_) : lost(random_);
+  }
+  std::int64_t reading = true_counts - missed_;
+  if (noise_counts_ > 0.0) {
+    std::normal_distribution<double> jitter(0.0, noise_counts_);
+    reading += static_cast<std::int64_t>(std::llround(jitter(random_)));
+  }
+  return reading;
+}
+
+double EncoderModel::counts_to_angle(std::int64_t counts) const {
+  return static_cast<double>(counts) * 2.0 * std::numbers::pi / counts_per_revolution_;
+}
+
+}  // namespace wmr

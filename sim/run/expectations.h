@@ -1,0 +1,35 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/run/metrics.h"
+
+namespace wmr {
+
+/// One `expect:` entry: bounds on a summary metric (either or both set).
+struct MetricExpectation {
+  std::string metric;
+  std::optional<double> max;
+  std::optional<double> min;
+};
+
+
+/// The verdict on one `expect:` entry.
+struct ExpectationResult {
+  std::string metric;
+  std::optional<double> max;
+  std::optional<double> min;
+  double value{0.0};
+  bool passed{false};  // min <= value <= max for the bounds given; false for NaN
+};
+
+/// Evaluates every expectation against the metrics.
+/// REQUIRES: each expectation names a metric in metric_names() (the loader checks).
+std::vector<ExpectationResult> evaluate_expectations(
+    const std::vector<MetricExpectation>& expectations, const Metrics& metrics);
+
+bool all_passed(const std::vector<ExpectationResult>& results);
+
+}  // namespace wmr

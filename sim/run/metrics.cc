@@ -1,0 +1,91 @@
+#include "sim/run/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controller/angle.h"
+
+namespace wmr {
+
+std::vector<std::pair<std::string_view, double>> metric_values(const Metrics& m) {
+  return {{"rms_position_error_m", m.rms_position_error_m},
+          {"max_position_error_m", m.max_position_error_m},
+          {"final_position_error_m", m.final_position_error_m},
+          {"rms_heading_error_rad", m.rms_heading_error_rad},
+          {"max_heading_error_rad", m.max_heading_error_rad},
+          {"final_heading_error_rad", m.final_heading_error_rad},
+          {"settling_time_s", m.settling_time_s},
+          {"max_lateral_velocity_mps", m.max_lateral_velocity_mps},
+          {"max_slip_ratio", m.max_slip_ratio},
+          {"odometry_drift_m", m.odometry_drift_m},
+          {"max_odometry_drift_m", m.max_odometry_drift_m},
+          {"control_total_variation", m.control_total_variation},
+          {"saturated_steps", m.saturated_steps},
+          {"guarded_denominator_steps", m.guarded_denominator_steps},
+          {"max_motor_current_a", m.max_motor_current_a},
+          {"max_wheel_torque_nm", m.max_wheel_torque_nm}};
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, value] : metric_values(Metrics{})) out.emplace_back(name);
+    return out;
+  }();
+  return names;
+}
+
+MetricsAccumulator::MetricsAccumulator(double settling_tolerance)
+    : settling_tolerance_(settling_tolerance) {}
+
+void MetricsAccumulator::add_physics_step(const PlantState& s) {
+  Metrics& m = metrics_;
+  m.max_lateral_velocity_mps = std::max(m.max_lateral_velocity_mps, std::abs(s.v_lat));
+  m.max_slip_ratio = std::max({m.max_slip_ratio, std::abs(s.slip_l), std::abs(s.slip_r)});
+  m.max_motor_current_a =
+      std::max({m.max_motor_current_a, std::abs(s.motor_current_l), std::abs(s.motor_current_r)});
+  m.max_wheel_torque_nm =
+      std::max({m.max_wheel_torque_nm, std::abs(s.torque_l), std::abs(s.torque_r)});
+}
+
+void MetricsAccumulator::add_command(const BodyVelocity& command, bool saturated,
+                                     bool denominator_guarded) {
+  if (has_previous_command_) {
+    metrics_.control_total_variation +=
+        std::abs(command.v - previous_command_.v) + std::abs(command.w - previous_command_.w);
+  }
+  previous_command_ = command;
+  has_previous_command_ = true;
+  if (saturated) metrics_.saturated_steps += 1.0;
+  if (denominator_guarded) metrics_.guarded_denominator_steps += 1.0;
+}
+
+void MetricsAccumulator::add_pose_sample(double t, const Pose2& reference, const Pose2& truth,
+                                         const Pose2& odometry) {
+  Metrics& m = metrics_;
+  const double position_error = std::hypot(reference.x - truth.x, reference.y - truth.y);
+  const double heading_error = std::abs(wrap_angle(reference.theta - truth.theta));
+  const double drift = std::hypot(odometry.x - truth.x, odometry.y - truth.y);
+  sum_position_error_sq_ += position_error * position_error;
+  sum_heading_error_sq_ += heading_error * heading_error;
+  ++pose_samples_;
+  m.max_position_error_m = std::max(m.max_position_error_m, position_error);
+  m.max_heading_error_rad = std::max(m.max_heading_error_rad, heading_error);
+  m.max_odometry_drift_m = std::max(m.max_odometry_drift_m, drift);
+  m.final_position_error_m = position_error;
+  m.final_heading_error_rad = heading_error;
+  m.odometry_drift_m = drift;
+  if (position_error > settling_tolerance_) m.settling_time_s = t;
+}
+
+Metrics MetricsAccumulator::finish() const {
+  Metrics m = metrics_;
+  if (pose_samples_ > 0) {
+    const auto n = static_cast<double>(pose_samples_);
+    m.rms_position_error_m = std::sqrt(sum_position_error_sq_ / n);
+    m.rms_heading_error_rad = std::sqrt(sum_heading_error_sq_ / n);
+  }
+  return m;
+}
+
+}  // namespace wmr

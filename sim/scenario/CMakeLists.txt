@@ -1,0 +1,20 @@
+# Scenario and sweep files: the declared schema, the YAML reader, the loaders and the
+# registries of controllers and reference paths. The only user of yaml-cpp.
+add_library(wmr_scenario
+  builtin_controllers.cc
+  builtin_trajectories.cc
+  parameter_values.cc
+  scenario.cc
+  scenario_loader.cc
+  scenario_reference.cc
+  scenario_schema.cc
+  schema.cc
+  schema_reader.cc
+  sweep_loader.cc
+  sweep_results.cc
+  sweep_seed.cc
+  yaml_reader.cc)
+add_library(wmr::scenario ALIAS wmr_scenario)
+target_link_libraries(wmr_scenario
+  PUBLIC wmr::bullet wmr::run wmr::run_outputs
+  PRIVATE yaml-cpp wmrsim_warnings)

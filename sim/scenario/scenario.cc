@@ -1,0 +1,40 @@
+#include "sim/scenario/scenario.h"
+
+#include "sim/scenario/controller_registry.h"
+#include "sim/scenario/trajectory_registry.h"
+
+namespace wmr {
+
+RunConfig run_config(const Scenario& scenario) {
+  RunConfig config;
+  config.dt = scenario.physics.dt;
+  config.duration = scenario.duration;
+  config.control_period = scenario.controller.period;
+  config.limits = scenario.controller.limits;
+  config.wheel_speed_limit = scenario.controller.wheel_speed_limit;
+  config.wheel_radius = scenario.robot.wheel_radius;
+  config.track_width = scenario.robot.track_width;
+  config.initial_pose = scenario.initial_pose;
+  config.feedback = scenario.feedback;
+  config.encoders = scenario.encoders;
+  config.seed = scenario.seed;
+  return config;
+}
+
+std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryConfig& config) {
+  return trajectory_registry().find(config.type)->make(config.start, config.parameters);
+}
+
+std::unique_ptr<TrackingController> make_controller(const ControllerConfig& config) {
+  return controller_registry().find(config.type)->make(config.gains, config.period);
+}
+
+const char* to_string(PlantMode mode) {
+  return mode == PlantMode::kKinematic ? "kinematic" : "physics";
+}
+
+const char* to_string(FeedbackSource feedback) {
+  return feedback == FeedbackSource::kOdometry ? "odometry" : "ground_truth";
+}
+
+}  // namespace wmr

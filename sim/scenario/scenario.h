@@ -1,0 +1,97 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/command_limits.h"
+#include "controller/pose.h"
+#include "controller/reference_trajectory.h"
+#include "controller/tracking_controller.h"
+#include "sim/bullet/motor_config.h"
+#include "sim/bullet/payload_config.h"
+#include "sim/bullet/physics_config.h"
+#include "sim/bullet/robot_model.h"
+#include "sim/io/log_writer.h"
+#include "sim/run/encoder_model.h"
+#include "sim/run/expectations.h"
+#include "sim/run/metrics.h"
+#include "sim/run/run_config.h"
+#include "sim/scenario/parameter_values.h"
+
+namespace wmr {
+
+/// A scenario, as loaded and validated from YAML. Plain data: each section is the
+/// parameter struct of the component it configures (with its units and defaults);
+/// the keys, bounds and docs are declared once in sim/scenario/scenario_schema.cc and
+/// listed in scenarios/REFERENCE.md.
+
+enum class PlantMode { kKinematic, kPhysics };
+enum class CameraMode { kFollow, kTop, kFixed };
+
+/// A registered reference path (sim/scenario/trajectory_registry.h) and its shape.
+struct TrajectoryConfig {
+  std::string type{"circle"};  // a name in trajectory_registry()
+  Pose2 start;                 // reference pose at t = 0 (figure eight: its crossing point)
+  ParameterValues parameters;  // the entry's declared keys, validated, defaults filled in
+};
+
+/// A registered tracking law (sim/scenario/controller_registry.h) and how it is run.
+struct ControllerConfig {
+  std::string type{"improved_smc"};  // a name in controller_registry()
+  double period{0.1};  // control period h [s], a positive multiple of physics.dt (paper: 0.1)
+  ParameterValues gains;                    // the entry's declared gains, defaults filled in
+  CommandLimits limits;                     // paper section 3: 1.5 m/s, 1.5 rad/s
+  std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
+};
+
+struct RenderConfig {
+  int width{640};    // [px], > 0
+  int height{480};   // [px], > 0
+  double fps{30.0};  // frames per simulated second, > 0
+  CameraMode camera{CameraMode::kFollow};
+  std::array<double, 3> camera_position{0.0, -4.0, 3.0};  // fixed camera eye [m]
+  std::array<double, 3> camera_target{0.0, 0.0, 0.0};     // fixed camera target [m]
+};
+
+struct Scenario {
+  std::filesystem::path source;  // the YAML file
+  std::string name;
+  std::filesystem::path robot_file;  // resolved against the scenario's folder
+  DriveJointNames drive_joints;
+  RobotModel robot;
+  PlantMode mode{PlantMode::kPhysics};
+  double duration{0.0};   // simulated time [s], > 0
+  std::uint64_t seed{0};  // seeds every random source of the run
+  PhysicsConfig physics;
+  MotorConfig motors;
+  std::optional<PayloadConfig> payload;
+  TrajectoryConfig trajectory;
+  Pose2 initial_pose;             // robot pose at t = 0 [m, m, rad]
+  BodyVelocity initial_velocity;  // robot body velocity at t = 0 [m/s, rad/s]
+  ControllerConfig controller;
+  FeedbackSource feedback{FeedbackSource::kOdometry};
+  EncoderConfig encoders;
+  LogConfig log;
+  RenderConfig render;
+  MetricsConfig metrics;
+  std::vector<MetricExpectation> expect;
+};
+
+/// The run loop's part of a scenario.
+RunConfig run_config(const Scenario& scenario);
+
+/// The scenario's reference and law, built from their registries.
+/// REQUIRES: a validated scenario (its types are registered, its parameters declared).
+std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryConfig& config);
+std::unique_ptr<TrackingController> make_controller(const ControllerConfig& config);
+
+/// Names used in outputs.
+const char* to_string(PlantMode mode);
+const char* to_string(FeedbackSource feedback);
+
+}  // namespace wmr

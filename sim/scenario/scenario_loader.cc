@@ -1,0 +1,91 @@
+#include "sim/scenario/scenario_loader.h"
+
+#include <algorithm>
+
+#include "controller/reference_limits_check.h"
+#include "sim/io/input_error.h"
+#include "sim/io/number_text.h"
+#include "sim/io/text_file.h"
+#include "sim/scenario/scenario_schema.h"
+#include "sim/scenario/trajectory_registry.h"
+#include "sim/scenario/yaml_reader.h"
+
+namespace wmr {
+namespace {
+
+/// The node of a top-level key that the schema has already read.
+YAML::Node node_of(const YAML::Node& document, const char* key) {
+  for (const auto& entry : document) {
+    if (entry.first.Scalar() == key) return entry.second;
+  }
+  return document;
+}
+
+/// Checks that need more than one section, after every key was read.
+void check_across_sections(const YAML::Node& document, const std::filesystem::path& file,
+                           const Scenario& sc, const ScenarioLoadOptions& options) {
+  const double steps = sc.duration / sc.physics.dt;
+  const YAML::Node duration_node = node_of(document, "duration");
+  if (steps < 1.0) throw_at(file, duration_node, "duration", "must be at least one physics.dt");
+  if (steps > kMaxPhysicsSteps && !options.allow_huge_runs) {
+    throw_at(file, duration_node, "duration",
+             "asks for " + readable_text(steps) + " physics steps, more than " +
+                 readable_text(kMaxPhysicsSteps) + "; pass --allow-huge to run it anyway");
+  }
+  if (sc.controller.period > sc.duration) {
+    throw_at(file, node_of(node_of(document, "controller"), "period"), "controller.period",
+             "must not exceed duration");
+  }
+
+  const TrajectoryEntry& trajectory = *trajectory_registry().find(sc.trajectory.type);
+  const auto peaks = reference_peaks(
+      *trajectory.make(sc.trajectory.start, sc.trajectory.parameters),
+      std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters)),
+      sc.controller.period);
+  if (!reference_within_limits(peaks, sc.controller.limits)) {
+    throw_at(file, node_of(document, "trajectory"), "trajectory",
+             "the reference exceeds the command limits (peak speed " +
+                 readable_text(peaks.u_r_max) + " m/s at t = " + readable_text(peaks.t_u_max) +
+                 " s against v = " + readable_text(sc.controller.limits.v_max) +
+                 ", peak turn rate " + readable_text(peaks.w_r_max) +
+                 " rad/s at t = " + readable_text(peaks.t_w_max) +
+                 " s against w = " + readable_text(sc.controller.limits.w_max) + ")");
+  }
+
+  // Frames are only made on request, but a request for this many is never meant.
+  const double frames = sc.duration * sc.render.fps;
+  if (frames > kMaxPhysicsSteps && !options.allow_huge_runs) {
+    const YAML::Node render = node_of(document, "render");
+    throw_at(file, render["fps"] ? render["fps"] : render, "render.fps",
+             "asks for " + readable_text(frames) + " frames over the duration, more than " +
+                 readable_text(kMaxPhysicsSteps) + "; pass --allow-huge to run it anyway");
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
+                        const ScenarioLoadOptions& options) {
+  const YAML::Node document = parse_yaml_document(text, file, "scenario");
+  Scenario sc;
+  sc.source = file;
+  scenario_root_schema().read(document, file, sc);
+  if (options.mode_override) sc.mode = *options.mode_override;
+  // Kinematic runs default to the paper's ideal pose feedback, physics runs to what a
+  // robot has: encoder odometry.
+  if (!document["feedback"]) {
+    sc.feedback =
+        sc.mode == PlantMode::kKinematic ? FeedbackSource::kGroundTruth : FeedbackSource::kOdometry;
+  }
+  check_across_sections(document, file, sc, options);
+  sc.robot = options.robot_cache != nullptr
+                 ? options.robot_cache->get(sc.robot_file, sc.drive_joints)
+                 : load_robot_model(sc.robot_file, sc.drive_joints);
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& file, const ScenarioLoadOptions& options) {
+  return parse_scenario(read_text_file(file), file, options);
+}
+
+}  // namespace wmr

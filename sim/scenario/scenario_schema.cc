@@ -1,0 +1,414 @@
+#include "sim/scenario/scenario_schema.h"
+
+#include <algorithm>
+
+#include "sim/io/input_error.h"
+#include "sim/io/number_text.h"
+#include "sim/scenario/controller_registry.h"
+#include "sim/scenario/trajectory_registry.h"
+
+namespace wmr {
+namespace {
+
+using Reader = StructSchema<Scenario>::Reader;
+
+KeyDoc section_key(std::string name, std::string section, std::string doc,
+                   std::string type = "map") {
+  return KeyDoc{std::move(name), std::move(type), "", "", "", std::move(doc), "", 0,
+                std::move(section)};
+}
+
+KeyDoc string_key(std::string name, std::string doc) {
+  return KeyDoc{std::move(name), "string", "", "", "", std::move(doc)};
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+/// [min, max] with min < max, into two fields.
+void read_interval(const YAML::Node& node, const std::string& path,
+                   const std::filesystem::path& file, double& min, double& max) {
+  const std::vector<double> v = as_number_list(file, node, path, 2);
+  if (!(v[0] < v[1])) throw_at(file, node, path, "expected [min, max] with min < max");
+  min = v[0];
+  max = v[1];
+}
+
+void read_friction_patches(const YAML::Node& node, const std::string& path,
+                           const std::filesystem::path& file, PhysicsConfig& physics) {
+  if (!node.IsSequence()) throw_at(file, node, path, "expected a list");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    FrictionPatch patch{0.0, 0.0, 0.0, 0.0, 0.0};
+    friction_patch_schema().read(node[i], path + "[" + std::to_string(i) + "]", file, patch);
+    physics.friction_patches.push_back(patch);
+  }
+}
+
+void read_payload_inertia(const YAML::Node& node, const std::string& path,
+                          const std::filesystem::path& file, PayloadConfig& payload) {
+  const std::vector<double> inertia = as_number_list(file, node, path, 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (inertia[i] < 0.0) {
+      throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be >= 0");
+    }
+  }
+  if (inertia[0] + inertia[1] < inertia[2] || inertia[1] + inertia[2] < inertia[0] ||
+      inertia[0] + inertia[2] < inertia[1]) {
+    throw_at(file, node, path, "principal moments must obey I_a + I_b >= I_c");
+  }
+  std::copy(inertia.begin(), inertia.end(), payload.inertia.begin());
+}
+
+void read_trajectory(const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, TrajectoryConfig& trajectory) {
+  YamlMap map(node, path, file);
+  const TrajectoryRegistry& registry = trajectory_registry();
+  const std::vector<std::string> types = registry.names();
+  const TrajectoryEntry& entry =
+      registry.entries()[as_choice(file, map.required("type"), map.path_of("type"), types)];
+  trajectory.type = entry.name;
+  if (auto start = map.optional("start")) {
+    const std::vector<double> v = as_number_list(file, *start, map.path_of("start"), 3);
+    trajectory.start = {v[0], v[1], v[2]};
+  }
+  read_parameters(map, entry.parameters, trajectory.parameters);
+  map.finish();
+}
+
+void read_controller(const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& scenario) {
+  YamlMap map(node, path, file);
+  ControllerConfig& c = scenario.controller;
+  const ControllerRegistry& registry = controller_registry();
+  const ControllerEntry& entry =
+      registry.entries()[as_choice(file, map.required("type"), map.path_of("type"),
+                                   registry.names())];
+  c.type = entry.name;
+  const YAML::Node period_node = map.required("period");
+  c.period = as_finite_number(file, period_node, map.path_of("period"));
+  const double dt = scenario.physics.dt;
+  const double ratio = c.period / dt;
+  const double steps = std::round(ratio);
+  if (!(c.period > 0.0) || steps < 1.0 || std::abs(ratio - steps) > 1e-6 * ratio) {
+    throw_at(file, period_node, map.path_of("period"),
+             "must be a positive multiple of physics.dt = " + readable_text(dt));
+  }
+  YamlMap gains(map.required("gains"), map.path_of("gains"), file);
+  read_parameters(gains, entry.gains, c.gains);
+  gains.finish();
+  if (auto limits = map.optional("limits")) controller_limits_schema().read(*limits, file, c);
+  map.finish();
+}
+
+std::vector<MetricExpectation> read_expect(const YAML::Node& node, const std::string& path,
+                                           const std::filesystem::path& file) {
+  YamlMap map(node, path, file);
+  std::vector<MetricExpectation> out;
+  const auto& names = metric_names();
+  for (const auto& entry : node) {
+    const std::string metric = entry.first.Scalar();
+    const std::string metric_path = map.path_of(metric);
+    if (std::find(names.begin(), names.end(), metric) == names.end()) {
+      throw_at(file, entry.first, metric_path, "unknown metric, expected one of " + joined(names));
+    }
+    map.optional(metric);
+    YamlMap bounds(entry.second, metric_path, file);
+    MetricExpectation e{metric, std::nullopt, std::nullopt};
+    if (auto max = bounds.optional("max")) {
+      e.max = as_finite_number(file, *max, metric_path + ".max");
+    }
+    if (auto min = bounds.optional("min")) {
+      e.min = as_finite_number(file, *min, metric_path + ".min");
+    }
+    bounds.finish();
+    if (!e.max && !e.min) {
+      throw_at(file, entry.second, metric_path, "expected {max: X} and/or {min: Y}");
+    }
+    if (e.max && e.min && *e.min > *e.max) {
+      throw_at(file, entry.second, metric_path, "min must not exceed max");
+    }
+    out.push_back(e);
+  }
+  map.finish();
+  return out;
+}
+
+}  // namespace
+
+const StructSchema<FrictionPatch>& friction_patch_schema() {
+  static const auto schema =
+      StructSchema<FrictionPatch>("physics.friction_patches[]",
+                                  "an axis-aligned rectangle of ground with its own friction")
+          .custom({"x", "[min, max]", "m", "", "min < max", "extent along world x"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, FrictionPatch& p) {
+                    read_interval(node, path, file, p.x_min, p.x_max);
+                  },
+                  true)
+          .custom({"y", "[min, max]", "m", "", "min < max", "extent along world y"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, FrictionPatch& p) {
+                    read_interval(node, path, file, p.y_min, p.y_max);
+                  },
+                  true)
+          .number("friction", &FrictionPatch::friction, Bound::kNonNegative, "-",
+                  "Coulomb coefficient of the ground in the patch (later patches win)", true);
+  return schema;
+}
+
+const StructSchema<PhysicsConfig>& physics_schema() {
+  static const auto schema =
+      StructSchema<PhysicsConfig>("physics", "the physics step and the ground")
+          .number("dt", &PhysicsConfig::dt, Bound::kPositive, "s",
+                  "physics step (the kinematic model's Euler step too)", true)
+          .number("ground_friction", &PhysicsConfig::ground_friction, Bound::kNonNegative, "-",
+                  "Coulomb coefficient of the ground (the contact's is its product with the "
+                  "robot's 1.0)")
+          .custom(section_key("friction_patches", "physics.friction_patches[]",
+                              "rectangles of other friction; default none", "list of maps"),
+                  read_friction_patches);
+  return schema;
+}
+
+const StructSchema<MotorConfig>& motors_schema() {
+  using M = MotorConfig;
+  static const auto schema =
+      StructSchema<M>("motors",
+                      "each drive wheel's DC motor with gearbox and its PI wheel-speed driver "
+                      "(physics mode; equations in sim/bullet/dc_motor.h and "
+                      "wheel_speed_driver.h)")
+          .number("resistance", &M::resistance, Bound::kPositive, "ohm", "armature resistance R")
+          .number("inductance", &M::inductance, Bound::kNonNegative, "H",
+                  "armature inductance L (0: the current is static)")
+          .number("torque_constant", &M::torque_constant, Bound::kPositive, "N m/A",
+                  "torque constant k_t")
+          .number("back_emf_constant", &M::back_emf_constant, Bound::kPositive, "V s/rad",
+                  "back-EMF constant k_e")
+          .number("gear_ratio", &M::gear_ratio, Bound::kPositive, "-", "motor turns per wheel turn")
+          .number("supply_voltage", &M::supply_voltage, Bound::kPositive, "V",
+                  "limit on |armature voltage|")
+          .number("current_limit", &M::current_limit, Bound::kPositive, "A",
+                  "limit on |armature current| (sized to traction on the paper robot)")
+          .number("viscous_friction", &M::viscous_friction, Bound::kNonNegative, "N m s/rad",
+                  "viscous friction at the wheel")
+          .number("coulomb_friction", &M::coulomb_friction, Bound::kNonNegative, "N m",
+                  "Coulomb friction at the wheel")
+          .number("driver_rate", &M::driver_rate, Bound::kPositive, "Hz",
+                  "PI driver update rate (at most once per physics step)")
+          .number("driver_kp", &M::driver_kp, Bound::kNonNegative, "V/(rad/s)",
+                  "driver proportional gain on the wheel-speed error")
+          .number("driver_ki", &M::driver_ki, Bound::kNonNegative, "V/rad",
+                  "driver integral gain on the wheel-angle error");
+  return schema;
+}
+
+const StructSchema<PayloadConfig>& payload_schema() {
+  static const auto schema =
+      StructSchema<PayloadConfig>("payload", "an extra mass rigidly attached to the chassis")
+          .number("mass", &PayloadConfig::mass, Bound::kPositive, "kg", "its mass", true)
+          .numbers<3>("position", &PayloadConfig::position, "m",
+                      "its centre of mass in base_link", true)
+          .custom({"inertia", "list of 3 numbers", "kg m^2", "[0, 0, 0]",
+                   ">= 0, I_a + I_b >= I_c", "principal moments about its centre of mass", "", 3},
+                  read_payload_inertia);
+  return schema;
+}
+
+const StructSchema<ControllerConfig>& controller_limits_schema() {
+  static const auto schema =
+      StructSchema<ControllerConfig>("controller.limits",
+                                     "limits on the command sent to the wheels")
+          .number(
+              "v", [](ControllerConfig& c) -> double& { return c.limits.v_max; }, Bound::kPositive,
+              "m/s", "limit on |v| (paper section 3: 1.5)")
+          .number(
+              "w", [](ControllerConfig& c) -> double& { return c.limits.w_max; }, Bound::kPositive,
+              "rad/s", "limit on |w| (paper section 3: 1.5)")
+          .optional_number("wheel", &ControllerConfig::wheel_speed_limit, Bound::kPositive,
+                           "rad/s",
+                           "limit on each wheel's speed set-point, scaling both to keep the "
+                           "curvature");
+  return schema;
+}
+
+const StructSchema<EncoderConfig>& encoders_schema() {
+  using E = EncoderConfig;
+  static const auto schema =
+      StructSchema<E>("encoders", "the drive wheels' incremental encoders, read every period")
+          .integer("ppr", &E::pulses_per_revolution, 1, 1 << 24, "pulses/rev",
+                   "pulses per wheel revolution (paper section 3: 500)")
+          .boolean("quadrature", &E::quadrature, "x4 decoding: four counts per pulse")
+          .number("noise_counts", &E::noise_counts, Bound::kNonNegative, "counts",
+                  "standard deviation of Gaussian jitter on each reading (seeded)")
+          .number("missed_count_probability", &E::missed_count_probability, Bound::kProbability,
+                  "-", "chance that one count step is lost for good (seeded)");
+  return schema;
+}
+
+const StructSchema<LogConfig>& log_schema() {
+  static const auto schema =
+      StructSchema<LogConfig>("log", "what log.csv holds")
+          .choice("rate", &LogConfig::rate, {"control", "physics"},
+                  "one row per control period or per physics step (and always the last)");
+  return schema;
+}
+
+const StructSchema<RenderConfig>& render_schema() {
+  using R = RenderConfig;
+  static const auto schema =
+      StructSchema<R>("render", "frames and video, made with --frames or --video")
+          .integer("width", &R::width, 16, 8192, "px", "frame width")
+          .integer("height", &R::height, 16, 8192, "px", "frame height")
+          .number("fps", &R::fps, Bound::kPositive, "1/s", "frames per simulated second")
+          .choice("camera", &R::camera, {"follow", "top", "fixed"},
+                  "behind the robot, above the whole path, or at camera_position")
+          .numbers<3>("camera_position", &R::camera_position, "m", "the fixed camera's eye")
+          .numbers<3>("camera_target", &R::camera_target, "m", "the fixed camera's target");
+  return schema;
+}
+
+const StructSchema<MetricsConfig>& metrics_schema() {
+  static const auto schema =
+      StructSchema<MetricsConfig>("metrics", "how summary metrics are measured")
+          .number("settling_tolerance", &MetricsConfig::settling_tolerance, Bound::kPositive, "m",
+                  "position error that counts as settled (settling_time_s)");
+  return schema;
+}
+
+const StructSchema<DriveJointNames>& drive_joints_schema() {
+  const auto name = [](std::string DriveJointNames::*member) {
+    return [member](const YAML::Node& node, const std::string& path,
+                    const std::filesystem::path& file, DriveJointNames& joints) {
+      joints.*member = as_string(file, node, path);
+    };
+  };
+  static const auto schema =
+      StructSchema<DriveJointNames>("drive_joints", "the URDF joints of the two driven wheels")
+          .custom(string_key("left", "left wheel joint (default left_wheel_joint)"),
+                  name(&DriveJointNames::left), true)
+          .custom(string_key("right", "right wheel joint (default right_wheel_joint)"),
+                  name(&DriveJointNames::right), true);
+  return schema;
+}
+
+const StructSchema<Scenario>& scenario_root_schema() {
+  static const auto schema =
+      StructSchema<Scenario>("", "the top level of a scenario file")
+          .custom(string_key("name", "plain name; names the default output folder out/NAME"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file,
+                     Scenario& s) { s.name = as_plain_name(file, node, path); },
+                  true)
+          .choice("mode", &Scenario::mode, {"kinematic", "physics"},
+                  "the paper's Euler model (eq. 7) or the URDF in Bullet with motors")
+          .number("duration", &Scenario::duration, Bound::kPositive, "s", "simulated time",
+                  true)
+          .custom({"seed", "integer", "", "0", ">= 0", "seeds every random source of the run"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    const long long value = as_integer(file, node, path);
+                    if (value < 0) throw_at(file, node, path, "must be >= 0");
+                    s.seed = static_cast<std::uint64_t>(value);
+                  })
+          .custom(section_key("physics", "physics", "the physics step and the ground"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { physics_schema().read(node, file, s.physics); },
+                  true)
+          .custom(section_key("motors", "motors", "drive motors and drivers"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { motors_schema().read(node, file, s.motors); })
+          .custom(section_key("payload", "payload", "extra mass on the chassis; default none"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) {
+                    PayloadConfig payload;
+                    payload_schema().read(node, file, payload);
+                    s.payload = payload;
+                  })
+          .custom(section_key("trajectory", "trajectory", "the reference path"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file,
+                     Scenario& s) { read_trajectory(node, path, file, s.trajectory); },
+                  true)
+          .pose("initial_pose", &Scenario::initial_pose, "the robot's axle centre at t = 0", true)
+          .custom({"initial_velocity", "[v, w]", "m/s, rad/s", "[0, 0]", "",
+                   "the robot's body velocity at t = 0", "", 2},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    const std::vector<double> v = as_number_list(file, node, path, 2);
+                    s.initial_velocity = {v[0], v[1]};
+                  })
+          .custom(section_key("controller", "controller", "the tracking law and its period"),
+                  read_controller, true)
+          .choice("feedback", &Scenario::feedback, {"ground_truth", "odometry"},
+                  "the pose the controller sees",
+                  "ground_truth in kinematic mode, odometry in physics mode")
+          .custom(section_key("encoders", "encoders", "wheel encoders"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { encoders_schema().read(node, file, s.encoders); })
+          .custom(section_key("log", "log", "log.csv"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { log_schema().read(node, file, s.log); })
+          .custom(section_key("render", "render", "frames and video"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { render_schema().read(node, file, s.render); })
+          .custom(section_key("metrics", "metrics", "metric settings"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { metrics_schema().read(node, file, s.metrics); })
+          .custom(section_key("expect", "expect", "thresholds that wmrsim check applies"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file,
+                     Scenario& s) { s.expect = read_expect(node, path, file); })
+          .custom(section_key("drive_joints", "drive_joints", "the driven wheels' joint names"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) { drive_joints_schema().read(node, file, s.drive_joints); })
+          .custom(string_key("robot", "the robot's URDF, relative to the scenario file"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    s.robot_file = file.parent_path() / as_string(file, node, path);
+                    std::error_code ec;
+                    if (!std::filesystem::exists(s.robot_file, ec)) {
+                      throw_at(file, node, path, "no such file: " + s.robot_file.string());
+                    }
+                    if (!std::filesystem::is_regular_file(s.robot_file, ec)) {
+                      throw_at(file, node, path, "not a regular file: " + s.robot_file.string());
+                    }
+                  },
+                  true);
+  return schema;
+}
+
+SectionDoc trajectory_section_doc() {
+  return {"trajectory",
+          "",
+          "the reference path: `type` picks a registered path, whose own keys follow",
+          {KeyDoc{"type", "choice", "", "required", "one of " + joined(trajectory_registry().names()),
+                  "the registered path"},
+           KeyDoc{"start", "[x, y, theta]", "m, m, rad", "[0, 0, 0]", "",
+                  "the reference pose at t = 0", "", 3}}};
+}
+
+SectionDoc controller_section_doc() {
+  return {"controller",
+          "",
+          "the tracking law: `type` picks a registered law, whose gains follow",
+          {KeyDoc{"type", "choice", "", "required", "one of " + joined(controller_registry().names()),
+                  "the registered law"},
+           KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",
+                  "control period h (paper: 0.1)"},
+           section_key("gains", "controller.gains", "the law's gains (below, per law)"),
+           section_key("limits", "controller.limits", "command limits")}};
+}
+
+SectionDoc expect_section_doc() {
+  return {"expect",
+          "",
+          "a map from a metric name (" + joined(metric_names()) +
+              ") to its bounds; a run that misses one ends threshold_missed (exit 1)",
+          {KeyDoc{"max", "number", "", "none", "", "the metric must be <= max"},
+           KeyDoc{"min", "number", "", "none", "min <= max", "the metric must be >= min"}}};
+}
+
+}  // namespace wmr

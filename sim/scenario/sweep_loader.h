@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sim/scenario/sweep.h"
+
+namespace wmr {
+
+/// Loads a sweep file (keys in README.md, "Sweeps"), expands it into runs and
+/// validates every run's scenario before returning, so that a bad override stops the
+/// sweep before anything runs. Strict like scenarios: an unknown, duplicate or missing
+/// key, a wrong type or a bad value throws InputError
+/// "SWEEP_FILE:LINE:COL: key.path: what is wrong (got X)"; an override the scenario
+/// loader refuses is reported at the override's place in the sweep file.
+///
+/// Run order: grid points in row-major order of the grid's keys as written (the last
+/// key varies fastest), and for each grid point `monte_carlo.samples` draws, so
+/// index = grid_point * samples + sample. Each run's Monte Carlo values are drawn from
+/// a stream seeded by its run seed alone. Overrides are applied in the order set,
+/// grid, monte_carlo, then `seed` is set to the run seed.
+Sweep load_sweep(const std::filesystem::path& file);
+
+/// The same from text already read; `file` names it in messages and anchors `base`.
+Sweep parse_sweep(const std::string& text, const std::filesystem::path& file);
+
+}  // namespace wmr

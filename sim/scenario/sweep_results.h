@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "sim/run/metrics.h"
+#include "sim/scenario/sweep.h"
+
+namespace wmr {
+
+/// The output folder of a sweep (or of one shard of it), and the table it builds:
+///   sweep.manifest            which sweep this is (fingerprint, run count, header)
+///   runs/<index>.csv          one finished run's row, written atomically as it ends
+///   results.csv               the header and every run's row, sorted by index
+///   results-shard-I-of-N.csv  the same for the rows of one shard
+/// Rows only ever appear whole under their final names, so a folder can be resumed
+/// after any interruption and shard folders (or one shared folder) can be merged.
+
+/// Status of a run that threw (its plant could not be built) or whose worker crashed;
+/// the metric fields of such a row are empty.
+inline constexpr const char* kRunStatusError = "error";
+inline constexpr const char* kRunStatusCrashed = "crashed";
+
+/// "index,seed,<parameters>,<metric_names()>,status" and a newline.
+std::string results_header(const Sweep& sweep);
+
+/// One row of results.csv, newline-terminated. `metrics` unset leaves the metric
+/// fields empty. Numbers are written in their shortest exact form.
+std::string results_row(const SweepRun& run, const std::optional<Metrics>& metrics,
+                        const std::string& status);
+
+/// What sweep.manifest records; two folders with equal manifests hold the same sweep.
+struct SweepManifest {
+  std::string name;
+  std::uint64_t fingerprint{0};
+  std::uint64_t runs{0};
+  std::string header;  // results_header(), newline-terminated
+
+  bool operator==(const SweepManifest&) const = default;
+};
+
+SweepManifest manifest_of(const Sweep& sweep);
+
+/// Reads `dir`/sweep.manifest; nullopt when there is none. Throws InputError when it
+/// is malformed.
+std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir);
+
+/// Creates `dir` and `dir`/runs and writes the manifest when missing (safe when shards
+/// share the folder). Throws InputError when `dir` holds another sweep, OutputError
+/// when it cannot be written.
+void prepare_sweep_folder(const std::filesystem::path& dir, const SweepManifest& manifest);
+
+/// Writes one finished run's row atomically to `dir`/runs/<index>.csv.
+void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row);
+
+/// Every finished run's row in `dir`/runs, by index. Files that are not whole rows of
+/// this sweep (a foreign name, a row for another index) are skipped.
+std::map<std::uint64_t, std::string> read_run_rows(const std::filesystem::path& dir);
+
+/// The status field of a row (its last field).
+std::string row_status(const std::string& row);
+
+/// Writes header + rows (in index order) atomically to `path`.
+void write_results_table(const std::filesystem::path& path, const std::string& header,
+                         const std::map<std::uint64_t, std::string>& rows);
+
+}  // namespace wmr

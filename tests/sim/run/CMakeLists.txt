@@ -1,0 +1,2 @@
+wmr_add_test(divergence_monitor_test divergence_monitor_test.cc wmr::run)
+wmr_add_test(encoder_model_test encoder_model_test.cc wmr::run)

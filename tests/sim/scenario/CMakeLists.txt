@@ -1,0 +1,1 @@
+wmr_add_test(scenario_loader_test scenario_loader_test.cc wmr::scenario)

@@ -1,0 +1,230 @@
+// Tests scenario loading: a valid file loads into the structs, and every defect class
+// gives its whole one-line message "FILE:LINE:COL: key.path: what (got X)".
+#include "sim/scenario/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/io/input_error.h"
+
+namespace wmr {
+namespace {
+
+const std::string kRobot =
+    (std::filesystem::path(WMRSIM_SOURCE_DIR) / "robots/paper_wmr/paper_wmr.urdf").string();
+
+// A valid scenario, one key per line so that tests can replace a line by number.
+std::vector<std::string> base_lines() {
+  return {
+      "name: t",                                                            // 1
+      "robot: " + kRobot,                                                   // 2
+      "mode: kinematic",                                                    // 3
+      "duration: 5.0",                                                      // 4
+      "physics:",                                                           // 5
+      "  dt: 0.001",                                                        // 6
+      "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}",         // 7
+      "initial_pose: [0.0, -0.5, 0.0]",                                     // 8
+      "controller:",                                                        // 9
+      "  type: improved_smc",                                               // 10
+      "  period: 0.1",                                                      // 11
+      "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}",  // 12
+  };
+}
+
+class ScenarioLoader : public ::testing::Test {
+ protected:
+  const std::filesystem::path file_ = "s.yaml";
+
+  static std::string text(std::vector<std::string> lines) {
+    std::string out;
+    for (const auto& l : lines) out += l + "\n";
+    return out;
+  }
+  // The base scenario with line `number` (1-based) replaced by `replacement`.
+  static std::string with_line(int number, const std::string& replacement) {
+    auto lines = base_lines();
+    lines[static_cast<std::size_t>(number - 1)] = replacement;
+    return text(lines);
+  }
+  static std::string with_extra(const std::string& extra) {
+    auto lines = base_lines();
+    lines.push_back(extra);
+    return text(lines);
+  }
+  std::string error_of(const std::string& yaml) {
+    try {
+      parse_scenario(yaml, file_);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+TEST_F(ScenarioLoader, LoadsTheBaseScenario) {
+  const Scenario s = parse_scenario(text(base_lines()), file_);
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.mode, PlantMode::kKinematic);
+  EXPECT_EQ(s.physics.dt, 0.001);
+  EXPECT_EQ(s.trajectory.type, "circle");
+  EXPECT_EQ(s.initial_pose.y, -0.5);
+  EXPECT_EQ(s.controller.type, "improved_smc");
+  EXPECT_EQ(s.controller.gains.number("lookahead"), 0.0);  // the paper's a = 0
+  EXPECT_EQ(s.controller.limits.v_max, 1.5);            // the paper's limits by default
+  EXPECT_EQ(s.controller.limits.w_max, 1.5);
+  EXPECT_EQ(s.feedback, FeedbackSource::kGroundTruth);  // kinematic: the paper's ideal feedback
+  EXPECT_EQ(s.encoders.pulses_per_revolution, 500);
+  EXPECT_NEAR(s.robot.wheel_radius, 0.085, 1e-12);
+}
+
+TEST_F(ScenarioLoader, ModeOverrideChangesTheFeedbackDefault) {
+  ScenarioLoadOptions options;
+  options.mode_override = PlantMode::kPhysics;
+  const Scenario s = parse_scenario(text(base_lines()), file_, options);
+  EXPECT_EQ(s.mode, PlantMode::kPhysics);
+  EXPECT_EQ(s.feedback, FeedbackSource::kOdometry);
+}
+
+TEST_F(ScenarioLoader, ResolvesTheRobotAgainstTheScenarioFolder) {
+  const auto dir = std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios";
+  const Scenario s = parse_scenario(with_line(2, "robot: ../robots/paper_wmr/paper_wmr.urdf"),
+                                    dir / "virtual.yaml");
+  EXPECT_TRUE(std::filesystem::equivalent(s.robot_file, kRobot));
+}
+
+TEST_F(ScenarioLoader, UnknownKey) {
+  EXPECT_EQ(error_of(with_line(6, "  dtt: 0.001")),
+            "s.yaml:6:3: physics.dt: missing required key (got physics without it)");
+  EXPECT_EQ(error_of(with_extra("colour: red")),
+            "s.yaml:13:1: colour: unknown key, expected one of controller, drive_joints, "
+            "duration, encoders, expect, feedback, initial_pose, initial_velocity, log, "
+            "metrics, mode, motors, name, payload, physics, render, robot, seed, trajectory "
+            "(got colour)");
+  EXPECT_EQ(error_of(with_line(7, "trajectory: {type: line, speed: 1.0, angular_speed: 1.0}")),
+            "s.yaml:7:38: trajectory.angular_speed: unknown key, expected one of speed, start, "
+            "type (got angular_speed)");
+}
+
+TEST_F(ScenarioLoader, MissingKey) {
+  EXPECT_EQ(error_of(with_line(4, "seed: 3")),
+            "s.yaml:1:1: duration: missing required key (got a document without it)");
+  EXPECT_EQ(error_of(with_line(12, "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0}")),
+            "s.yaml:12:10: controller.gains.h2: missing required key (got controller.gains "
+            "without it)");
+}
+
+TEST_F(ScenarioLoader, DuplicateKey) {
+  EXPECT_EQ(error_of(with_extra("duration: 6.0")),
+            "s.yaml:13:1: duration: duplicate key (got duration)");
+}
+
+TEST_F(ScenarioLoader, WrongType) {
+  EXPECT_EQ(error_of(with_line(6, "  dt: fast")),
+            "s.yaml:6:7: physics.dt: expected a number (got fast)");
+  EXPECT_EQ(error_of(with_line(8, "initial_pose: [0.0, -0.5]")),
+            "s.yaml:8:15: initial_pose: expected a list of 3 numbers (got [0.0, -0.5])");
+  EXPECT_EQ(error_of(with_line(7, "trajectory: circle")),
+            "s.yaml:7:13: trajectory: expected a map (got circle)");
+  EXPECT_EQ(error_of(with_line(8, "initial_pose: {x: 1}")),
+            "s.yaml:8:15: initial_pose: expected a list of 3 numbers (got a map)");
+  EXPECT_EQ(error_of(with_line(1, "name: [a, b]")),
+            "s.yaml:1:7: name: expected a string (got [a, b])");
+}
+
+TEST_F(ScenarioLoader, BadValues) {
+  EXPECT_EQ(error_of(with_line(6, "  dt: -0.001")),
+            "s.yaml:6:7: physics.dt: must be > 0 (got -0.001)");
+  EXPECT_EQ(error_of(with_line(6, "  dt: 0")), "s.yaml:6:7: physics.dt: must be > 0 (got 0)");
+  EXPECT_EQ(error_of(with_line(11, "  period: 0.0015")),
+            "s.yaml:11:11: controller.period: must be a positive multiple of physics.dt = "
+            "0.001 (got 0.0015)");
+  EXPECT_EQ(error_of(with_line(11, "  period: 0.0005")),
+            "s.yaml:11:11: controller.period: must be a positive multiple of physics.dt = "
+            "0.001 (got 0.0005)");
+  EXPECT_EQ(
+      error_of(with_line(12, "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: -1, h2: 1.0}")),
+      "s.yaml:12:53: controller.gains.h1: must be >= 0 (got -1)");
+  EXPECT_EQ(error_of(with_line(4, "duration: 0.0001")),
+            "s.yaml:4:11: duration: must be at least one physics.dt (got 0.0001)");
+}
+
+TEST_F(ScenarioLoader, NotANumber) {
+  EXPECT_EQ(error_of(with_line(6, "  dt: .nan")),
+            "s.yaml:6:7: physics.dt: must be finite (got .nan)");
+  EXPECT_EQ(error_of(with_line(4, "duration: .inf")),
+            "s.yaml:4:11: duration: must be finite (got .inf)");
+}
+
+TEST_F(ScenarioLoader, UnknownTypes) {
+  EXPECT_EQ(error_of(with_line(10, "  type: pid")),
+            "s.yaml:10:9: controller.type: expected one of improved_smc, classic_smc, kanayama "
+            "(got pid)");
+  EXPECT_EQ(error_of(with_line(7, "trajectory: {type: spiral, speed: 1.0}")),
+            "s.yaml:7:20: trajectory.type: expected one of line, circle, figure_eight (got "
+            "spiral)");
+  EXPECT_EQ(error_of(with_line(3, "mode: dynamic")),
+            "s.yaml:3:7: mode: expected one of kinematic, physics (got dynamic)");
+}
+
+TEST_F(ScenarioLoader, ReferenceBeyondTheCommandLimits) {
+  EXPECT_EQ(error_of(with_line(7, "trajectory: {type: circle, speed: 2.0, angular_speed: 1.0}")),
+            "s.yaml:7:13: trajectory: the reference exceeds the command limits (peak speed 2 "
+            "m/s at t = 0 s against v = 1.5, peak turn rate 1 rad/s at t = 0 s against w = "
+            "1.5) (got a map)");
+}
+
+TEST_F(ScenarioLoader, UnknownExpectMetric) {
+  const std::string message = error_of(with_extra("expect: {rms_error: {max: 1.0}}"));
+  EXPECT_EQ(message.substr(0, 60), "s.yaml:13:10: expect.rms_error: unknown metric, expected one");
+  EXPECT_NE(message.find("(got rms_error)"), std::string::npos) << message;
+  EXPECT_EQ(error_of(with_extra("expect: {rms_position_error_m: {maximum: 1.0}}")),
+            "s.yaml:13:33: expect.rms_position_error_m.maximum: unknown key, expected one of "
+            "max, min (got maximum)");
+}
+
+TEST_F(ScenarioLoader, MissingOrUnreadableRobot) {
+  EXPECT_EQ(error_of(with_line(2, "robot: nowhere.urdf")),
+            "s.yaml:2:8: robot: no such file: nowhere.urdf (got nowhere.urdf)");
+  EXPECT_EQ(error_of(with_line(2, "robot: " + std::string(WMRSIM_SOURCE_DIR) + "/robots")),
+            "s.yaml:2:8: robot: not a regular file: " + std::string(WMRSIM_SOURCE_DIR) +
+                "/robots (got " + std::string(WMRSIM_SOURCE_DIR) + "/robots)");
+}
+
+TEST_F(ScenarioLoader, RobotWithoutTheNamedDriveJoints) {
+  EXPECT_EQ(error_of(with_extra("drive_joints: {left: left_wheel_joint, right: caster_joint}")),
+            kRobot +
+                ": drive_joints.right: no joint named 'caster_joint' (got joints: "
+                "caster_swivel_joint, caster_wheel_joint, left_wheel_joint, "
+                "right_wheel_joint)");
+}
+
+TEST_F(ScenarioLoader, YamlSyntaxError) {
+  EXPECT_EQ(error_of(with_line(7, "trajectory: {type: circle, speed: 1.0")),
+            "s.yaml:8:13: yaml: end of map flow not found");
+}
+
+TEST_F(ScenarioLoader, EmptyDocument) {
+  EXPECT_EQ(error_of(""),
+            "s.yaml:1:1: (document): expected a map of scenario keys (got an empty document)");
+  EXPECT_EQ(error_of("# only a comment\n"),
+            "s.yaml:1:1: (document): expected a map of scenario keys (got an empty document)");
+}
+
+TEST_F(ScenarioLoader, RefusesAbsurdWork) {
+  // 1e7 s at dt = 1e-3 is 1e10 steps, over the 1e9 guard.
+  const std::string yaml = with_line(4, "duration: 1.0e7");
+  EXPECT_EQ(error_of(yaml),
+            "s.yaml:4:11: duration: asks for 1e+10 physics steps, more than 1e+09; pass "
+            "--allow-huge to run it anyway (got 1.0e7)");
+  ScenarioLoadOptions force;
+  force.allow_huge_runs = true;
+  EXPECT_NO_THROW(parse_scenario(yaml, file_, force));
+}
+
+}  // namespace
+}  // namespace wmr
