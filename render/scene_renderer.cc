@@ -248,11 +248,10 @@ void SceneRenderer::draw_overlay(const FrameState& state) {
   const Rgb8 ink{20, 20, 20};
 
   // Status, top left.
-  const std::string lines[] = {
-      format("t = %.2f s", state.t),
-      scenario_.controller.type + ", " + to_string(scenario_.mode),
-      format("position error %.3f m", state.position_error),
-      format("v %+.2f m/s  w %+.2f rad/s", state.v, state.w)};
+  const std::string lines[] = {format("t = %.2f s", state.t),
+                               scenario_.controller.type + ", " + to_string(scenario_.mode),
+                               format("position error %.3f m", state.position_error),
+                               format("v %+.2f m/s  w %+.2f rad/s", state.v, state.w)};
   int width = 0;
   for (const std::string& l : lines) width = std::max(width, text_.text_width(l));
   fill_rect(image_, pad, pad, width + 2 * pad, 4 * line + 2 * pad, panel, 0.8);

@@ -73,7 +73,7 @@ VideoEncoder::VideoEncoder(std::filesystem::path final_path, int width, int heig
     : impl_(std::make_unique<Impl>()) {
   Impl& v = *impl_;
   v.final_path = std::move(final_path);
-  std::string temp_name = ".";  // sim/atomic_file.h's naming: hidden, same folder
+  std::string temp_name = ".";  // sim/io/atomic_file.h's naming: hidden, same folder
   temp_name += v.final_path.filename().string();
   temp_name += ".tmp";
   v.temp_path = v.final_path.parent_path() / temp_name;

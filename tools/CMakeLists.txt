@@ -18,7 +18,9 @@ add_library(wmr_tools
   sweep_progress.cc)
 add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wmr_tools PUBLIC wmr::sim wmr::render CLI11::CLI11 PRIVATE wmrsim_warnings)
+target_link_libraries(wmr_tools
+  PUBLIC wmr::sim wmr::render CLI11::CLI11
+  PRIVATE PkgConfig::TINYXML2 wmrsim_warnings)
 # The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
 set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
   "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py\"")

@@ -7,9 +7,9 @@
 #include <memory>
 #include <optional>
 
+#include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
-#include "sim/execution/run_execution.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/exit_codes.h"
 #include "tools/junit_report.h"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
-#include "sim/execution/run_execution.h"
 #include "sim/scenario/controller_registry.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/command_guard.h"
@@ -27,8 +27,8 @@ namespace fs = std::filesystem;
 
 struct CompareOptions {
   fs::path scenario;
-  std::string controllers;  // comma-separated; every registered law by default
-  std::string out;   // empty: out/<scenario name>_compare
+  std::string controllers;        // comma-separated; every registered law by default
+  std::string out;                // empty: out/<scenario name>_compare
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool no_plots{false};
 };

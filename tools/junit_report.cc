@@ -1,44 +1,50 @@
 #include "tools/junit_report.h"
 
+#include <tinyxml2.h>
+
+#include <cstdint>
 #include <cstdio>
+#include <optional>
+
+#include "sim/io/utf8.h"
 
 namespace wmr {
 namespace {
 
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default: {
-        const auto byte = static_cast<unsigned char>(c);
-        // XML 1.0 forbids most control characters even as character references.
-        out += (byte < 0x20 && c != '\t' && c != '\n' && c != '\r') ? '?' : c;
-      }
-    }
+// The printer escapes markup but passes every other byte through, so what XML 1.0
+// forbids even escaped (control characters other than tab, newline, return) and
+// bytes that are not UTF-8 are replaced here.
+std::string xml_safe(const std::string& text) {
+  std::string safe = text;
+  for (char& c : safe) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 && c != '\t' && c != '\n' && c != '\r') c = '?';
   }
-  return out;
+  std::size_t checked = 0;
+  while (const std::optional<std::size_t> bad =
+             first_invalid_utf8(std::string_view(safe).substr(checked))) {
+    safe[checked + *bad] = '?';
+    checked += *bad + 1;
+  }
+  return safe;
 }
 
 std::string seconds(double t) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", t);
   return text;
+}
+
+void push_text_attribute(tinyxml2::XMLPrinter& printer, const char* name,
+                         const std::string& value) {
+  printer.PushAttribute(name, xml_safe(value).c_str());
+}
+
+void push_counts(tinyxml2::XMLPrinter& printer, const JunitReport& report, int failures,
+                 int errors) {
+  printer.PushAttribute("tests", static_cast<std::uint64_t>(report.test_cases.size()));
+  printer.PushAttribute("failures", failures);
+  printer.PushAttribute("errors", errors);
 }
 
 }  // namespace
@@ -52,29 +58,35 @@ std::string junit_xml(const JunitReport& report) {
     errors += c.outcome == JunitTestCase::Outcome::kError ? 1 : 0;
     total_time += c.time;
   }
-  const std::string counts = " tests=\"" + std::to_string(report.test_cases.size()) +
-                             "\" failures=\"" + std::to_string(failures) + "\" errors=\"" +
-                             std::to_string(errors) + "\"";
-  const std::string name = escape_xml(report.name);
-  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  xml += "<testsuites name=\"" + name + "\"" + counts + " time=\"" + seconds(total_time) + "\">\n";
-  xml += "  <testsuite name=\"" + name + "\"" + counts + " skipped=\"0\" time=\"" +
-         seconds(total_time) + "\">\n";
+  tinyxml2::XMLPrinter printer;
+  printer.PushDeclaration("xml version=\"1.0\" encoding=\"UTF-8\"");
+  printer.OpenElement("testsuites");
+  push_text_attribute(printer, "name", report.name);
+  push_counts(printer, report, failures, errors);
+  printer.PushAttribute("time", seconds(total_time).c_str());
+  printer.OpenElement("testsuite");
+  push_text_attribute(printer, "name", report.name);
+  push_counts(printer, report, failures, errors);
+  printer.PushAttribute("skipped", 0);
+  printer.PushAttribute("time", seconds(total_time).c_str());
   for (const JunitTestCase& c : report.test_cases) {
-    xml += "    <testcase name=\"" + escape_xml(c.name) + "\" classname=\"" +
-           escape_xml(c.classname) + "\" file=\"" + escape_xml(c.file) + "\" time=\"" +
-           seconds(c.time) + "\"";
-    if (c.outcome == JunitTestCase::Outcome::kPassed) {
-      xml += "/>\n";
-      continue;
+    printer.OpenElement("testcase");
+    push_text_attribute(printer, "name", c.name);
+    push_text_attribute(printer, "classname", c.classname);
+    push_text_attribute(printer, "file", c.file);
+    printer.PushAttribute("time", seconds(c.time).c_str());
+    if (c.outcome != JunitTestCase::Outcome::kPassed) {
+      printer.OpenElement(c.outcome == JunitTestCase::Outcome::kFailure ? "failure" : "error");
+      push_text_attribute(printer, "message", c.message);
+      push_text_attribute(printer, "type", c.type);
+      printer.PushText(xml_safe(c.details).c_str());
+      printer.CloseElement();
     }
-    const char* element = c.outcome == JunitTestCase::Outcome::kFailure ? "failure" : "error";
-    xml += ">\n      <" + std::string(element) + " message=\"" + escape_xml(c.message) +
-           "\" type=\"" + escape_xml(c.type) + "\">" + escape_xml(c.details) + "</" + element +
-           ">\n    </testcase>\n";
+    printer.CloseElement();
   }
-  xml += "  </testsuite>\n</testsuites>\n";
-  return xml;
+  printer.CloseElement();
+  printer.CloseElement();
+  return printer.CStr();
 }
 
 }  // namespace wmr

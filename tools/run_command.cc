@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "render/frame_recorder.h"
+#include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
-#include "sim/execution/run_execution.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
@@ -23,7 +23,7 @@ namespace {
 
 struct RunOptions {
   std::filesystem::path scenario;
-  std::string out;   // empty: out/<scenario name>
+  std::string out;                // empty: out/<scenario name>
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool allow_huge{false};
   bool quiet{false};

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/run/expectations.h"
 #include "sim/execution/run_execution.h"
+#include "sim/run/expectations.h"
 #include "sim/scenario/scenario.h"
 
 namespace wmr {

@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
-#include "sim/io/atomic_file.h"
-#include "sim/run/expectations.h"
-#include "sim/io/input_error.h"
 #include "sim/execution/run_execution.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
+#include "sim/run/expectations.h"
 #include "sim/run/simulation.h"
 #include "sim/scenario/sweep_loader.h"
 #include "sim/scenario/sweep_results.h"

@@ -4,7 +4,6 @@
 
 #include "sim/bullet/motor_config.h"
 
-
 namespace wmr {
 
 /// A permanent-magnet DC motor driving one wheel through a rigid gearbox of ratio N

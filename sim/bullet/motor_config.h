@@ -1,6 +1,5 @@
 #pragma once
 
-
 namespace wmr {
 
 /// A DC motor with gearbox and its wheel-speed PI driver (one per drive wheel); the

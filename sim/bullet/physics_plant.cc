@@ -93,8 +93,8 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
     throw InputError(config.robot.source.string() + ": wheel radius must be > 0 (got " +
                      std::to_string(wheel_radius) + ")");
   }
-  robot = std::make_unique<UrdfMultibody>(config.robot, config.payload,
-                                          btTransform::getIdentity(), options, world.world());
+  robot = std::make_unique<UrdfMultibody>(config.robot, config.payload, btTransform::getIdentity(),
+                                          options, world.world());
   track_width = (robot->joint_pivot_in_base(robot->left_wheel_link()) -
                  robot->joint_pivot_in_base(robot->right_wheel_link()))
                     .length();

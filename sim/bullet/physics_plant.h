@@ -1,7 +1,6 @@
 #pragma once
 
 #include <memory>
-
 #include <optional>
 
 #include "controller/pose.h"
@@ -22,7 +21,6 @@ struct PhysicsPlantConfig {
   Pose2 initial_pose;                    // axle centre on the ground at t = 0 [m, m, rad]
   BodyVelocity initial_velocity;         // at t = 0 [m/s, rad/s]
 };
-
 
 /// The robot in Bullet: a btMultiBody from the URDF on a ground plane with friction
 /// patches, each drive wheel turned by a DC motor (DcMotor) under a PI wheel-speed

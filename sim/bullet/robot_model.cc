@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "sim/io/input_error.h"
-#include "sim/io/text_file.h"
 #include "sim/io/number_text.h"
+#include "sim/io/text_file.h"
 #include "sim/io/utf8.h"
 
 namespace wmr {

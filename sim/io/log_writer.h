@@ -14,7 +14,6 @@ struct LogConfig {
   LogRate rate{LogRate::kControl};  // one row per control period, or per physics step
 };
 
-
 /// Streams log.csv (README "What a run writes"): a header, then one row per
 /// control period (LogRate::kControl) or per physics step (kPhysics), and always the
 /// final record. SI units, radians, headings wrapped to (-pi, pi]. Numbers are

@@ -4,8 +4,7 @@
 
 namespace wmr {
 
-std::string summary_json(const RunDescription& run, const RunResult& result,
-                         const Metrics& metrics,
+std::string summary_json(const RunDescription& run, const RunResult& result, const Metrics& metrics,
                          const std::vector<ExpectationResult>& expectations,
                          double wall_time_seconds) {
   nlohmann::ordered_json doc;

@@ -24,8 +24,7 @@ struct RunDescription {
 };
 
 /// The summary.json document of a run (README "What a run writes").
-std::string summary_json(const RunDescription& run, const RunResult& result,
-                         const Metrics& metrics,
+std::string summary_json(const RunDescription& run, const RunResult& result, const Metrics& metrics,
                          const std::vector<ExpectationResult>& expectations,
                          double wall_time_seconds);
 

@@ -13,7 +13,6 @@ struct EncoderConfig {
   double missed_count_probability{0.0};  // chance that one count step is missed [-], [0, 1)
 };
 
-
 /// An incremental wheel encoder: counts quantised from the true wheel angle,
 ///   counts = floor(angle / (2 pi) * counts_per_revolution),
 /// counts_per_revolution = ppr (x4 with quadrature decoding: 500 ppr -> 2000 counts).

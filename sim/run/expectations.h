@@ -15,7 +15,6 @@ struct MetricExpectation {
   std::optional<double> min;
 };
 
-
 /// The verdict on one `expect:` entry.
 struct ExpectationResult {
   std::string metric;

@@ -15,7 +15,6 @@ struct MetricsConfig {
   double settling_tolerance{0.05};  // position error that counts as settled [m], > 0
 };
 
-
 /// The summary metrics of a run, all defined here. Position and heading errors are
 /// those of the ground-truth pose against the reference pose at the same time
 /// (e_p = |p_ref - p|, e_theta = wrap(theta_ref - theta)), sampled at every control

@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "controller/odometry.h"
-#include "sim/run/encoder_model.h"
 #include "sim/plant/plant.h"
+#include "sim/run/encoder_model.h"
 
 namespace wmr {
 

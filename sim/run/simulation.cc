@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace wmr {
 namespace {
 
@@ -42,7 +41,8 @@ Simulation::Simulation(const RunConfig& config, std::unique_ptr<Plant> plant,
       reference_(std::move(reference)),
       controller_(std::move(controller)),
       drive_(config.wheel_radius, config.track_width),
-      wheel_speed_limit_(config.wheel_speed_limit.value_or(std::numeric_limits<double>::infinity())),
+      wheel_speed_limit_(
+          config.wheel_speed_limit.value_or(std::numeric_limits<double>::infinity())),
       // Each wheel's encoder gets its own stream, derived from the run's seed.
       odometry_(make_encoder(config.encoders, config.seed * 2 + 1, plant_->state().wheel_angle_l),
                 make_encoder(config.encoders, config.seed * 2 + 2, plant_->state().wheel_angle_r),

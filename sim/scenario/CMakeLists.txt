@@ -17,4 +17,4 @@ add_library(wmr_scenario
 add_library(wmr::scenario ALIAS wmr_scenario)
 target_link_libraries(wmr_scenario
   PUBLIC wmr::bullet wmr::run wmr::run_outputs
-  PRIVATE yaml-cpp wmrsim_warnings)
+  PRIVATE yaml-cpp wmrsim_warnings nlohmann_json::nlohmann_json)

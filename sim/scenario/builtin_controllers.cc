@@ -18,7 +18,8 @@ void add_improved_smc(ControllerRegistry& registry) {
   registry.add(
       {"improved_smc",
        "the paper's improved sliding-mode law (eq. 16-20, signs corrected)",
-       {{"c", "-", Bound::kNonNegative, std::nullopt, "weight of the virtual feedback c f(k w) y_e"},
+       {{"c", "-", Bound::kNonNegative, std::nullopt,
+         "weight of the virtual feedback c f(k w) y_e"},
         {"k", "s/rad", Bound::kNonNegative, std::nullopt, "slope of the shaping function f(k w)"},
         {"eps1", "m/s", Bound::kNonNegative, std::nullopt, "sigmoid reaching gain of s1"},
         {"eps2", "rad/s", Bound::kNonNegative, std::nullopt, "sigmoid reaching gain of s2"},
@@ -30,10 +31,9 @@ void add_improved_smc(ControllerRegistry& registry) {
        // The paper's choice for its circle (section 3.2): every gain 1.
        values({{"c", 1}, {"k", 1}, {"eps1", 1}, {"eps2", 1}, {"h1", 1}, {"h2", 1}}),
        [](const ParameterValues& g, double period) {
-         const ImprovedSlidingModeGains gains{g.number("c"),         g.number("k"),
-                                              g.number("eps1"),      g.number("eps2"),
-                                              g.number("h1"),        g.number("h2"),
-                                              g.number("lookahead"), g.number("denominator_min")};
+         const ImprovedSlidingModeGains gains{
+             g.number("c"),  g.number("k"),  g.number("eps1"),      g.number("eps2"),
+             g.number("h1"), g.number("h2"), g.number("lookahead"), g.number("denominator_min")};
          return std::make_unique<ImprovedSlidingModeController>(gains, period);
        }});
 }
@@ -53,9 +53,12 @@ void add_classic_smc(ControllerRegistry& registry) {
        // Every gain 1 with pure sgn: the baseline as the paper's comparison chatters.
        values({{"eps1", 1}, {"eps2", 1}, {"h1", 1}, {"h2", 1}}),
        [](const ParameterValues& g, double) {
-         const ClassicSlidingModeGains gains{g.number("eps1"),           g.number("eps2"),
-                                             g.number("h1"),             g.number("h2"),
-                                             g.number("boundary_layer"), g.number("lookahead"),
+         const ClassicSlidingModeGains gains{g.number("eps1"),
+                                             g.number("eps2"),
+                                             g.number("h1"),
+                                             g.number("h2"),
+                                             g.number("boundary_layer"),
+                                             g.number("lookahead"),
                                              g.number("denominator_min")};
          return std::make_unique<ClassicSlidingModeController>(gains);
        }});

@@ -43,9 +43,9 @@ struct TrajectoryConfig {
 /// A registered tracking law (sim/scenario/controller_registry.h) and how it is run.
 struct ControllerConfig {
   std::string type{"improved_smc"};  // a name in controller_registry()
-  double period{0.1};  // control period h [s], a positive multiple of physics.dt (paper: 0.1)
-  ParameterValues gains;                    // the entry's declared gains, defaults filled in
-  CommandLimits limits;                     // paper section 3: 1.5 m/s, 1.5 rad/s
+  double period{0.1};     // control period h [s], a positive multiple of physics.dt (paper: 0.1)
+  ParameterValues gains;  // the entry's declared gains, defaults filled in
+  CommandLimits limits;   // paper section 3: 1.5 m/s, 1.5 rad/s
   std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
 };
 

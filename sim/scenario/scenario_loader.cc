@@ -38,10 +38,10 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
   }
 
   const TrajectoryEntry& trajectory = *trajectory_registry().find(sc.trajectory.type);
-  const auto peaks = reference_peaks(
-      *trajectory.make(sc.trajectory.start, sc.trajectory.parameters),
-      std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters)),
-      sc.controller.period);
+  const auto peaks =
+      reference_peaks(*trajectory.make(sc.trajectory.start, sc.trajectory.parameters),
+                      std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters)),
+                      sc.controller.period);
   if (!reference_within_limits(peaks, sc.controller.limits)) {
     throw_at(file, node_of(document, "trajectory"), "trajectory",
              "the reference exceeds the command limits (peak speed " +

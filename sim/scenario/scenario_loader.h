@@ -19,7 +19,8 @@ struct ScenarioLoadOptions {
 /// allow_huge_runs is set.
 inline constexpr double kMaxPhysicsSteps = 1e9;
 
-/// Loads, validates and resolves a scenario file (keys in README.md). Strict: an
+/// Loads, validates and resolves a scenario file (keys in scenarios/REFERENCE.md,
+/// declared in sim/scenario/scenario_schema.cc). Strict: an
 /// unknown, duplicate or missing key, a wrong type or a bad value throws InputError
 /// "FILE:LINE:COL: key.path: what is wrong (got X)". Paths resolve against the
 /// scenario's folder. Loads the robot's URDF too.

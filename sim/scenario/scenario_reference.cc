@@ -8,10 +8,18 @@ namespace {
 std::string cell(const std::string& text) {
   std::string out;
   for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out.empty() ? "" : out;
+  return out;
 }
 
 std::string code(const std::string& text) { return text.empty() ? "" : "`" + text + "`"; }
+
+/// "the reference path" -> "The reference path."
+std::string sentence(std::string text) {
+  if (!text.empty() && text.front() >= 'a' && text.front() <= 'z') {
+    text.front() = static_cast<char>(text.front() - 'a' + 'A');
+  }
+  return text + ".";
+}
 
 }  // namespace
 
@@ -24,12 +32,12 @@ std::string scenario_reference_markdown() {
       "type or a value out of its bounds is an error naming the file, line, column, key\n"
       "path and value (exit code 2). Units are SI; angles are radians.\n";
   for (const SectionDoc& section : scenario_schema()) {
-    const std::string path = section.path.empty() ? "top level" : code(section.path);
+    const std::string path = section.path.empty() ? "Top level" : code(section.path);
     md += "\n## " + path;
     if (!section.variant.empty()) {
       md += " for type " + code(section.variant);
     }
-    md += "\n\n" + section.doc + ".\n\n";
+    md += "\n\n" + sentence(section.doc) + "\n\n";
     if (section.keys.empty()) {
       md += "No keys.\n";
       continue;

@@ -12,10 +12,13 @@ namespace {
 
 using Reader = StructSchema<Scenario>::Reader;
 
-KeyDoc section_key(std::string name, std::string section, std::string doc,
-                   std::string type = "map") {
-  return KeyDoc{std::move(name), std::move(type), "", "", "", std::move(doc), "", 0,
-                std::move(section)};
+/// A key whose value is a section of its own; optional ones default to that
+/// section's defaults unless `default_text` says otherwise.
+KeyDoc section_key(std::string name, std::string section, std::string doc, std::string type = "map",
+                   std::string default_text = "its defaults") {
+  return KeyDoc{
+      std::move(name),   std::move(type), "", std::move(default_text), "", std::move(doc), "", 0,
+      std::move(section)};
 }
 
 KeyDoc string_key(std::string name, std::string doc) {
@@ -84,8 +87,8 @@ void read_controller(const YAML::Node& node, const std::string& path,
   ControllerConfig& c = scenario.controller;
   const ControllerRegistry& registry = controller_registry();
   const ControllerEntry& entry =
-      registry.entries()[as_choice(file, map.required("type"), map.path_of("type"),
-                                   registry.names())];
+      registry
+          .entries()[as_choice(file, map.required("type"), map.path_of("type"), registry.names())];
   c.type = entry.name;
   const YAML::Node period_node = map.required("period");
   c.period = as_finite_number(file, period_node, map.path_of("period"));
@@ -142,18 +145,16 @@ const StructSchema<FrictionPatch>& friction_patch_schema() {
   static const auto schema =
       StructSchema<FrictionPatch>("physics.friction_patches[]",
                                   "an axis-aligned rectangle of ground with its own friction")
-          .custom({"x", "[min, max]", "m", "", "min < max", "extent along world x"},
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file, FrictionPatch& p) {
-                    read_interval(node, path, file, p.x_min, p.x_max);
-                  },
-                  true)
-          .custom({"y", "[min, max]", "m", "", "min < max", "extent along world y"},
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file, FrictionPatch& p) {
-                    read_interval(node, path, file, p.y_min, p.y_max);
-                  },
-                  true)
+          .custom(
+              {"x", "[min, max]", "m", "", "min < max", "extent along world x"},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 FrictionPatch& p) { read_interval(node, path, file, p.x_min, p.x_max); },
+              true)
+          .custom(
+              {"y", "[min, max]", "m", "", "min < max", "extent along world y"},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 FrictionPatch& p) { read_interval(node, path, file, p.y_min, p.y_max); },
+              true)
           .number("friction", &FrictionPatch::friction, Bound::kNonNegative, "-",
                   "Coulomb coefficient of the ground in the patch (later patches win)", true);
   return schema;
@@ -168,7 +169,7 @@ const StructSchema<PhysicsConfig>& physics_schema() {
                   "Coulomb coefficient of the ground (the contact's is its product with the "
                   "robot's 1.0)")
           .custom(section_key("friction_patches", "physics.friction_patches[]",
-                              "rectangles of other friction; default none", "list of maps"),
+                              "rectangles of other friction", "list of maps", "none"),
                   read_friction_patches);
   return schema;
 }
@@ -209,10 +210,10 @@ const StructSchema<PayloadConfig>& payload_schema() {
   static const auto schema =
       StructSchema<PayloadConfig>("payload", "an extra mass rigidly attached to the chassis")
           .number("mass", &PayloadConfig::mass, Bound::kPositive, "kg", "its mass", true)
-          .numbers<3>("position", &PayloadConfig::position, "m",
-                      "its centre of mass in base_link", true)
-          .custom({"inertia", "list of 3 numbers", "kg m^2", "[0, 0, 0]",
-                   ">= 0, I_a + I_b >= I_c", "principal moments about its centre of mass", "", 3},
+          .numbers<3>("position", &PayloadConfig::position, "m", "its centre of mass in base_link",
+                      true)
+          .custom({"inertia", "list of 3 numbers", "kg m^2", "[0, 0, 0]", ">= 0, I_a + I_b >= I_c",
+                   "principal moments about its centre of mass", "", 3},
                   read_payload_inertia);
   return schema;
 }
@@ -227,8 +228,7 @@ const StructSchema<ControllerConfig>& controller_limits_schema() {
           .number(
               "w", [](ControllerConfig& c) -> double& { return c.limits.w_max; }, Bound::kPositive,
               "rad/s", "limit on |w| (paper section 3: 1.5)")
-          .optional_number("wheel", &ControllerConfig::wheel_speed_limit, Bound::kPositive,
-                           "rad/s",
+          .optional_number("wheel", &ControllerConfig::wheel_speed_limit, Bound::kPositive, "rad/s",
                            "limit on each wheel's speed set-point, scaling both to keep the "
                            "curvature");
   return schema;
@@ -280,10 +280,9 @@ const StructSchema<MetricsConfig>& metrics_schema() {
 
 const StructSchema<DriveJointNames>& drive_joints_schema() {
   const auto name = [](std::string DriveJointNames::*member) {
-    return [member](const YAML::Node& node, const std::string& path,
-                    const std::filesystem::path& file, DriveJointNames& joints) {
-      joints.*member = as_string(file, node, path);
-    };
+    return
+        [member](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 DriveJointNames& joints) { joints.*member = as_string(file, node, path); };
   };
   static const auto schema =
       StructSchema<DriveJointNames>("drive_joints", "the URDF joints of the two driven wheels")
@@ -297,15 +296,14 @@ const StructSchema<DriveJointNames>& drive_joints_schema() {
 const StructSchema<Scenario>& scenario_root_schema() {
   static const auto schema =
       StructSchema<Scenario>("", "the top level of a scenario file")
-          .custom(string_key("name", "plain name; names the default output folder out/NAME"),
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file,
-                     Scenario& s) { s.name = as_plain_name(file, node, path); },
-                  true)
+          .custom(
+              string_key("name", "plain name; names the default output folder out/NAME"),
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 Scenario& s) { s.name = as_plain_name(file, node, path); },
+              true)
           .choice("mode", &Scenario::mode, {"kinematic", "physics"},
                   "the paper's Euler model (eq. 7) or the URDF in Bullet with motors")
-          .number("duration", &Scenario::duration, Bound::kPositive, "s", "simulated time",
-                  true)
+          .number("duration", &Scenario::duration, Bound::kPositive, "s", "simulated time", true)
           .custom({"seed", "integer", "", "0", ">= 0", "seeds every random source of the run"},
                   [](const YAML::Node& node, const std::string& path,
                      const std::filesystem::path& file, Scenario& s) {
@@ -313,25 +311,26 @@ const StructSchema<Scenario>& scenario_root_schema() {
                     if (value < 0) throw_at(file, node, path, "must be >= 0");
                     s.seed = static_cast<std::uint64_t>(value);
                   })
-          .custom(section_key("physics", "physics", "the physics step and the ground"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { physics_schema().read(node, file, s.physics); },
-                  true)
+          .custom(
+              section_key("physics", "physics", "the physics step and the ground"),
+              [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                 Scenario& s) { physics_schema().read(node, file, s.physics); },
+              true)
           .custom(section_key("motors", "motors", "drive motors and drivers"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) { motors_schema().read(node, file, s.motors); })
-          .custom(section_key("payload", "payload", "extra mass on the chassis; default none"),
+          .custom(section_key("payload", "payload", "extra mass on the chassis", "map", "none"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) {
                     PayloadConfig payload;
                     payload_schema().read(node, file, payload);
                     s.payload = payload;
                   })
-          .custom(section_key("trajectory", "trajectory", "the reference path"),
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file,
-                     Scenario& s) { read_trajectory(node, path, file, s.trajectory); },
-                  true)
+          .custom(
+              section_key("trajectory", "trajectory", "the reference path"),
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 Scenario& s) { read_trajectory(node, path, file, s.trajectory); },
+              true)
           .pose("initial_pose", &Scenario::initial_pose, "the robot's axle centre at t = 0", true)
           .custom({"initial_velocity", "[v, w]", "m/s, rad/s", "[0, 0]", "",
                    "the robot's body velocity at t = 0", "", 2},
@@ -357,26 +356,29 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .custom(section_key("metrics", "metrics", "metric settings"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) { metrics_schema().read(node, file, s.metrics); })
-          .custom(section_key("expect", "expect", "thresholds that wmrsim check applies"),
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file,
-                     Scenario& s) { s.expect = read_expect(node, path, file); })
-          .custom(section_key("drive_joints", "drive_joints", "the driven wheels' joint names"),
+          .custom(
+              section_key("expect", "expect", "thresholds that wmrsim check applies", "map",
+                          "none"),
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 Scenario& s) { s.expect = read_expect(node, path, file); })
+          .custom(section_key("drive_joints", "drive_joints", "the driven wheels' joint names",
+                              "map", "left_wheel_joint, right_wheel_joint"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) { drive_joints_schema().read(node, file, s.drive_joints); })
-          .custom(string_key("robot", "the robot's URDF, relative to the scenario file"),
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file, Scenario& s) {
-                    s.robot_file = file.parent_path() / as_string(file, node, path);
-                    std::error_code ec;
-                    if (!std::filesystem::exists(s.robot_file, ec)) {
-                      throw_at(file, node, path, "no such file: " + s.robot_file.string());
-                    }
-                    if (!std::filesystem::is_regular_file(s.robot_file, ec)) {
-                      throw_at(file, node, path, "not a regular file: " + s.robot_file.string());
-                    }
-                  },
-                  true);
+          .custom(
+              string_key("robot", "the robot's URDF, relative to the scenario file"),
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 Scenario& s) {
+                s.robot_file = file.parent_path() / as_string(file, node, path);
+                std::error_code ec;
+                if (!std::filesystem::exists(s.robot_file, ec)) {
+                  throw_at(file, node, path, "no such file: " + s.robot_file.string());
+                }
+                if (!std::filesystem::is_regular_file(s.robot_file, ec)) {
+                  throw_at(file, node, path, "not a regular file: " + s.robot_file.string());
+                }
+              },
+              true);
   return schema;
 }
 
@@ -384,8 +386,8 @@ SectionDoc trajectory_section_doc() {
   return {"trajectory",
           "",
           "the reference path: `type` picks a registered path, whose own keys follow",
-          {KeyDoc{"type", "choice", "", "required", "one of " + joined(trajectory_registry().names()),
-                  "the registered path"},
+          {KeyDoc{"type", "choice", "", "required",
+                  "one of " + joined(trajectory_registry().names()), "the registered path"},
            KeyDoc{"start", "[x, y, theta]", "m, m, rad", "[0, 0, 0]", "",
                   "the reference pose at t = 0", "", 3}}};
 }
@@ -394,11 +396,12 @@ SectionDoc controller_section_doc() {
   return {"controller",
           "",
           "the tracking law: `type` picks a registered law, whose gains follow",
-          {KeyDoc{"type", "choice", "", "required", "one of " + joined(controller_registry().names()),
-                  "the registered law"},
+          {KeyDoc{"type", "choice", "", "required",
+                  "one of " + joined(controller_registry().names()), "the registered law"},
            KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",
                   "control period h (paper: 0.1)"},
-           section_key("gains", "controller.gains", "the law's gains (below, per law)"),
+           section_key("gains", "controller.gains", "the law's gains (below, per law)", "map",
+                       "required"),
            section_key("limits", "controller.limits", "command limits")}};
 }
 

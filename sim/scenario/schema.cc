@@ -1,6 +1,7 @@
 #include "sim/scenario/schema.h"
 
 #include <algorithm>
+#include <charconv>
 #include <set>
 
 #include "sim/run/metrics.h"
@@ -15,6 +16,14 @@ bool is_index(const std::string& component) {
   return !component.empty() && component.find_first_not_of("0123456789") == std::string::npos;
 }
 
+/// An index below `size`, however many digits it is written with.
+bool is_index_below(const std::string& component, std::size_t size) {
+  std::size_t value = 0;
+  const auto [end, error] =
+      std::from_chars(component.data(), component.data() + component.size(), value);
+  return is_index(component) && error == std::errc() && value < size;
+}
+
 std::string expected_one_of(const std::string& what, const std::set<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -24,12 +33,9 @@ std::string expected_one_of(const std::string& what, const std::set<std::string>
 }  // namespace
 
 std::vector<SectionDoc> scenario_schema() {
-  std::vector<SectionDoc> sections{scenario_root_schema().doc(),
-                                   physics_schema().doc(),
-                                   friction_patch_schema().doc(),
-                                   motors_schema().doc(),
-                                   payload_schema().doc(),
-                                   trajectory_section_doc()};
+  std::vector<SectionDoc> sections{scenario_root_schema().doc(),  physics_schema().doc(),
+                                   friction_patch_schema().doc(), motors_schema().doc(),
+                                   payload_schema().doc(),        trajectory_section_doc()};
   for (const TrajectoryEntry& t : trajectory_registry().entries()) {
     SectionDoc s{"trajectory", t.name, t.doc, {}};
     for (const ParameterSchema& p : t.parameters) s.keys.push_back(parameter_doc(p));
@@ -41,10 +47,9 @@ std::vector<SectionDoc> scenario_schema() {
     for (const ParameterSchema& p : c.gains) s.keys.push_back(parameter_doc(p));
     sections.push_back(s);
   }
-  for (const SectionDoc& s :
-       {controller_limits_schema().doc(), encoders_schema().doc(), log_schema().doc(),
-        render_schema().doc(), metrics_schema().doc(), expect_section_doc(),
-        drive_joints_schema().doc()}) {
+  for (const SectionDoc& s : {controller_limits_schema().doc(), encoders_schema().doc(),
+                              log_schema().doc(), render_schema().doc(), metrics_schema().doc(),
+                              expect_section_doc(), drive_joints_schema().doc()}) {
     sections.push_back(s);
   }
   return sections;
@@ -89,7 +94,7 @@ std::optional<KeyPathProblem> scenario_key_problem(const std::vector<std::string
     const std::string& next = components[i + 1];
     if (key.list_size > 0) {
       // One entry of a list of numbers, and nothing below it.
-      if (!is_index(next) || std::stoul(next) >= key.list_size) {
+      if (!is_index_below(next, key.list_size)) {
         return KeyPathProblem{
             "expected an index below " + std::to_string(key.list_size) + " into " + key.name, next};
       }

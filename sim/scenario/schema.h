@@ -21,23 +21,23 @@ std::string bound_text(Bound bound);
 
 /// What is known of one key: enough to document it and to check a key path.
 struct KeyDoc {
-  std::string name;
-  std::string type;          // "number", "integer", "boolean", "string", "choice", "list", "map"...
-  std::string unit;          // SI unit ("m/s"), "-" for a pure number, "" when not a number
-  std::string default_text;  // the default, "required" or "none"
-  std::string bounds;        // valid values ("> 0", "one of a, b"); "" when any
-  std::string doc;           // one line
-  std::string applies_to;    // the variants (controller or trajectory types) that read it
-  std::size_t list_size{0};  // a list of this many numbers: a sweep may set one entry
-  std::string section;       // a map or a list of maps: the path of its SectionDoc
+  std::string name{};
+  std::string type{};  // "number", "integer", "boolean", "string", "choice", "list", "map"...
+  std::string unit{};  // SI unit ("m/s"), "-" for a pure number, "" when not a number
+  std::string default_text{};  // the default, "required" or "none"
+  std::string bounds{};        // valid values ("> 0", "one of a, b"); "" when any
+  std::string doc{};           // one line
+  std::string applies_to{};    // the variants (controller or trajectory types) that read it
+  std::size_t list_size{0};    // a list of this many numbers: a sweep may set one entry
+  std::string section{};       // a map or a list of maps: the path of its SectionDoc
 };
 
 /// One section (a YAML map) and its keys in the order the loader reads them.
 struct SectionDoc {
-  std::string path;     // "" for the document root, "physics.friction_patches[]" for a list's maps
-  std::string variant;  // the controller or trajectory type it belongs to; "" for all
-  std::string doc;
-  std::vector<KeyDoc> keys;
+  std::string path{};  // "" for the document root, "physics.friction_patches[]" for a list's maps
+  std::string variant{};  // the controller or trajectory type it belongs to; "" for all
+  std::string doc{};
+  std::vector<KeyDoc> keys{};
 };
 
 /// One number a registered controller or trajectory declares (its gains or its shape).

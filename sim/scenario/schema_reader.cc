@@ -46,8 +46,8 @@ void read_parameters(YamlMap& map, const std::vector<ParameterSchema>& schema,
                      ParameterValues& values) {
   for (const ParameterSchema& p : schema) {
     if (!p.default_value) {
-      values.set(p.name, read_bounded_number(map.file(), map.required(p.name),
-                                             map.path_of(p.name), p.bound));
+      values.set(p.name, read_bounded_number(map.file(), map.required(p.name), map.path_of(p.name),
+                                             p.bound));
     } else if (const std::optional<YAML::Node> node = map.optional(p.name)) {
       values.set(p.name, read_bounded_number(map.file(), *node, map.path_of(p.name), p.bound));
     } else {

@@ -49,7 +49,7 @@ class StructSchema {
   template <class Access>
   StructSchema& number(std::string key, Access access, Bound bound, std::string unit,
                        std::string doc, bool required = false) {
-    KeyDoc d{std::move(key), "number", std::move(unit), default_text(access, required),
+    KeyDoc d{std::move(key),    "number",      std::move(unit), default_text(access, required),
              bound_text(bound), std::move(doc)};
     return add(std::move(d), required,
                [access, bound](const YAML::Node& node, const std::string& path,
@@ -61,8 +61,7 @@ class StructSchema {
   template <class Access>
   StructSchema& optional_number(std::string key, Access access, Bound bound, std::string unit,
                                 std::string doc) {
-    KeyDoc d{std::move(key), "number", std::move(unit), "none", bound_text(bound),
-             std::move(doc)};
+    KeyDoc d{std::move(key), "number", std::move(unit), "none", bound_text(bound), std::move(doc)};
     return add(std::move(d), false,
                [access, bound](const YAML::Node& node, const std::string& path,
                                const std::filesystem::path& file, T& target) {
@@ -73,16 +72,20 @@ class StructSchema {
   template <class Access>
   StructSchema& integer(std::string key, Access access, long long min, long long max,
                         std::string unit, std::string doc) {
-    KeyDoc d{std::move(key), "integer", std::move(unit), default_text(access, false),
-             "[" + std::to_string(min) + ", " + std::to_string(max) + "]", std::move(doc)};
+    KeyDoc d{std::move(key),
+             "integer",
+             std::move(unit),
+             default_text(access, false),
+             "[" + std::to_string(min) + ", " + std::to_string(max) + "]",
+             std::move(doc)};
     return add(std::move(d), false,
                [access, min, max](const YAML::Node& node, const std::string& path,
                                   const std::filesystem::path& file, T& target) {
                  const long long v = as_integer(file, node, path);
                  if (v < min || v > max) {
-                   throw_at(file, node, path,
-                            "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
-                                "]");
+                   throw_at(
+                       file, node, path,
+                       "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
                  }
                  std::invoke(access, target) = static_cast<int>(v);
                });
@@ -91,11 +94,10 @@ class StructSchema {
   template <class Access>
   StructSchema& boolean(std::string key, Access access, std::string doc) {
     KeyDoc d{std::move(key), "boolean", "", default_text(access, false), "", std::move(doc)};
-    return add(std::move(d), false,
-               [access](const YAML::Node& node, const std::string& path,
-                        const std::filesystem::path& file, T& target) {
-                 std::invoke(access, target) = as_bool(file, node, path);
-               });
+    return add(
+        std::move(d), false,
+        [access](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 T& target) { std::invoke(access, target) = as_bool(file, node, path); });
   }
   /// One of `names`, stored as the enumerator of the same index.
   /// `default_text` replaces the value-initialised default where it depends on others.
@@ -104,14 +106,18 @@ class StructSchema {
                        std::string doc, std::optional<std::string> default_text = std::nullopt) {
     T defaults{};
     const auto index = static_cast<std::size_t>(std::invoke(access, defaults));
-    KeyDoc d{std::move(key), "choice", "",
+    KeyDoc d{std::move(key),
+             "choice",
+             "",
              default_text ? *default_text : (index < names.size() ? names[index] : "none"),
-             "one of " + join(names), std::move(doc)};
+             "one of " + join(names),
+             std::move(doc)};
     return add(std::move(d), false,
                [access, names](const YAML::Node& node, const std::string& path,
                                const std::filesystem::path& file, T& target) {
                  using Enum = std::remove_reference_t<decltype(std::invoke(access, target))>;
-                 std::invoke(access, target) = static_cast<Enum>(as_choice(file, node, path, names));
+                 std::invoke(access, target) =
+                     static_cast<Enum>(as_choice(file, node, path, names));
                });
   }
   /// A list of exactly N finite numbers.
@@ -120,8 +126,12 @@ class StructSchema {
                         bool required = false) {
     T defaults{};
     const std::array<double, N> values = std::invoke(access, defaults);
-    KeyDoc d{std::move(key), "list of " + std::to_string(N) + " numbers", std::move(unit),
-             required ? "required" : list_text(values.data(), N), "", std::move(doc)};
+    KeyDoc d{std::move(key),
+             "list of " + std::to_string(N) + " numbers",
+             std::move(unit),
+             required ? "required" : list_text(values.data(), N),
+             "",
+             std::move(doc)};
     d.list_size = N;
     return add(std::move(d), required,
                [access](const YAML::Node& node, const std::string& path,
@@ -136,8 +146,12 @@ class StructSchema {
     T defaults{};
     const Pose2 p = std::invoke(access, defaults);
     const double values[3] = {p.x, p.y, p.theta};
-    KeyDoc d{std::move(key), "[x, y, theta]", "m, m, rad",
-             required ? "required" : list_text(values, 3), "", std::move(doc)};
+    KeyDoc d{std::move(key),
+             "[x, y, theta]",
+             "m, m, rad",
+             required ? "required" : list_text(values, 3),
+             "",
+             std::move(doc)};
     d.list_size = 3;
     return add(std::move(d), required,
                [access](const YAML::Node& node, const std::string& path,
@@ -173,7 +187,7 @@ class StructSchema {
 
   const std::string& path() const { return path_; }
   SectionDoc doc() const {
-    SectionDoc d{path_, doc_, {}};
+    SectionDoc d{path_, "", doc_, {}};
     for (const Field& field : fields_) d.keys.push_back(field.doc);
     return d;
   }

@@ -9,10 +9,10 @@
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
+#include "sim/io/text_file.h"
 #include "sim/scenario/scenario_loader.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/sweep_seed.h"
-#include "sim/io/text_file.h"
 #include "sim/scenario/yaml_reader.h"
 
 namespace wmr {
@@ -24,9 +24,8 @@ constexpr std::uint64_t kMaxRuns = 100000;  // each run is validated at load
 constexpr int kMaxRedraws = 1000;
 
 /// An error at `node` of the sweep file.
-InputError error_at(const std::filesystem::path& file, const YAML::Node& node,
-                    std::string key_path, std::string message,
-                    std::optional<std::string> value = std::nullopt) {
+InputError error_at(const std::filesystem::path& file, const YAML::Node& node, std::string key_path,
+                    std::string message, std::optional<std::string> value = std::nullopt) {
   InputLocation where{file, 0, 0, std::move(key_path), std::move(message), std::move(value)};
   const YAML::Mark mark = node.Mark();
   if (!mark.is_null()) {
@@ -100,8 +99,9 @@ void apply(const std::filesystem::path& file, YAML::Node root, const Override& o
     const bool last = i + 1 == parts.size();
     prefix += (prefix.empty() ? "" : ".") + part;
     if (node.IsSequence() && is_index(part)) {
-      const std::size_t at = std::stoul(part);
-      if (at >= node.size()) {
+      std::size_t at = 0;
+      const auto parsed = std::from_chars(part.data(), part.data() + part.size(), at);
+      if (parsed.ec != std::errc() || at >= node.size()) {
         throw_at(file, o.origin, o.where,
                  "the base scenario's " + prefix.substr(0, prefix.rfind('.')) + " has only " +
                      std::to_string(node.size()) + " entries");
@@ -343,10 +343,10 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
     sweep.parameters.push_back(keys[swept[i]].dotted);
   }
   if (samples > kMaxRuns / grid_points) {
-    throw error_at(file, *mc_node, "monte_carlo.samples",
-                   "the sweep has more than " + std::to_string(kMaxRuns) + " runs",
-                   std::to_string(grid_points) + " grid points x " + std::to_string(samples) +
-                       " samples");
+    throw error_at(
+        file, *mc_node, "monte_carlo.samples",
+        "the sweep has more than " + std::to_string(kMaxRuns) + " runs",
+        std::to_string(grid_points) + " grid points x " + std::to_string(samples) + " samples");
   }
 
   const std::string base_text = read_text_file(sweep.base);
@@ -409,11 +409,11 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
       if (where && !where->key_path.empty()) {
         for (auto o = applied.rbegin(); o != applied.rend(); ++o) {
           if (!covers(o->key->loader_path, where->key_path)) continue;
-          throw error_at(file, o->origin,
-                         o->where + (where->key_path == o->key->loader_path
-                                         ? std::string()
-                                         : ": " + where->key_path),
-                         where->message, where->value);
+          throw error_at(
+              file, o->origin,
+              o->where +
+                  (where->key_path == o->key->loader_path ? std::string() : ": " + where->key_path),
+              where->message, where->value);
         }
       }
       std::string shown;

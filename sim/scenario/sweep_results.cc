@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "sim/io/atomic_file.h"
@@ -16,7 +17,8 @@ namespace wmr {
 namespace {
 
 constexpr const char* kManifestName = "sweep.manifest";
-constexpr const char* kManifestMagic = "wmrsim-sweep 1";
+constexpr const char* kManifestFormat = "wmrsim-sweep";
+constexpr int kManifestVersion = 2;
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
@@ -34,12 +36,47 @@ std::string row_file_name(std::uint64_t index) {
   return name;
 }
 
+// sweep.manifest is a JSON object: {"format": "wmrsim-sweep", "version": 2, "name",
+// "fingerprint" (16 hex digits), "runs", "header" (newline-terminated)}.
 std::string manifest_text(const SweepManifest& m) {
   char fingerprint[17];
   std::snprintf(fingerprint, sizeof fingerprint, "%016llx",
                 static_cast<unsigned long long>(m.fingerprint));
-  return std::string(kManifestMagic) + "\nname " + m.name + "\nfingerprint " + fingerprint +
-         "\nruns " + std::to_string(m.runs) + "\nheader " + m.header;
+  nlohmann::ordered_json doc;
+  doc["format"] = kManifestFormat;
+  doc["version"] = kManifestVersion;
+  doc["name"] = m.name;
+  doc["fingerprint"] = fingerprint;
+  doc["runs"] = m.runs;
+  doc["header"] = m.header;
+  // Replace rather than throw on a byte that is not UTF-8 (inputs are checked at load).
+  return doc.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
+// The manifest in `text`, or nothing when it is not JSON, has another format tag or
+// version, or lacks a key, has one more, or has one of the wrong type.
+std::optional<SweepManifest> parse_manifest(const std::string& text) {
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const auto is_string = [&](const char* key) { return doc.contains(key) && doc[key].is_string(); };
+  if (!doc.is_object() || doc.size() != 6 || !is_string("format") ||
+      doc["format"] != kManifestFormat || !doc.contains("version") ||
+      !doc["version"].is_number_integer() || doc["version"] != kManifestVersion ||
+      !is_string("name") || !is_string("fingerprint") || !doc.contains("runs") ||
+      !doc["runs"].is_number_unsigned() || !is_string("header")) {
+    return std::nullopt;
+  }
+  SweepManifest m;
+  m.name = doc["name"].get<std::string>();
+  m.runs = doc["runs"].get<std::uint64_t>();
+  m.header = doc["header"].get<std::string>();
+  const std::string fingerprint = doc["fingerprint"].get<std::string>();
+  const char* end = fingerprint.data() + fingerprint.size();
+  const auto parsed = std::from_chars(fingerprint.data(), end, m.fingerprint, 16);
+  if (fingerprint.size() != 16 || parsed.ec != std::errc() || parsed.ptr != end ||
+      m.header.empty() || m.header.back() != '\n') {
+    return std::nullopt;
+  }
+  return m;
 }
 
 }  // namespace
@@ -73,28 +110,8 @@ SweepManifest manifest_of(const Sweep& sweep) {
 std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / kManifestName;
   if (!std::filesystem::exists(path)) return std::nullopt;
-  std::istringstream in(read_text_file(path));
-  std::string magic, line;
-  SweepManifest m;
-  bool ok = static_cast<bool>(std::getline(in, magic)) && magic == kManifestMagic;
-  const auto field = [&](const std::string& key) {
-    if (!ok || !std::getline(in, line) || line.rfind(key + " ", 0) != 0) {
-      ok = false;
-      return std::string();
-    }
-    return line.substr(key.size() + 1);
-  };
-  m.name = field("name");
-  const std::string fingerprint = field("fingerprint");
-  const std::string runs = field("runs");
-  m.header = field("header") + "\n";
-  if (ok) {
-    const auto f = std::from_chars(fingerprint.data(), fingerprint.data() + fingerprint.size(),
-                                   m.fingerprint, 16);
-    const auto r = std::from_chars(runs.data(), runs.data() + runs.size(), m.runs);
-    ok = f.ec == std::errc() && r.ec == std::errc();
-  }
-  if (!ok) throw InputError(path.string() + ": not a wmrsim sweep manifest");
+  std::optional<SweepManifest> m = parse_manifest(read_text_file(path));
+  if (!m) throw InputError(path.string() + ": not a wmrsim sweep manifest");
   return m;
 }
 

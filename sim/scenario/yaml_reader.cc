@@ -65,8 +65,8 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[*bad]));
     const auto [line, column] = line_and_column_of(text, *bad);
-    throw InputError(InputLocation{file, line, column, "yaml", "not valid UTF-8",
-                                   std::string("byte ") + hex});
+    throw InputError(
+        InputLocation{file, line, column, "yaml", "not valid UTF-8", std::string("byte ") + hex});
   }
   try {
     return YAML::Load(text);
@@ -79,8 +79,8 @@ YAML::Node parse_yaml_document(const std::string& text, const std::filesystem::p
                                const std::string& what) {
   YAML::Node document = parse_yaml(text, file);
   if (!document.IsDefined() || document.IsNull()) {
-    throw InputError(InputLocation{file, 1, 1, "", "expected a map of " + what + " keys",
-                                   "an empty document"});
+    throw InputError(
+        InputLocation{file, 1, 1, "", "expected a map of " + what + " keys", "an empty document"});
   }
   return document;
 }

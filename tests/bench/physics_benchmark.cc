@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "sim/io/log_writer.h"
 #include "sim/bullet/physics_plant.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/execution/run_execution.h"
+#include "sim/io/log_writer.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace {

@@ -12,35 +12,16 @@
 #include "controller/circle_trajectory.h"
 #include "controller/sliding_functions.h"
 #include "controller/tracking_error.h"
+#include "tests/controller/closed_loop_support.h"
 
 namespace wmr {
 namespace {
 
-struct SurfaceTrace {
-  std::vector<double> s1, s2;
-  double max_command{0.0};
-};
+using closed_loop_test::SurfaceTrace;
 
-// Closes the loop on the paper's Euler model (eq. 7) with the controller run at every
-// step h, from 0.2 m and 0.1 rad of initial error on the paper's circle.
 SurfaceTrace run_closed_loop(const ImprovedSlidingModeGains& gains, double h, double duration) {
-  const CircleTrajectory circle({0, 0, 0}, 1.0, 1.0);
   ImprovedSlidingModeController controller(gains, h);
-  Pose2 robot{0.1, -0.2, 0.1};
-  SurfaceTrace trace;
-  const auto steps = static_cast<int>(std::lround(duration / h));
-  for (int k = 0; k <= steps; ++k) {
-    const ControllerOutput out = controller.update(circle.sample(k * h), robot);
-    trace.s1.push_back(out.s1);
-    trace.s2.push_back(out.s2);
-    trace.max_command =
-        std::max({trace.max_command, std::abs(out.command.v), std::abs(out.command.w)});
-    const double theta = robot.theta;
-    robot.x += out.command.v * h * std::cos(theta);
-    robot.y += out.command.v * h * std::sin(theta);
-    robot.theta += out.command.w * h;
-  }
-  return trace;
+  return closed_loop_test::run_on_unit_circle(controller, h, duration);
 }
 
 // max over t >= 50 ms of |(s[k+1] - s[k]) / h - (-eps sig(s[k]) - gain s[k])|. The

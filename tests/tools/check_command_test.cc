@@ -8,8 +8,8 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/run/expectations.h"
 #include "sim/io/input_error.h"
+#include "sim/run/expectations.h"
 #include "tests/tools/cli_test_support.h"
 #include "tools/exit_codes.h"
 

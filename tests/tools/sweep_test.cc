@@ -247,8 +247,9 @@ TEST_F(Sweep, BadSweepFilesExitTwoWithFileLineAndColumn) {
       {"name: b\nbase: base.yaml\ngrid:\n  physics.ground_friction: [0.5, -1]\n",
        R"(:4:34: grid\.physics\.ground_friction\[1\]: must be >= 0 \(got -1\))"},
       {"name: b\nbase: base.yaml\ngrid:\n  physics.ground_frction: [0.5]\n",
-       R"(:4:28: grid\.physics\.ground_frction\[0\]: unknown key, expected one of .* \(got )"
-       R"(ground_frction\))"},
+       // Checked against the declared schema before any run is expanded.
+       R"(:4:3: grid\.physics\.ground_frction: unknown key, expected one of dt, )"
+       R"(friction_patches, ground_friction \(got ground_frction\))"},
       {"name: b\nbase: base.yaml\ngird: {duration: [1.0]}\n",
        R"(:3:1: gird: unknown key, expected one of .* \(got gird\))"},
       {"name: b\nbase: base.yaml\ngrid: {duration: 1.0}\n",

@@ -1,11 +1,12 @@
 // Tests the DC motor model's step responses against their first-order analytic solutions, alone and
 // in the physics plant.
 
+#include "sim/bullet/dc_motor.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/bullet/dc_motor.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
 namespace wmr {

@@ -1,10 +1,11 @@
 // Tests that ground friction patches change the friction the physics robot meets.
 
+#include "sim/bullet/ground_world.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/bullet/ground_world.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
 namespace wmr {

@@ -1,6 +1,8 @@
 // Tests the URDF to btMultiBody builder: mass properties, merged fixed joints, placement and input
 // errors.
 
+#include "sim/bullet/urdf_multibody_builder.h"
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
@@ -13,7 +15,6 @@
 
 #include "sim/bullet/ground_world.h"
 #include "sim/io/input_error.h"
-#include "sim/bullet/urdf_multibody_builder.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
 namespace wmr {

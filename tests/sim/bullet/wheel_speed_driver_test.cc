@@ -1,11 +1,12 @@
 // Tests the PI wheel-speed driver: anti-windup, and that the default motors reach the paper's top
 // speed with margin.
 
+#include "sim/bullet/wheel_speed_driver.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/bullet/wheel_speed_driver.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
 namespace wmr {

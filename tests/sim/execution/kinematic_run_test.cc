@@ -57,8 +57,12 @@ TEST(KinematicRun, PaperLineConverges) {
 TEST(KinematicRun, BaselinesConvergeOnTheCircle) {
   Scenario classic = kinematic("paper_circle.yaml");
   classic.controller.type = "classic_smc";
-  classic.controller.gains = gains({{"eps1", 1.0}, {"eps2", 1.0}, {"h1", 1.0}, {"h2", 1.0},
-                                    {"boundary_layer", 0.1}, {"lookahead", 0.0},
+  classic.controller.gains = gains({{"eps1", 1.0},
+                                    {"eps2", 1.0},
+                                    {"h1", 1.0},
+                                    {"h2", 1.0},
+                                    {"boundary_layer", 0.1},
+                                    {"lookahead", 0.0},
                                     {"denominator_min", 1e-3}});
   const RunOutcome c = run(classic);
   EXPECT_LT(c.metrics.final_position_error_m, 0.02);
@@ -78,8 +82,12 @@ TEST(KinematicRun, ImprovedLawChattersLessThanSignSmc) {
   Scenario improved = kinematic("paper_circle.yaml");
   Scenario classic = improved;
   classic.controller.type = "classic_smc";
-  classic.controller.gains = gains({{"eps1", 1.0}, {"eps2", 1.0}, {"h1", 1.0}, {"h2", 1.0},
-                                    {"boundary_layer", 0.0}, {"lookahead", 0.0},
+  classic.controller.gains = gains({{"eps1", 1.0},
+                                    {"eps2", 1.0},
+                                    {"h1", 1.0},
+                                    {"h2", 1.0},
+                                    {"boundary_layer", 0.0},
+                                    {"lookahead", 0.0},
                                     {"denominator_min", 1e-3}});  // pure sgn()
   const RunOutcome i = run(improved);
   const RunOutcome c = run(classic);

@@ -1,1 +1,5 @@
-# filled below
+wmr_add_test(atomic_file_test atomic_file_test.cc wmr::io)
+wmr_add_test(number_text_test number_text_test.cc wmr::io)
+wmr_add_test(utf8_test utf8_test.cc wmr::io)
+wmr_add_test(summary_writer_test summary_writer_test.cc wmr::run_outputs nlohmann_json::nlohmann_json)
+wmr_add_test(log_writer_test log_writer_test.cc wmr::execution)

@@ -75,7 +75,7 @@ TEST_F(ScenarioLoader, LoadsTheBaseScenario) {
   EXPECT_EQ(s.initial_pose.y, -0.5);
   EXPECT_EQ(s.controller.type, "improved_smc");
   EXPECT_EQ(s.controller.gains.number("lookahead"), 0.0);  // the paper's a = 0
-  EXPECT_EQ(s.controller.limits.v_max, 1.5);            // the paper's limits by default
+  EXPECT_EQ(s.controller.limits.v_max, 1.5);               // the paper's limits by default
   EXPECT_EQ(s.controller.limits.w_max, 1.5);
   EXPECT_EQ(s.feedback, FeedbackSource::kGroundTruth);  // kinematic: the paper's ideal feedback
   EXPECT_EQ(s.encoders.pulses_per_revolution, 500);
