@@ -3,7 +3,6 @@
 add_library(wmr_scenario
   builtin_controllers.cc
   builtin_trajectories.cc
-  parameter_values.cc
   scenario.cc
   scenario_loader.cc
   scenario_reference.cc

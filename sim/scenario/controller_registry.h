@@ -7,7 +7,7 @@
 
 #include "controller/tracking_controller.h"
 #include "sim/scenario/name_registry.h"
-#include "sim/scenario/parameter_values.h"
+#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 
 namespace wmr {

@@ -21,7 +21,7 @@
 #include "sim/run/expectations.h"
 #include "sim/run/metrics.h"
 #include "sim/run/run_config.h"
-#include "sim/scenario/parameter_values.h"
+#include "controller/parameter_values.h"
 
 namespace wmr {
 

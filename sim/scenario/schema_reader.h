@@ -12,7 +12,7 @@
 
 #include "controller/pose.h"
 #include "sim/io/number_text.h"
-#include "sim/scenario/parameter_values.h"
+#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/yaml_reader.h"
 

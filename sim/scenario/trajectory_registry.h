@@ -8,7 +8,7 @@
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "sim/scenario/name_registry.h"
-#include "sim/scenario/parameter_values.h"
+#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 
 namespace wmr {

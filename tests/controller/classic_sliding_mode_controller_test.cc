@@ -52,18 +52,16 @@ TEST(ClassicSlidingModeController, OnTheReferenceItCommandsTheReference) {
     EXPECT_FALSE(out.denominator_guarded);
   }
   {
-    // a = 0.3: tracking_error computes ((x + a cos th) - x) - a cos th, whose rounding
-    // leaves |e| ~ 1e-16 instead of 0. Pure sgn would turn that into a full +-eps step,
-    // so this is checked with a 0.1 boundary layer, where it weighs eps 1e-15.
+    // a = 0.3: the error is still exactly 0 (tracking_error takes the differences
+    // before adding the look-ahead offsets), so pure sgn adds nothing either.
     ClassicSlidingModeGains gains;
     gains.lookahead = 0.3;
-    gains.boundary_layer = 0.1;
     ClassicSlidingModeController controller(gains);
     const ControllerOutput out = controller.update(ref, pose);
-    EXPECT_NEAR(out.s1, 0.0, 1e-15);
-    EXPECT_NEAR(out.s2, 0.0, 1e-15);
-    EXPECT_NEAR(out.command.v, 0.8, 1e-13);
-    EXPECT_NEAR(out.command.w, -0.4, 1e-13);
+    EXPECT_EQ(out.s1, 0.0);
+    EXPECT_EQ(out.s2, 0.0);
+    EXPECT_NEAR(out.command.v, 0.8, kTight);
+    EXPECT_NEAR(out.command.w, -0.4, kTight);
   }
 }
 

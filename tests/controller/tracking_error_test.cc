@@ -20,6 +20,18 @@ TEST(TrackingError, ExpressesTheReferenceInTheRobotFrame) {
   EXPECT_NEAR(e.phi_e, -std::numbers::pi / 2, 1e-12);
 }
 
+TEST(TrackingError, IsExactlyZeroOnTheReferenceForAnyLookAhead) {
+  // The look-ahead points of equal poses coincide, so the error is 0, not a rounding
+  // residue that a sgn() law would turn into a full switching step.
+  const Pose2 pose{1.0, 2.0, 0.7};
+  for (const double a : {0.0, 0.3, -1.7}) {
+    const TrackingError e = tracking_error(pose, pose, a);
+    EXPECT_EQ(e.x_e, 0.0) << a;
+    EXPECT_EQ(e.y_e, 0.0) << a;
+    EXPECT_EQ(e.phi_e, 0.0) << a;
+  }
+}
+
 TEST(TrackingError, WrapsTheHeadingError) {
   // 179 deg minus -179 deg is -2 deg, not 358 deg.
   const double deg = std::numbers::pi / 180;

@@ -7,9 +7,10 @@
 
 namespace wmr {
 
-/// Named numbers handed to a registered controller or trajectory: a scenario's
-/// `controller.gains` or its `trajectory` keys, validated against the entry's declared
-/// parameters (sim/scenario/schema.h), in declaration order.
+/// Named numbers handed to a controller or reference path when it is built: a
+/// scenario's `controller.gains` or its `trajectory` keys, validated against the
+/// declared parameters (sim/scenario/schema.h) and kept in declaration order, or a
+/// plugin's `parameters`.
 class ParameterValues {
  public:
   /// Sets `name` (replacing an earlier value).

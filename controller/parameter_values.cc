@@ -1,4 +1,4 @@
-#include "sim/scenario/parameter_values.h"
+#include "controller/parameter_values.h"
 
 #include <algorithm>
 #include <stdexcept>
