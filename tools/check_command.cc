@@ -120,6 +120,11 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     test_case.type = "bad_input";
     test_case.message = e.what();
     code = kExitBadInput;
+  } catch (const ControllerError& e) {
+    test_case.outcome = Outcome::kError;
+    test_case.type = "controller_error";
+    test_case.message = e.what();
+    code = kExitInternalError;
   } catch (const std::exception& e) {
     test_case.outcome = Outcome::kError;
     test_case.type = "internal_error";

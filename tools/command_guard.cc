@@ -5,6 +5,7 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/run/simulation.h"
 #include "tools/exit_codes.h"
 
 namespace wmr {
@@ -18,6 +19,9 @@ int guarded_exit_code(const std::function<int()>& body) {
   } catch (const OutputError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const ControllerError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitInternalError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wmrsim: internal error: %s\n", e.what());
     return kExitInternalError;

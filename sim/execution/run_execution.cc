@@ -23,16 +23,18 @@ RunDescription describe_run(const Scenario& scenario) {
           scenario.controller.period};
 }
 
-std::unique_ptr<Simulation> make_simulation(const Scenario& scenario) {
+std::unique_ptr<Simulation> make_simulation(const Scenario& scenario,
+                                            std::unique_ptr<TrackingController> controller) {
+  if (!controller) controller = make_controller(scenario.controller);
   return std::make_unique<Simulation>(run_config(scenario), make_plant(scenario),
                                       make_reference_trajectory(scenario.trajectory),
-                                      make_controller(scenario.controller));
+                                      std::move(controller));
 }
 
 RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& out,
-                       std::span<RunObserver* const> extra_observers,
-                       const std::atomic<bool>* stop) {
-  const std::unique_ptr<Simulation> simulation = make_simulation(scenario);
+                       std::span<RunObserver* const> extra_observers, const std::atomic<bool>* stop,
+                       std::unique_ptr<TrackingController> controller) {
+  const std::unique_ptr<Simulation> simulation = make_simulation(scenario, std::move(controller));
   const bool writes = !out.empty();
   if (writes) {
     std::error_code ec;

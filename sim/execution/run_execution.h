@@ -30,12 +30,17 @@ struct RunOutcome {
 /// only). Throws InputError when the plant cannot be built and OutputError when the
 /// outputs cannot be written; nothing is created under `out` in either case before
 /// the run.
+/// `controller`, when given, runs instead of the scenario's own law (a law the caller
+/// brings, e.g. from Python); a law that throws ends the run with ControllerError.
 RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& out,
                        std::span<RunObserver* const> extra_observers = {},
-                       const std::atomic<bool>* stop = nullptr);
+                       const std::atomic<bool>* stop = nullptr,
+                       std::unique_ptr<TrackingController> controller = nullptr);
 
-/// The scenario's Simulation: its plant, reference and law built, nothing observing.
-std::unique_ptr<Simulation> make_simulation(const Scenario& scenario);
+/// The scenario's Simulation: its plant, reference and law (or `controller` instead)
+/// built, nothing observing.
+std::unique_ptr<Simulation> make_simulation(
+    const Scenario& scenario, std::unique_ptr<TrackingController> controller = nullptr);
 
 /// The names summary.json and reports give a scenario's run.
 RunDescription describe_run(const Scenario& scenario);

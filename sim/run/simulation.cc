@@ -56,7 +56,13 @@ void Simulation::control_step(StepRecord& record) {
   record.odometry = odometry_.update(state);
   const Pose2 feedback =
       config_.feedback == FeedbackSource::kOdometry ? record.odometry : state.pose;
-  record.control = controller_->update(record.reference(), feedback);
+  try {
+    record.control = controller_->update(record.reference(), feedback);
+  } catch (const std::exception& e) {
+    throw ControllerError("controller " + std::string(controller_->name()) + " failed at step " +
+                          std::to_string(record.step) + " (t = " + std::to_string(record.t) +
+                          " s): " + e.what());
+  }
 
   const BodyVelocity limited = saturate(record.control.command, config_.limits);
   record.setpoints = drive_.limited_wheel_speeds(limited, wheel_speed_limit_);

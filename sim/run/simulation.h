@@ -3,6 +3,7 @@
 #include <atomic>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include "controller/differential_drive.h"
@@ -20,6 +21,13 @@ enum class RunStatus { kOk, kThresholdMissed, kDiverged, kInterrupted };
 
 /// The status as outputs name it: "ok", "threshold_missed", "diverged", "interrupted".
 const char* to_string(RunStatus status);
+
+/// A tracking law that threw from update(): the run cannot go on (exit code 4). The
+/// message names the law, the step and the time, then what it threw.
+class ControllerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct RunResult {
   RunStatus status{RunStatus::kOk};  // kOk, kDiverged or kInterrupted (expect: is applied later)

@@ -83,6 +83,31 @@ TEST(ControllerRegistry, ItsDeclaredGainsAreValidated) {
   EXPECT_THROW(load_scenario(write_scenario("along_extra", "{k: 1.0, kp: 2.0}")), InputError);
 }
 
+class ThrowingLaw final : public TrackingController {
+ public:
+  ControllerOutput update(const ReferenceSample&, const Pose2&) override {
+    if (++calls_ == 3) throw std::runtime_error("no solution");
+    return {};
+  }
+  void reset() override {}
+  std::string_view name() const override { return "thrower"; }
+
+ private:
+  int calls_{0};
+};
+
+TEST(ControllerRegistry, ALawThatThrowsEndsTheRunNamingItAndTheStep) {
+  register_along_track_once();
+  const Scenario s = load_scenario(write_scenario("along_throw", "{k: 1.0}"));
+  // Control every step (period = dt = 1 ms): the third call is step 2, t = 0.002 s.
+  try {
+    execute_run(s, {}, {}, nullptr, std::make_unique<ThrowingLaw>());
+    FAIL() << "the run went on";
+  } catch (const ControllerError& e) {
+    EXPECT_STREQ(e.what(), "controller thrower failed at step 2 (t = 0.002000 s): no solution");
+  }
+}
+
 TEST(ControllerRegistry, NamesAreUniqueAndListedInRegistrationOrder) {
   ControllerRegistry registry;
   registry.add({"a", "", {}, {}, nullptr});
