@@ -16,3 +16,11 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)
 add_subdirectory(bench)
+
+# The Python module's tests (pytest under Debian's python3), when it is built.
+if(WMRSIM_PYTHON_MODULE)
+  add_test(NAME python_module
+    COMMAND ${WMRSIM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WMRSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};WMRSIM_BINARY=$<TARGET_FILE:wmrsim>")
+endif()

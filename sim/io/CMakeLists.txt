@@ -12,6 +12,8 @@ target_link_libraries(wmr_io PRIVATE wmrsim_warnings)
 
 # ... and a run's log and summary, which read the run loop's records.
 add_library(wmr_run_outputs
+  log_recorder.cc
+  log_row.cc
   log_writer.cc
   summary_writer.cc)
 add_library(wmr::run_outputs ALIAS wmr_run_outputs)

@@ -1,60 +1,24 @@
 #include "sim/io/log_writer.h"
 
-#include <cmath>
-
-#include "controller/angle.h"
+#include "sim/io/log_row.h"
 #include "sim/io/number_text.h"
 
 namespace wmr {
-namespace {
-
-class RowFormatter {
- public:
-  explicit RowFormatter(std::ostream& out) : out_(out) {}
-  RowFormatter& operator<<(double value) {
-    if (!first_) out_.put(',');
-    write_shortest(out_, value);
-    first_ = false;
-    return *this;
-  }
-  void end() { out_.put('\n'); }
-
- private:
-  std::ostream& out_;
-  bool first_{true};
-};
-
-}  // namespace
-
-const char* LogWriter::header() {
-  return "t,x,y,theta,x_odom,y_odom,theta_odom,x_ref,y_ref,theta_ref,v_ref,w_ref,v_cmd,w_cmd,"
-         "v,w,e_x,e_y,e_theta,s1,s2,wheel_w_l,wheel_w_r,torque_l,torque_r,slip_l,slip_r,v_lat,"
-         "position_error,odometry_drift,wheel_setpoint_l,wheel_setpoint_r,v_law,w_law,"
-         "denominator_guarded,normal_force_l,normal_force_r,normal_force_caster,"
-         "motor_current_l,motor_current_r,motor_voltage_l,motor_voltage_r,tilt";
-}
 
 LogWriter::LogWriter(const std::filesystem::path& path, LogRate rate) : file_(path), rate_(rate) {
-  file_.stream() << header() << '\n';
+  file_.stream() << log_header() << '\n';
 }
 
 void LogWriter::on_step(const StepRecord& r) {
   if (rate_ == LogRate::kControl && !r.control_tick && !r.final) return;
-  const PlantState& s = *r.plant;
-  RowFormatter row(file_.stream());
-  row << r.t << s.pose.x << s.pose.y << wrap_angle(s.pose.theta) << r.odometry.x << r.odometry.y
-      << wrap_angle(r.odometry.theta) << r.reference().pose.x << r.reference().pose.y
-      << r.reference().pose.theta << r.reference().u_r << r.reference().w_r << r.command.v
-      << r.command.w << s.v << s.w << r.error().x_e << r.error().y_e << r.error().phi_e
-      << r.control.s1 << r.control.s2 << s.wheel_w_l << s.wheel_w_r << s.torque_l << s.torque_r
-      << s.slip_l << s.slip_r << s.v_lat
-      << std::hypot(r.reference().pose.x - s.pose.x, r.reference().pose.y - s.pose.y)
-      << std::hypot(r.odometry.x - s.pose.x, r.odometry.y - s.pose.y) << r.setpoints.left
-      << r.setpoints.right << r.control.command.v << r.control.command.w
-      << (r.control.denominator_guarded ? 1.0 : 0.0) << s.normal_force_l << s.normal_force_r
-      << s.normal_force_caster << s.motor_current_l << s.motor_current_r << s.motor_voltage_l
-      << s.motor_voltage_r << s.tilt;
-  row.end();
+  std::ostream& out = file_.stream();
+  bool first = true;
+  for (const double value : log_row(r)) {
+    if (!first) out.put(',');
+    write_shortest(out, value);
+    first = false;
+  }
+  out.put('\n');
 }
 
 }  // namespace wmr

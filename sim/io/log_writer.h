@@ -26,9 +26,6 @@ class LogWriter final : public RunObserver {
   void on_step(const StepRecord& record) override;
   void commit() { file_.commit(); }
 
-  /// The column names, in order.
-  static const char* header();
-
  private:
   AtomicFile file_;
   LogRate rate_;

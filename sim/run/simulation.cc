@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace wmr {
 namespace {
@@ -47,77 +48,119 @@ Simulation::Simulation(const RunConfig& config, std::unique_ptr<Plant> plant,
       odometry_(make_encoder(config.encoders, config.seed * 2 + 1, plant_->state().wheel_angle_l),
                 make_encoder(config.encoders, config.seed * 2 + 2, plant_->state().wheel_angle_r),
                 drive_, config.initial_pose, plant_->state()),
-      divergence_(config.dt) {}
+      divergence_(config.dt),
+      total_steps_(total_steps(config)),
+      control_every_(steps_per_control_period(config)) {}
 
 Simulation::~Simulation() = default;
 
-void Simulation::control_step(StepRecord& record) {
+bool Simulation::control_due() const {
+  return !finished_ && step_ % control_every_ == 0 && !observed_;
+}
+
+Simulation::Observation Simulation::observe() {
   const PlantState& state = plant_->state();
-  record.odometry = odometry_.update(state);
-  const Pose2 feedback =
-      config_.feedback == FeedbackSource::kOdometry ? record.odometry : state.pose;
+  record_.reset_to(step_, static_cast<double>(step_) * config_.dt, reference_.get());
+  record_.odometry = odometry_.update(state);
+  observed_ = true;
+  return {record_.t, step_, record_.reference(),
+          config_.feedback == FeedbackSource::kOdometry ? record_.odometry : state.pose};
+}
+
+void Simulation::command(const ControllerOutput& control) {
+  if (!observed_) throw std::logic_error("command() answers an observe()d control tick");
+  record_.control = control;
+  const BodyVelocity limited = saturate(record_.control.command, config_.limits);
+  record_.setpoints = drive_.limited_wheel_speeds(limited, wheel_speed_limit_);
+  record_.command = drive_.body_velocity(record_.setpoints);
+  record_.saturated = std::abs(record_.command.v - record_.control.command.v) > 1e-12 ||
+                      std::abs(record_.command.w - record_.control.command.w) > 1e-12;
+  plant_->set_wheel_speed_setpoints(record_.setpoints);
+  record_.control_tick = true;
+  observed_ = false;
+  finish_step();
+}
+
+void Simulation::control_with_law() {
+  const Observation o = observe();
+  ControllerOutput control;
   try {
-    record.control = controller_->update(record.reference(), feedback);
+    control = controller_->update(o.reference, o.feedback);
   } catch (const std::exception& e) {
     throw ControllerError("controller " + std::string(controller_->name()) + " failed at step " +
-                          std::to_string(record.step) + " (t = " + std::to_string(record.t) +
+                          std::to_string(o.step) + " (t = " + std::to_string(o.t) +
                           " s): " + e.what());
   }
+  command(control);
+}
 
-  const BodyVelocity limited = saturate(record.control.command, config_.limits);
-  record.setpoints = drive_.limited_wheel_speeds(limited, wheel_speed_limit_);
-  record.command = drive_.body_velocity(record.setpoints);
-  record.saturated = std::abs(record.command.v - record.control.command.v) > 1e-12 ||
-                     std::abs(record.command.w - record.control.command.w) > 1e-12;
-  plant_->set_wheel_speed_setpoints(record.setpoints);
-  record.control_tick = true;
+void Simulation::start(std::span<RunObserver* const> observers, const std::atomic<bool>* stop) {
+  observers_.assign(observers.begin(), observers.end());
+  stop_ = stop;
+  record_ = StepRecord{};
+  record_.odometry = odometry_.pose();
+  record_.plant = &plant_->state();
+  result_ = RunResult{};
+  step_ = 0;
+  observed_ = false;
+  finished_ = false;
+  check_stop();
+}
+
+void Simulation::check_stop() {
+  if (finished_) return;
+  if (step_ >= total_steps_) {
+    finished_ = true;
+  } else if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) {
+    result_.status = RunStatus::kInterrupted;
+    result_.reason = "interrupted at step " + std::to_string(step_);
+    finished_ = true;
+  }
+}
+
+bool Simulation::advance() {
+  if (finished_) return false;
+  if (observed_) throw std::logic_error("an observed control tick is answered with command()");
+  if (control_due()) {
+    control_with_law();
+  } else {
+    record_.reset_to(step_, static_cast<double>(step_) * config_.dt, reference_.get());
+    finish_step();
+  }
+  return !finished_;
+}
+
+void Simulation::finish_step() {
+  for (RunObserver* observer : observers_) observer->on_step(record_);
+  plant_->step();
+  ++step_;
+  if (auto why = divergence_.check(plant_->state(), step_)) {
+    result_.status = RunStatus::kDiverged;
+    result_.reason = *why;
+    finished_ = true;
+    return;
+  }
+  check_stop();
+}
+
+RunResult Simulation::finish() {
+  // The final record: the state reached, with a fresh encoder read for the drift
+  // (none after a divergence: the wheel angles may not be finite).
+  record_.reset_to(step_, static_cast<double>(step_) * config_.dt, reference_.get());
+  record_.final = true;
+  if (result_.status != RunStatus::kDiverged) record_.odometry = odometry_.update(plant_->state());
+  for (RunObserver* observer : observers_) observer->on_step(record_);
+  finished_ = true;
+  result_.steps = step_;
+  result_.simulated_time = static_cast<double>(step_) * config_.dt;
+  return result_;
 }
 
 RunResult Simulation::run(std::span<RunObserver* const> observers, const std::atomic<bool>* stop) {
-  const double dt = config_.dt;
-  const long steps = total_steps(config_);
-  const long control_every = steps_per_control_period(config_);
-
-  RunResult result;
-  StepRecord record;
-  record.odometry = odometry_.pose();
-  record.plant = &plant_->state();
-  const auto begin_record = [&](long step) {
-    record.reset_to(step, static_cast<double>(step) * dt, reference_.get());
-  };
-  const auto publish_record = [&] {
-    for (RunObserver* observer : observers) observer->on_step(record);
-  };
-
-  long step = 0;
-  for (; step < steps; ++step) {
-    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      result.status = RunStatus::kInterrupted;
-      result.reason = "interrupted at step " + std::to_string(step);
-      break;
-    }
-    begin_record(step);
-    if (step % control_every == 0) control_step(record);
-    publish_record();
-    plant_->step();
-    if (auto why = divergence_.check(plant_->state(), step + 1)) {
-      result.status = RunStatus::kDiverged;
-      result.reason = *why;
-      ++step;
-      break;
-    }
+  start(observers, stop);
+  while (advance()) {
   }
-
-  // The final record: the state reached, with a fresh encoder read for the drift
-  // (none after a divergence: the wheel angles may not be finite).
-  begin_record(step);
-  record.final = true;
-  if (result.status != RunStatus::kDiverged) record.odometry = odometry_.update(plant_->state());
-  publish_record();
-
-  result.steps = step;
-  result.simulated_time = static_cast<double>(step) * dt;
-  return result;
+  return finish();
 }
 
 }  // namespace wmr

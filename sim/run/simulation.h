@@ -5,6 +5,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "controller/differential_drive.h"
 #include "controller/reference_trajectory.h"
@@ -55,11 +56,44 @@ class Simulation {
 
   /// Runs to the duration, or until the state diverges or `stop` becomes true (checked
   /// every step). Observers see one record per physics step, then a final record at
-  /// the end time.
+  /// the end time. The same as start(), advance() until false, finish().
   RunResult run(std::span<RunObserver* const> observers, const std::atomic<bool>* stop = nullptr);
 
+  // Step by step, for callers that drive the loop themselves. Each advance() is one
+  // physics step; at a control tick it first asks the law, unless the caller has
+  // observe()d the tick and answers with command() instead.
+
+  /// What the law sees at a control tick.
+  struct Observation {
+    double t{0.0};              // [s]
+    long step{0};               // physics step index
+    ReferenceSample reference;  // the reference at t
+    Pose2 feedback;             // the pose fed back (odometry or ground truth)
+  };
+
+  /// Begins a run (observers and stop flag kept until finish()).
+  void start(std::span<RunObserver* const> observers, const std::atomic<bool>* stop = nullptr);
+  /// One physics step; false once the run has ended (duration, divergence or stop).
+  bool advance();
+  /// True when the next step starts with a control tick not yet observed.
+  bool control_due() const;
+  /// At a due control tick: reads the encoders and returns what a law would see.
+  /// REQUIRES: control_due().
+  Observation observe();
+  /// Answers the observed tick with `control` (limits applied as for any law), then
+  /// takes that physics step. REQUIRES: observe() was called for this tick.
+  void command(const ControllerOutput& control);
+  /// True once the run has ended; finish() then gives its result.
+  bool finished() const { return finished_; }
+  /// The final record to the observers, and the result.
+  RunResult finish();
+
+  const PlantState& state() const { return plant_->state(); }
+
  private:
-  void control_step(StepRecord& record);
+  void control_with_law();
+  void finish_step();
+  void check_stop();
 
   RunConfig config_;
   std::unique_ptr<Plant> plant_;
@@ -69,6 +103,17 @@ class Simulation {
   double wheel_speed_limit_;  // [rad/s]
   OdometryEstimator odometry_;
   DivergenceMonitor divergence_;
+  long total_steps_;
+  long control_every_;
+
+  // The run in progress.
+  std::vector<RunObserver*> observers_;
+  const std::atomic<bool>* stop_{nullptr};
+  StepRecord record_;
+  RunResult result_;
+  long step_{0};
+  bool observed_{false};  // the due control tick was observe()d
+  bool finished_{false};
 };
 
 }  // namespace wmr

@@ -8,6 +8,7 @@ add_library(wmr_scenario
   scenario_reference.cc
   scenario_schema.cc
   schema.cc
+  key_path.cc
   schema_reader.cc
   sweep_loader.cc
   sweep_results.cc

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "controller/parameter_values.h"
 #include "controller/tracking_controller.h"
 #include "sim/scenario/name_registry.h"
-#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 
 namespace wmr {

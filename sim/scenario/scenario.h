@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/command_limits.h"
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
@@ -21,7 +22,6 @@
 #include "sim/run/expectations.h"
 #include "sim/run/metrics.h"
 #include "sim/run/run_config.h"
-#include "controller/parameter_values.h"
 
 namespace wmr {
 

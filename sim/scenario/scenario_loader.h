@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/bullet/robot_model_cache.h"
 #include "sim/scenario/scenario.h"
@@ -25,6 +26,21 @@ inline constexpr double kMaxPhysicsSteps = 1e9;
 /// "FILE:LINE:COL: key.path: what is wrong (got X)". Paths resolve against the
 /// scenario's folder. Loads the robot's URDF too.
 Scenario load_scenario(const std::filesystem::path& file, const ScenarioLoadOptions& options = {});
+
+/// One value to put at a key path before loading: `key` dotted as a sweep writes it
+/// ("physics.ground_friction", "initial_pose.1"), `value` a YAML value ("0.3", "[0, 1, 0]",
+/// "{v: 1.0}").
+struct ScenarioOverride {
+  std::string key;
+  std::string value;
+};
+
+/// Loads a scenario file with `overrides` applied first, in order (as a sweep's `set:`
+/// does). A key the declared schema does not know, or a value the loader refuses, is
+/// an InputError "FILE: overrides.KEY: what is wrong (got X)".
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<ScenarioOverride>& overrides,
+                       const ScenarioLoadOptions& options = {});
 
 /// The same from text already read; `file` names it in messages and anchors paths.
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "sim/io/number_text.h"
-#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/yaml_reader.h"
 

@@ -10,6 +10,7 @@
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
+#include "sim/scenario/key_path.h"
 #include "sim/scenario/scenario_loader.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/sweep_seed.h"
@@ -44,33 +45,11 @@ std::string flow_text(const YAML::Node& node) {
   return out.c_str();
 }
 
-bool is_index(const std::string& component) {
-  return !component.empty() && component.find_first_not_of("0123456789") == std::string::npos;
-}
-
-/// A scenario key path such as "controller.gains.h1" or "initial_pose.1" (a number
-/// indexes a list).
-struct KeyPath {
-  std::string dotted;                   // as written in the sweep file
-  std::string loader_path;              // as the scenario loader names it: initial_pose[1]
-  std::vector<std::string> components;  // split at the dots
-};
-
 KeyPath parse_key_path(const std::filesystem::path& file, const YAML::Node& key,
                        const std::string& where) {
-  KeyPath path;
-  path.dotted = key.Scalar();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.dotted.find('.', start);
-    path.components.push_back(path.dotted.substr(start, dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  for (const std::string& c : path.components) {
-    if (c.empty()) throw_at(file, key, where, "expected a scenario key path such as physics.dt");
-    path.loader_path += is_index(c) ? "[" + c + "]" : (path.loader_path.empty() ? "" : ".") + c;
-  }
+  const std::optional<KeyPath> parsed = split_key_path(key.Scalar());
+  if (!parsed) throw_at(file, key, where, "expected a scenario key path such as physics.dt");
+  const KeyPath& path = *parsed;
   if (path.components.front() == "seed") {
     throw_at(file, key, where, "the sweep sets each run's seed; set the sweep's own seed instead");
   }
@@ -90,49 +69,8 @@ struct Override {
 };
 
 void apply(const std::filesystem::path& file, YAML::Node root, const Override& o) {
-  YAML::Node node;
-  node.reset(root);
-  const std::vector<std::string>& parts = o.key->components;
-  std::string prefix;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    const bool last = i + 1 == parts.size();
-    prefix += (prefix.empty() ? "" : ".") + part;
-    if (node.IsSequence() && is_index(part)) {
-      std::size_t at = 0;
-      const auto parsed = std::from_chars(part.data(), part.data() + part.size(), at);
-      if (parsed.ec != std::errc() || at >= node.size()) {
-        throw_at(file, o.origin, o.where,
-                 "the base scenario's " + prefix.substr(0, prefix.rfind('.')) + " has only " +
-                     std::to_string(node.size()) + " entries");
-      }
-      if (last) {
-        node[at] = YAML::Clone(o.value);
-      } else {
-        YAML::Node child = node[at];
-        node.reset(child);
-      }
-      continue;
-    }
-    if (!node.IsMap() && !node.IsNull()) {
-      throw_at(file, o.origin, o.where,
-               "the base scenario's " + prefix.substr(0, prefix.rfind('.')) + " is not a map");
-    }
-    if (last) {
-      node[part] = YAML::Clone(o.value);
-      return;
-    }
-    const YAML::Node& lookup = node;
-    if (!lookup[part].IsDefined() || lookup[part].IsNull()) {
-      node[part] = YAML::Node(YAML::NodeType::Map);
-    }
-    YAML::Node child = node[part];
-    node.reset(child);
-  }
-}
-
-bool covers(const std::string& key, const std::string& path) {
-  return path == key || path.rfind(key + ".", 0) == 0 || path.rfind(key + "[", 0) == 0;
+  const std::string problem = set_at_key_path(root, *o.key, o.value);
+  if (!problem.empty()) throw_at(file, o.origin, o.where, problem);
 }
 
 struct Distribution {
@@ -408,7 +346,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
       const std::optional<InputLocation>& where = e.location();
       if (where && !where->key_path.empty()) {
         for (auto o = applied.rbegin(); o != applied.rend(); ++o) {
-          if (!covers(o->key->loader_path, where->key_path)) continue;
+          if (!key_path_covers(o->key->loader_path, where->key_path)) continue;
           throw error_at(
               file, o->origin,
               o->where +

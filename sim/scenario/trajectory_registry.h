@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "sim/scenario/name_registry.h"
-#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 
 namespace wmr {

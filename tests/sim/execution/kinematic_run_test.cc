@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/execution/run_execution.h"
+#include "sim/io/log_row.h"
 #include "sim/io/log_writer.h"
 #include "sim/scenario/scenario_loader.h"
 
@@ -144,7 +145,7 @@ TEST(KinematicRun, LogHasOneRowPerControlPeriodPlusTheFinalState) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, LogWriter::header());
+  EXPECT_EQ(line, log_header());
   int rows = 0;
   std::string last;
   while (std::getline(in, line)) {

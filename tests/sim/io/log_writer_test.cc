@@ -1,4 +1,4 @@
-// Tests log.csv on a real (kinematic) run: the header is LogWriter::header(), every
+// Tests log.csv on a real (kinematic) run: the header is log_header(), every
 // row has as many fields as the header, each a number; kPhysics writes a row per
 // physics step and kControl one per control period, both ending with the final record.
 #include "sim/io/log_writer.h"
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/execution/run_execution.h"
+#include "sim/io/log_row.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace wmr {
@@ -78,17 +79,17 @@ class LogWriterRun : public ::testing::Test {
 TEST_F(LogWriterRun, HeaderIsTheDeclaredOne) {
   ASSERT_FALSE(physics_lines_.empty());
   ASSERT_FALSE(control_lines_.empty());
-  EXPECT_EQ(physics_lines_[0], LogWriter::header());
-  EXPECT_EQ(control_lines_[0], LogWriter::header());
+  EXPECT_EQ(physics_lines_[0], log_header());
+  EXPECT_EQ(control_lines_[0], log_header());
   // 43 columns, starting with time and the pose and ending with the tilt.
-  const std::vector<std::string> columns = fields_of(LogWriter::header());
+  const std::vector<std::string> columns = fields_of(log_header());
   EXPECT_EQ(columns.size(), 43u);
   EXPECT_EQ(columns.front(), "t");
   EXPECT_EQ(columns.back(), "tilt");
 }
 
 TEST_F(LogWriterRun, EveryRowHasAFieldPerColumn) {
-  const std::size_t columns = fields_of(LogWriter::header()).size();
+  const std::size_t columns = fields_of(log_header()).size();
   for (const auto* lines : {&physics_lines_, &control_lines_}) {
     ASSERT_GT(lines->size(), 1u);
     for (std::size_t i = 1; i < lines->size(); ++i) {

@@ -1,0 +1,145 @@
+"""Tests the wmrsim Python module against the C++ runs: the same scenario gives the
+same metrics, a Python law computing a built-in one reproduces its metrics, the loop
+driven step by step matches the whole run, and bad input or a failing law raise the
+CLI's messages."""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import wmrsim
+
+SOURCE = pathlib.Path(os.environ["WMRSIM_SOURCE_DIR"])
+BINARY = os.environ["WMRSIM_BINARY"]
+CIRCLE = SOURCE / "scenarios" / "paper_circle_kinematic.yaml"
+COMPARE = SOURCE / "scenarios" / "compare_controllers.yaml"
+
+
+class Kanayama:
+    """Kanayama et al. (1990), written here from its equations (controller/kanayama_controller.h):
+    v = v_r cos e_th + kx e_x, w = w_r + v_r (ky e_y + kth sin e_th), with the error of
+    the reference in the robot frame."""
+
+    def __init__(self, kx, ky, ktheta):
+        self.kx, self.ky, self.ktheta = kx, ky, ktheta
+
+    def update(self, r, q):
+        dx, dy = r.x - q.x, r.y - q.y
+        c, s = math.cos(q.theta), math.sin(q.theta)
+        e_x = c * dx + s * dy
+        e_y = -s * dx + c * dy
+        e_th = math.remainder(r.theta - q.theta, 2 * math.pi)
+        v = r.u_r * math.cos(e_th) + self.kx * e_x
+        w = r.w_r + r.u_r * (self.ky * e_y + self.ktheta * math.sin(e_th))
+        return v, w
+
+
+KANAYAMA = {"controller.type": "kanayama", "controller.gains": {"kx": 1.0, "ky": 1.0, "ktheta": 2.0}}
+
+
+def test_a_run_gives_the_metrics_the_command_line_writes(tmp_path):
+    sc = wmrsim.load_scenario(CIRCLE)
+    res = wmrsim.run(sc)
+    subprocess.run([BINARY, "run", str(CIRCLE), "--out", str(tmp_path), "--quiet"], check=True)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert res.status == summary["status"] == "ok"
+    assert res.metrics == summary["metrics"]  # the same binary code: bit-identical
+    assert res.steps == summary["steps"]
+
+
+def test_the_log_columns_are_numpy_arrays_of_the_log_rows():
+    res = wmrsim.run(wmrsim.load_scenario(CIRCLE))
+    t = res.log["t"]
+    assert isinstance(t, np.ndarray)
+    # 20 s at 100 ms: 200 control rows and the final one.
+    assert t.shape == (201,)
+    assert t[-1] == pytest.approx(20.0, abs=1e-12)
+    assert res.log["x"].shape == t.shape
+    error = np.hypot(res.log["x_ref"] - res.log["x"], res.log["y_ref"] - res.log["y"])
+    assert np.allclose(error, res.log["position_error"], atol=1e-12)
+    assert res.metrics["max_position_error_m"] == pytest.approx(error.max(), abs=1e-12)
+
+
+def test_overrides_change_the_scenario_before_validation():
+    sc = wmrsim.load_scenario(CIRCLE, overrides={"duration": 5.0, "physics.ground_friction": 0.3})
+    assert sc.duration == 5.0
+    assert wmrsim.run(sc).simulated_time == pytest.approx(5.0, abs=1e-12)
+    assert wmrsim.load_scenario(CIRCLE, mode="physics").mode == "physics"
+
+
+def test_bad_input_raises_the_command_lines_message():
+    with pytest.raises(wmrsim.InputError) as bad_value:
+        wmrsim.load_scenario(CIRCLE, overrides={"physics.ground_friction": -1})
+    assert str(bad_value.value) == (
+        f"{CIRCLE}: overrides.physics.ground_friction: must be >= 0 (got -1)")
+    with pytest.raises(wmrsim.InputError, match=r"overrides\.physics\.ground_frction: unknown key"):
+        wmrsim.load_scenario(CIRCLE, overrides={"physics.ground_frction": 0.5})
+    bad_file = SOURCE / "tests" / "data" / "bad" / "negative_dt.yaml"
+    with pytest.raises(ValueError, match=r"negative_dt\.yaml:\d+:\d+: physics\.dt: must be > 0"):
+        wmrsim.load_scenario(bad_file)
+    with pytest.raises(wmrsim.InputError, match="no such file"):
+        wmrsim.load_scenario(SOURCE / "scenarios" / "missing.yaml")
+
+
+def test_a_python_law_reproduces_the_built_in_law():
+    # The same equations in Python and C++: identical to rounding, so the metrics of the
+    # 40 s figure eight agree to 1e-9 (measured: identical, also in physics mode).
+    sc = wmrsim.load_scenario(COMPARE, overrides=KANAYAMA)
+    built_in = wmrsim.run(sc).metrics
+    python = wmrsim.run(sc, controller=Kanayama(1.0, 1.0, 2.0)).metrics
+    assert built_in.keys() == python.keys()
+    for name, value in built_in.items():
+        assert python[name] == pytest.approx(value, abs=1e-9, rel=1e-9), name
+
+
+def test_the_loop_driven_step_by_step_matches_the_whole_run():
+    sc = wmrsim.load_scenario(COMPARE, overrides=KANAYAMA)
+    law = Kanayama(1.0, 1.0, 2.0)
+    sim = wmrsim.Simulation(sc)
+    ticks = 0
+    while sim.advance():
+        assert sim.t == pytest.approx(ticks * sc.control_period, abs=1e-9)
+        sim.command(*law.update(sim.reference, sim.pose))
+        ticks += 1
+    stepped = sim.result()
+    whole = wmrsim.run(sc, controller=Kanayama(1.0, 1.0, 2.0))
+    assert ticks == round(sc.duration / sc.control_period)
+    assert stepped.metrics == whole.metrics  # the same calls in the same order
+    assert np.array_equal(stepped.log["x"], whole.log["x"])
+    with pytest.raises(RuntimeError):
+        sim.command(0.0, 0.0)  # the run is over
+
+
+class Failing:
+    def __init__(self):
+        self.calls = 0
+
+    def update(self, r, q):
+        self.calls += 1
+        if self.calls == 3:
+            return 1 / 0
+        return r.u_r, r.w_r
+
+
+def test_a_law_that_raises_ends_the_run_naming_it_and_the_step():
+    sc = wmrsim.load_scenario(CIRCLE)
+    with pytest.raises(wmrsim.ControllerError) as failure:
+        wmrsim.run(sc, controller=Failing())
+    # The third call is the control tick at step 200 (t = 0.2 s at 100 ms, dt 1 ms).
+    message = str(failure.value)
+    assert message.startswith("controller python Failing failed at step 200 (t = 0.200000 s): ")
+    assert "ZeroDivisionError" in message
+
+
+def test_a_law_must_answer_two_numbers():
+    class Wrong:
+        def update(self, r, q):
+            return "fast"
+
+    with pytest.raises(wmrsim.ControllerError, match=r"update\(\) must return \(v, w\)"):
+        wmrsim.run(wmrsim.load_scenario(CIRCLE), controller=Wrong())

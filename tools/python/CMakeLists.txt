@@ -1,0 +1,29 @@
+# The wmrsim Python module, built to BUILD/python/wmrsim/ (PYTHONPATH=BUILD/python) with
+# Debian's python3 and pybind11; skipped, with a message, when they are missing.
+if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, where python3-numpy lives
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG)
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "wmrsim: no Python module (needs python3-dev and pybind11-dev)")
+  return()
+endif()
+
+set(WMRSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/wmrsim)
+pybind11_add_module(wmrsim_python MODULE wmrsim_module.cc)
+target_link_libraries(wmrsim_python PRIVATE wmr::execution)
+set_target_properties(wmrsim_python PROPERTIES
+  OUTPUT_NAME _wmrsim
+  LIBRARY_OUTPUT_DIRECTORY ${WMRSIM_PYTHON_DIR})
+configure_file(wmrsim/__init__.py ${WMRSIM_PYTHON_DIR}/__init__.py COPYONLY)
+set(WMRSIM_PYTHON_MODULE ON PARENT_SCOPE)
+set(WMRSIM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
+
+# cmake --install: where Debian's python3 looks for packages.
+include(GNUInstallDirs)
+set(WMRSIM_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/wmrsim
+    CACHE PATH "Where cmake --install puts the wmrsim Python package")
+install(TARGETS wmrsim_python LIBRARY DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR})
+install(FILES wmrsim/__init__.py DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR})

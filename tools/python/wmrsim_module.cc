@@ -1,0 +1,278 @@
+// The wmrsim Python module (pybind11): load scenarios, run them with their own law or a
+// Python one, read metrics and log columns as numpy arrays, or drive the loop step by
+// step. The package wrapper is tools/python/wmrsim/__init__.py.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/execution/run_execution.h"
+#include "sim/io/input_error.h"
+#include "sim/io/log_recorder.h"
+#include "sim/run/metrics_observer.h"
+#include "sim/scenario/scenario_loader.h"
+
+namespace py = pybind11;
+
+namespace wmr {
+namespace {
+
+/// A law written in Python: obj.update(reference, pose) -> (v, w), and obj.reset()
+/// when it has one.
+class PythonController final : public TrackingController {
+ public:
+  explicit PythonController(py::object law)
+      : law_(std::move(law)),
+        name_("python " + py::str(py::type::of(law_).attr("__name__")).cast<std::string>()) {}
+
+  ControllerOutput update(const ReferenceSample& reference, const Pose2& pose) override {
+    const py::object answer = law_.attr("update")(reference, pose);
+    ControllerOutput out;
+    try {
+      const auto [v, w] = answer.cast<std::pair<double, double>>();
+      out.command = {v, w};
+    } catch (const py::cast_error&) {
+      throw std::runtime_error("update() must return (v, w) as two numbers, got " +
+                               py::repr(answer).cast<std::string>());
+    }
+    if (!std::isfinite(out.command.v) || !std::isfinite(out.command.w)) {
+      throw std::runtime_error("update() returned a command that is not finite");
+    }
+    return out;
+  }
+  void reset() override {
+    if (py::hasattr(law_, "reset")) law_.attr("reset")();
+  }
+  std::string_view name() const override { return name_; }
+
+ private:
+  py::object law_;
+  std::string name_;
+};
+
+/// What a run gives back to Python.
+struct PythonResult {
+  RunOutcome outcome;
+  std::shared_ptr<const LogRecorder> log;
+
+  std::string status() const { return to_string(outcome.result.status); }
+  py::dict metrics() const {
+    py::dict d;
+    for (const auto& [name, value] : metric_values(outcome.metrics))
+      d[py::str(std::string(name))] = value;
+    return d;
+  }
+  py::list checks() const {
+    py::list list;
+    for (const ExpectationResult& c : outcome.checks) {
+      py::dict d;
+      d["metric"] = c.metric;
+      d["min"] = c.min ? py::cast(*c.min) : py::none();
+      d["max"] = c.max ? py::cast(*c.max) : py::none();
+      d["value"] = c.value;
+      d["passed"] = c.passed;
+      list.append(d);
+    }
+    return list;
+  }
+  py::dict columns() const {
+    py::dict d;
+    const auto& names = log_column_names();
+    for (std::size_t c = 0; c < kLogColumns; ++c) {
+      const std::vector<double> values = log->column(c);
+      d[py::str(names[c])] =
+          py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+    }
+    return d;
+  }
+};
+
+PythonResult run_scenario(const Scenario& scenario, const py::object& controller,
+                          const std::optional<std::filesystem::path>& out) {
+  auto log = std::make_shared<LogRecorder>(scenario.log.rate);
+  RunObserver* observers[] = {log.get()};
+  std::unique_ptr<TrackingController> law;
+  if (!controller.is_none()) law = std::make_unique<PythonController>(controller);
+  PythonResult result;
+  result.outcome = execute_run(scenario, out.value_or(std::filesystem::path()), observers, nullptr,
+                               std::move(law));
+  result.log = log;
+  return result;
+}
+
+/// The loop driven from Python: advance() runs physics steps up to the next control
+/// tick, where the caller reads `reference` and `pose` and answers with command(v, w).
+class Stepper {
+ public:
+  explicit Stepper(const Scenario& scenario)
+      : scenario_(scenario),
+        simulation_(make_simulation(scenario_)),
+        metrics_(scenario_.metrics.settling_tolerance),
+        log_(std::make_shared<LogRecorder>(scenario_.log.rate)) {
+    RunObserver* observers[] = {&metrics_, log_.get()};
+    simulation_->start(observers);
+  }
+
+  /// True at a control tick awaiting command(); false once the run has ended.
+  bool advance() {
+    if (observation_) throw std::logic_error("answer the control tick with command(v, w) first");
+    while (!simulation_->control_due()) {
+      if (!simulation_->advance()) return false;
+    }
+    observation_ = simulation_->observe();
+    return true;
+  }
+  void command(double v, double w) {
+    if (!observation_)
+      throw std::logic_error("command(v, w) answers a control tick: call advance() first");
+    observation_.reset();
+    ControllerOutput out;
+    out.command = {v, w};
+    simulation_->command(out);
+  }
+  const Simulation::Observation& observation() const {
+    if (!observation_) throw std::logic_error("no control tick: call advance() first");
+    return *observation_;
+  }
+  py::dict state() const {
+    const PlantState& s = simulation_->state();
+    py::dict d;
+    d["x"] = s.pose.x;
+    d["y"] = s.pose.y;
+    d["theta"] = s.pose.theta;
+    d["v"] = s.v;
+    d["w"] = s.w;
+    d["v_lat"] = s.v_lat;
+    d["wheel_w_l"] = s.wheel_w_l;
+    d["wheel_w_r"] = s.wheel_w_r;
+    d["slip_l"] = s.slip_l;
+    d["slip_r"] = s.slip_r;
+    return d;
+  }
+  /// Ends the run (the remaining steps are taken with the last command) and returns
+  /// its result, metrics and log.
+  PythonResult result() {
+    if (!result_) {
+      if (observation_) command(0.0, 0.0);
+      while (simulation_->advance()) {
+      }
+      PythonResult r;
+      r.outcome.result = simulation_->finish();
+      r.outcome.metrics = metrics_.finish();
+      r.outcome.checks = evaluate_expectations(scenario_.expect, r.outcome.metrics);
+      if (r.outcome.result.status == RunStatus::kOk && !all_passed(r.outcome.checks)) {
+        r.outcome.result.status = RunStatus::kThresholdMissed;
+      }
+      r.log = log_;
+      result_ = r;
+    }
+    return *result_;
+  }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<Simulation> simulation_;
+  MetricsObserver metrics_;
+  std::shared_ptr<LogRecorder> log_;
+  std::optional<Simulation::Observation> observation_;
+  std::optional<PythonResult> result_;
+};
+
+}  // namespace
+}  // namespace wmr
+
+PYBIND11_MODULE(_wmrsim, m) {
+  using namespace wmr;
+  m.doc() = "wmrsim: trajectory-tracking testbed for differential-drive robots";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<ControllerError>(m, "ControllerError", PyExc_RuntimeError);
+
+  py::class_<Pose2>(m, "Pose", "A planar pose: x, y [m], theta [rad]")
+      .def(py::init<double, double, double>(), py::arg("x") = 0.0, py::arg("y") = 0.0,
+           py::arg("theta") = 0.0)
+      .def_readonly("x", &Pose2::x)
+      .def_readonly("y", &Pose2::y)
+      .def_readonly("theta", &Pose2::theta)
+      .def("__repr__", [](const Pose2& p) {
+        return "Pose(x=" + std::to_string(p.x) + ", y=" + std::to_string(p.y) +
+               ", theta=" + std::to_string(p.theta) + ")";
+      });
+
+  py::class_<ReferenceSample>(m, "Reference",
+                              "The reference at a control tick: pose, speed u_r [m/s], turn "
+                              "rate w_r [rad/s], acceleration u_r_dot [m/s^2]")
+      .def_property_readonly("x", [](const ReferenceSample& r) { return r.pose.x; })
+      .def_property_readonly("y", [](const ReferenceSample& r) { return r.pose.y; })
+      .def_property_readonly("theta", [](const ReferenceSample& r) { return r.pose.theta; })
+      .def_readonly("u_r", &ReferenceSample::u_r)
+      .def_readonly("w_r", &ReferenceSample::w_r)
+      .def_readonly("u_r_dot", &ReferenceSample::u_r_dot);
+
+  py::class_<Scenario>(m, "Scenario", "A loaded, validated scenario")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("source", [](const Scenario& s) { return s.source; })
+      .def_property_readonly("mode",
+                             [](const Scenario& s) { return std::string(to_string(s.mode)); })
+      .def_property_readonly("controller", [](const Scenario& s) { return s.controller.type; })
+      .def_property_readonly("trajectory", [](const Scenario& s) { return s.trajectory.type; })
+      .def_property_readonly("duration", [](const Scenario& s) { return s.duration; })
+      .def_property_readonly("dt", [](const Scenario& s) { return s.physics.dt; })
+      .def_property_readonly("control_period",
+                             [](const Scenario& s) { return s.controller.period; })
+      .def_property_readonly("seed", [](const Scenario& s) { return s.seed; })
+      .def("__repr__", [](const Scenario& s) {
+        return "<wmrsim.Scenario " + s.name + ": " + to_string(s.mode) + ", " + s.controller.type +
+               ">";
+      });
+
+  py::class_<PythonResult>(m, "Result", "What a run produced")
+      .def_property_readonly("status", &PythonResult::status)
+      .def_property_readonly("reason",
+                             [](const PythonResult& r) { return r.outcome.result.reason; })
+      .def_property_readonly("steps", [](const PythonResult& r) { return r.outcome.result.steps; })
+      .def_property_readonly("simulated_time",
+                             [](const PythonResult& r) { return r.outcome.result.simulated_time; })
+      .def_property_readonly("wall_time", [](const PythonResult& r) { return r.outcome.wall_time; })
+      .def_property_readonly("metrics", &PythonResult::metrics)
+      .def_property_readonly("checks", &PythonResult::checks)
+      .def_property_readonly("log", &PythonResult::columns);
+
+  m.def(
+      "_load_scenario",
+      [](const std::filesystem::path& path,
+         const std::vector<std::pair<std::string, std::string>>& overrides,
+         const std::optional<std::string>& mode) {
+        ScenarioLoadOptions options;
+        if (mode) {
+          if (*mode != "kinematic" && *mode != "physics") {
+            throw InputError("mode: expected kinematic or physics (got " + *mode + ")");
+          }
+          options.mode_override =
+              *mode == "kinematic" ? PlantMode::kKinematic : PlantMode::kPhysics;
+        }
+        std::vector<ScenarioOverride> list;
+        for (const auto& [key, value] : overrides) list.push_back({key, value});
+        return load_scenario(path, list, options);
+      },
+      py::arg("path"), py::arg("overrides"), py::arg("mode"));
+  m.def("_run", &run_scenario, py::arg("scenario"), py::arg("controller"), py::arg("out"));
+
+  py::class_<Stepper>(m, "Simulation",
+                      "The loop driven step by step: advance() to a control tick, read reference "
+                      "and pose, answer with command(v, w); result() at the end")
+      .def(py::init<const Scenario&>(), py::arg("scenario"))
+      .def("advance", &Stepper::advance)
+      .def("command", &Stepper::command, py::arg("v"), py::arg("w"))
+      .def_property_readonly("t", [](const Stepper& s) { return s.observation().t; })
+      .def_property_readonly("reference",
+                             [](const Stepper& s) { return s.observation().reference; })
+      .def_property_readonly("pose", [](const Stepper& s) { return s.observation().feedback; })
+      .def_property_readonly("state", &Stepper::state)
+      .def("result", &Stepper::result);
+}
