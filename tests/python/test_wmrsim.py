@@ -8,6 +8,7 @@ import math
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -143,3 +144,15 @@ def test_a_law_must_answer_two_numbers():
 
     with pytest.raises(wmrsim.ControllerError, match=r"update\(\) must return \(v, w\)"):
         wmrsim.run(wmrsim.load_scenario(CIRCLE), controller=Wrong())
+
+
+def test_the_readme_example_is_the_shipped_one_and_runs():
+    example = (SOURCE / "tools" / "python" / "examples" / "kanayama_law.py").read_text()
+    assert example in (SOURCE / "README.md").read_text()
+    env = dict(os.environ)
+    done = subprocess.run([sys.executable, "tools/python/examples/kanayama_law.py"], cwd=SOURCE, env=env,
+                          capture_output=True, text=True, check=True)
+    status, rms, _ = done.stdout.splitlines()[0].split()
+    assert status == "ok"
+    assert float(rms) < 0.3  # starts 0.5 m off the circle; measured 0.221 m over 10 s
+    assert done.stdout.splitlines()[1] == "True"
