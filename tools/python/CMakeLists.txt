@@ -1,5 +1,10 @@
 # The wmrsim Python module, built to BUILD/python/wmrsim/ (PYTHONPATH=BUILD/python) with
-# Debian's python3 and pybind11; skipped, with a message, when they are missing.
+# Debian's python3 and pybind11; skipped, with a message, when they are missing, and in
+# sanitizer builds (an instrumented module cannot load into an uninstrumented python3).
+if(WMRSIM_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "wmrsim: no Python module in a sanitizer build")
+  return()
+endif()
 if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
   set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, where python3-numpy lives
 endif()
