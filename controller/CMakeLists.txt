@@ -3,6 +3,7 @@ add_library(wmr_controller
   circle_trajectory.cc
   classic_sliding_mode_controller.cc
   command_limits.cc
+  cubic_spline.cc
   differential_drive.cc
   heading_surface.cc
   improved_sliding_mode_controller.cc

@@ -5,3 +5,4 @@ wmr_add_test(improved_sliding_mode_controller_test improved_sliding_mode_control
 wmr_add_test(odometry_test odometry_test.cc wmr::controller)
 wmr_add_test(classic_sliding_mode_controller_test classic_sliding_mode_controller_test.cc wmr::controller)
 wmr_add_test(kanayama_controller_test kanayama_controller_test.cc wmr::controller)
+wmr_add_test(cubic_spline_test cubic_spline_test.cc wmr::controller)
