@@ -14,7 +14,9 @@ add_library(wmr_controller
   parameter_values.cc
   reference_limits_check.cc
   reference_trajectory.cc
-  tracking_error.cc)
+  sampled_trajectory.cc
+  tracking_error.cc
+  waypoint_trajectory.cc)
 add_library(wmr::controller ALIAS wmr_controller)
 target_include_directories(wmr_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_controller PUBLIC cxx_std_20)
