@@ -5,6 +5,7 @@ add_library(wmr_scenario
   builtin_trajectories.cc
   scenario.cc
   scenario_loader.cc
+  sample_file.cc
   scenario_reference.cc
   scenario_schema.cc
   schema.cc

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/sample_file.h"
+
 namespace wmr {
 
 /// The declared schema of scenario files. Every key of every section is declared once,
@@ -40,14 +42,34 @@ struct SectionDoc {
   std::vector<KeyDoc> keys{};
 };
 
-/// One number a registered controller or trajectory declares (its gains or its shape).
+/// What kind of value a declared parameter takes.
+enum class ParameterKind {
+  kNumber,      // a finite number within `bound` (ParameterValues::number)
+  kPoints,      // a list of at least `min_count` points [x, y], none equal to the one before
+                // it (ParameterValues::points)
+  kSampleFile,  // a CSV file of samples, relative to the scenario file, that must be a
+                // regular file holding `samples` (sim/scenario/sample_file.h); read once
+                // at load (ParameterValues::samples)
+};
+
+/// One value a registered controller or trajectory declares (its gains or its shape):
+/// a number unless `kind` says otherwise.
 struct ParameterSchema {
   std::string name;
   std::string unit;
   Bound bound{Bound::kAny};
-  std::optional<double> default_value;  // nullopt: required
+  std::optional<double> default_value;  // nullopt: required (points and files always are)
   std::string doc;
+  ParameterKind kind{ParameterKind::kNumber};
+  std::size_t min_count{0};    // kPoints: the fewest points
+  SampleFileLayout samples{};  // kSampleFile: the columns and fewest rows
 };
+
+/// A required list of points [x, y] in `unit` (at least `min_points`).
+ParameterSchema points_parameter(std::string name, std::string unit, std::size_t min_points,
+                                 std::string doc);
+/// A required CSV file of samples laid out as `layout`.
+ParameterSchema sample_file_parameter(std::string name, SampleFileLayout layout, std::string doc);
 
 /// Every section of a scenario file, root first, then in reading order; each registered
 /// controller's gains and each trajectory's keys form a section of their own variant.

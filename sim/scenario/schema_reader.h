@@ -10,18 +10,21 @@
 #include <utility>
 #include <vector>
 
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "sim/io/number_text.h"
-#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/yaml_reader.h"
 
 namespace wmr {
 
-/// Reads a map of declared numbers (a controller's gains, a trajectory's shape) in the
-/// order of `schema`: a required one must be there, an optional one takes its default;
-/// each must be finite and within its bound. Keys outside `schema` are left for the
-/// caller's YamlMap (`map`) to reject in its finish().
+/// Reads a map of declared parameters (a controller's gains, a trajectory's shape) in
+/// the order of `schema`: a required one must be there, an optional one takes its
+/// default; a number must be finite and within its bound, a list of points long enough
+/// and without a point repeated at once, a file of samples a regular file (relative to
+/// the scenario file, map.file()) whose contents fit its layout; the file is read here,
+/// once. Keys outside `schema` are left for the caller's YamlMap (`map`) to reject in
+/// its finish(). Throws InputError (a sample file's own errors name its line).
 void read_parameters(YamlMap& map, const std::vector<ParameterSchema>& schema,
                      ParameterValues& values);
 

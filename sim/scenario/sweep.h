@@ -29,7 +29,8 @@ struct Sweep {
   std::uint64_t seed{0};                // the sweep's seed
   std::vector<std::string> parameters;  // key paths: grid keys, then Monte Carlo keys
   std::vector<SweepRun> runs;           // every run, ordered by index
-  std::uint64_t fingerprint{0};         // hash of every run's scenario text and values
+  std::uint64_t fingerprint{0};         // hash of every run's scenario text, values and the
+                                        // samples its path reads from a file
 };
 
 }  // namespace wmr

@@ -426,6 +426,13 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
     }
     fingerprint = fnv1a(fingerprint, scenario_text);
     for (const std::string& v : run.values) fingerprint = fnv1a(fingerprint, v);
+    // A path read from a file is part of the run too: a resumed sweep whose samples
+    // changed must not mix old rows with new ones.
+    for (const auto& [name, table] : run.scenario.trajectory.parameters.sample_entries()) {
+      for (const std::vector<double>& column : table->values) {
+        for (const double value : column) fingerprint = fnv1a(fingerprint, shortest_text(value));
+      }
+    }
     sweep.runs.push_back(std::move(run));
   }
   sweep.fingerprint = fingerprint;
