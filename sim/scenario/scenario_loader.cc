@@ -38,6 +38,17 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
   }
 
   const TrajectoryEntry& trajectory = *trajectory_registry().find(sc.trajectory.type);
+  if (trajectory.end_time) {
+    // A relative slack of 1e-9 lets a path that ends exactly at the duration pass, even
+    // when its end came from a difference of large times.
+    const double end = trajectory.end_time(sc.trajectory.parameters);
+    if (end < sc.duration * (1.0 - 1e-9)) {
+      throw_at(file, node_of(node_of(document, "trajectory"), trajectory.end_key.c_str()),
+               "trajectory." + trajectory.end_key,
+               "the path ends at t = " + readable_text(end) +
+                   " s, before duration = " + readable_text(sc.duration) + " s");
+    }
+  }
   const auto peaks =
       reference_peaks(*trajectory.make(sc.trajectory.start, sc.trajectory.parameters),
                       std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters)),

@@ -73,12 +73,13 @@ void read_trajectory(const YAML::Node& node, const std::string& path,
   const TrajectoryEntry& entry =
       registry.entries()[as_choice(file, map.required("type"), map.path_of("type"), types)];
   trajectory.type = entry.name;
-  if (auto start = map.optional("start")) {
+  if (auto start = entry.uses_start ? map.optional("start") : std::optional<YAML::Node>()) {
     const std::vector<double> v = as_number_list(file, *start, map.path_of("start"), 3);
     trajectory.start = {v[0], v[1], v[2]};
   }
   read_parameters(map, entry.parameters, trajectory.parameters);
   map.finish();
+  if (entry.check) entry.check(trajectory.parameters);
 }
 
 void read_controller(const YAML::Node& node, const std::string& path,
@@ -383,13 +384,21 @@ const StructSchema<Scenario>& scenario_root_schema() {
 }
 
 SectionDoc trajectory_section_doc() {
+  std::vector<std::string> in_world;  // paths that take no start
+  for (const TrajectoryEntry& t : trajectory_registry().entries()) {
+    if (!t.uses_start) in_world.push_back(t.name);
+  }
   return {"trajectory",
           "",
           "the reference path: `type` picks a registered path, whose own keys follow",
           {KeyDoc{"type", "choice", "", "required",
                   "one of " + joined(trajectory_registry().names()), "the registered path"},
            KeyDoc{"start", "[x, y, theta]", "m, m, rad", "[0, 0, 0]", "",
-                  "the reference pose at t = 0", "", 3}}};
+                  "the reference pose at t = 0" +
+                      (in_world.empty() ? std::string()
+                                        : " (not a key of " + joined(in_world) +
+                                              ", whose keys are in world coordinates)"),
+                  "", 3}}};
 }
 
 SectionDoc controller_section_doc() {

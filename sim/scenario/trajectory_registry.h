@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "sim/scenario/name_registry.h"
-#include "controller/parameter_values.h"
 #include "sim/scenario/schema.h"
 
 namespace wmr {
@@ -23,8 +23,19 @@ struct TrajectoryEntry {
                                                      const ParameterValues& parameters)>
       make;
   // Time [s] after which the reference repeats its speeds (0: they never change), so
-  // that the peaks found within it hold for any duration.
+  // that the peaks found within it hold for any duration; a path that ends returns its
+  // end, so that the whole of it is checked.
   std::function<double(const ParameterValues& parameters)> repeat_period;
+  // For a path that ends (drawn through samples or waypoints): the time [s] at which it
+  // does. The loader refuses a longer duration, at the key `end_key`. Empty: endless.
+  std::function<double(const ParameterValues& parameters)> end_time{};
+  std::string end_key{};
+  // Checks of the path the validated keys make, beyond each key's own (samples of a
+  // path that stops or reverses); throws InputError. Empty: none.
+  std::function<void(const ParameterValues& parameters)> check{};
+  // Whether the path is placed by `start` (false: its keys hold world coordinates, and
+  // `start` is not one of its keys).
+  bool uses_start{true};
 };
 
 using TrajectoryRegistry = NameRegistry<TrajectoryEntry>;

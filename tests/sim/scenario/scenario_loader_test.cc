@@ -165,8 +165,8 @@ TEST_F(ScenarioLoader, UnknownTypes) {
             "s.yaml:10:9: controller.type: expected one of improved_smc, classic_smc, kanayama "
             "(got pid)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: spiral, speed: 1.0}")),
-            "s.yaml:7:20: trajectory.type: expected one of line, circle, figure_eight (got "
-            "spiral)");
+            "s.yaml:7:20: trajectory.type: expected one of line, circle, figure_eight, csv, "
+            "waypoints (got spiral)");
   EXPECT_EQ(error_of(with_line(3, "mode: dynamic")),
             "s.yaml:3:7: mode: expected one of kinematic, physics (got dynamic)");
 }

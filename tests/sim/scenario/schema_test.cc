@@ -32,6 +32,9 @@ TEST(ScenarioKeyPath, AcceptsDeclaredKeysOfEverySection) {
            {"controller", "limits", "wheel"},
            {"trajectory", "angular_speed"},
            {"trajectory", "start", "2"},
+           {"trajectory", "file"},    // declared by csv
+           {"trajectory", "points"},  // declared by waypoints
+           {"trajectory", "speed"},   // declared by line, circle and waypoints
            {"payload", "inertia", "0"},
            {"expect", "rms_position_error_m", "max"},
            {"render", "camera_position", "2"}}) {
@@ -65,6 +68,13 @@ TEST(ScenarioKeyPath, NamesTheFirstWrongComponent) {
   const auto scalar = problem({"duration", "x"});
   ASSERT_TRUE(scalar);
   EXPECT_EQ(scalar->message, "duration is a number, not a map");
+  // A file or a list of points is set whole.
+  const auto file = problem({"trajectory", "file", "0"});
+  ASSERT_TRUE(file);
+  EXPECT_EQ(file->message, "file is a file, not a map");
+  const auto point = problem({"trajectory", "points", "1"});
+  ASSERT_TRUE(point);
+  EXPECT_EQ(point->message, "points is a list of [x, y], not a map");
 }
 
 TEST(ScenarioSchema, EveryRegisteredLawAndPathHasItsOwnSection) {
