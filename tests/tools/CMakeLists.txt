@@ -13,3 +13,5 @@ wmr_add_test(compare_command_test compare_command_test.cc wmr::tools)
 add_dependencies(compare_command_test wmrsim)
 wmr_add_test(sweep_test sweep_test.cc wmr::tools)
 add_dependencies(sweep_test wmrsim)
+# The README's copy-paste examples are the shipped files.
+wmr_add_test(readme_example_test readme_example_test.cc)

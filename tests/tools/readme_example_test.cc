@@ -1,0 +1,41 @@
+// Tests that the README's "Bring your own path" example is the shipped scenario byte
+// for byte: the copy a user pastes is the one CI runs with `wmrsim check scenarios/`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The first ```yaml block after `heading`, without its fences; "" when there is none.
+std::string yaml_block_after(const std::string& markdown, const std::string& heading) {
+  const std::size_t section = markdown.find("\n" + heading + "\n");
+  if (section == std::string::npos) return "";
+  const std::string fence = "```yaml\n";
+  const std::size_t start = markdown.find(fence, section);
+  if (start == std::string::npos) return "";
+  const std::size_t end = markdown.find("```\n", start + fence.size());
+  if (end == std::string::npos) return "";
+  return markdown.substr(start + fence.size(), end - start - fence.size());
+}
+
+TEST(ReadmeExample, BringYourOwnPathShowsTheShippedScenario) {
+  const fs::path root(WMRSIM_SOURCE_DIR);
+  const std::string example = yaml_block_after(slurp(root / "README.md"), "## Bring your own path");
+  ASSERT_FALSE(example.empty()) << "README.md has no yaml block under ## Bring your own path";
+  EXPECT_EQ(example, slurp(root / "scenarios/csv_circle.yaml"))
+      << "copy scenarios/csv_circle.yaml into the README's example";
+}
+
+}  // namespace
