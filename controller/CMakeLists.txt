@@ -3,6 +3,7 @@ add_library(wmr_controller
   circle_trajectory.cc
   classic_sliding_mode_controller.cc
   command_limits.cc
+  cubic_spline.cc
   differential_drive.cc
   heading_surface.cc
   improved_sliding_mode_controller.cc
@@ -13,7 +14,9 @@ add_library(wmr_controller
   parameter_values.cc
   reference_limits_check.cc
   reference_trajectory.cc
-  tracking_error.cc)
+  sampled_trajectory.cc
+  tracking_error.cc
+  waypoint_trajectory.cc)
 add_library(wmr::controller ALIAS wmr_controller)
 target_include_directories(wmr_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_controller PUBLIC cxx_std_20)
