@@ -10,7 +10,6 @@ add_library(wmr_controller
   lemniscate_trajectory.cc
   line_trajectory.cc
   odometry.cc
-  parameter_values.cc
   reference_limits_check.cc
   reference_trajectory.cc
   tracking_error.cc)

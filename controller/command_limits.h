@@ -1,12 +1,8 @@
 #pragma once
 
-namespace wmr {
+#include "controller/body_velocity.h"
 
-/// A body-velocity command.
-struct BodyVelocity {
-  double v{0.0};  // forward speed of the axle centre [m/s]
-  double w{0.0};  // yaw rate [rad/s]
-};
+namespace wmr {
 
 /// Symmetric limits on the commanded body velocity (paper section 3: 1.5 m/s, 1.5 rad/s).
 struct CommandLimits {

@@ -1,5 +1,7 @@
 #pragma once
 
+// Installed for plugins (controller/plugin/wmrsim/controller_plugin.h): no includes.
+
 namespace wmr {
 
 /// A planar pose: position of the axle centre and heading.

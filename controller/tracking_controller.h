@@ -2,9 +2,12 @@
 
 #include <string_view>
 
-#include "controller/command_limits.h"
-#include "controller/pose.h"
-#include "controller/reference_trajectory.h"
+// Installed for plugins (controller/plugin/wmrsim/controller_plugin.h): it includes its
+// siblings by file name, so that they resolve the same in the source and the install
+// tree, and nothing beyond the standard library.
+#include "body_velocity.h"
+#include "pose.h"
+#include "reference_sample.h"
 
 namespace wmr {
 
@@ -19,7 +22,8 @@ struct ControllerOutput {
 /// A trajectory-tracking law, called once per control period with the reference and
 /// the estimated robot pose. Implementations may keep state between calls (e.g. the
 /// previous command for a backward difference); `reset` forgets it.
-/// Not thread-safe: one instance per run.
+/// Not thread-safe: one instance per run. Its layout is part of the controller plugin
+/// ABI (WMRSIM_CONTROLLER_PLUGIN_ABI_VERSION): a changed member bumps the version.
 class TrackingController {
  public:
   virtual ~TrackingController() = default;
