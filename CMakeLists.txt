@@ -6,6 +6,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# `cmake --install` lays out bin/, include/wmrsim/ and lib/cmake/wmrsim/ (the plugin SDK).
+include(GNUInstallDirs)
 option(WMRSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WMRSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(WMRSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)

@@ -17,3 +17,5 @@ add_library(wmr::controller ALIAS wmr_controller)
 target_include_directories(wmr_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_controller PUBLIC cxx_std_20)
 target_link_libraries(wmr_controller PUBLIC Eigen3::Eigen PRIVATE wmrsim_warnings)
+
+add_subdirectory(plugin)

@@ -27,3 +27,4 @@ set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
 
 add_executable(wmrsim wmrsim_main.cc)
 target_link_libraries(wmrsim PRIVATE wmr::tools wmrsim_warnings)
+install(TARGETS wmrsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
