@@ -36,7 +36,7 @@ void print_report(const Scenario& scenario, const RunOutcome& outcome,
                   const std::filesystem::path& out) {
   const RunResult& result = outcome.result;
   std::printf("wmrsim: %s (%s mode, %s, %s feedback): %s\n", scenario.name.c_str(),
-              to_string(scenario.mode), scenario.controller.type.c_str(),
+              to_string(scenario.mode), controller_name(scenario.controller).c_str(),
               to_string(scenario.feedback), to_string(result.status));
   if (!result.reason.empty()) std::printf("  %s\n", result.reason.c_str());
   std::printf("  %ld steps, %.3f s simulated in %.3f s\n", result.steps, result.simulated_time,

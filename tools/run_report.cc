@@ -49,7 +49,11 @@ std::string run_report_markdown(const Scenario& scenario, const RunOutcome& outc
   md += "| scenario file | `" + scenario.source.string() + "` |\n";
   md += "| robot | " + scenario.robot.name + " |\n";
   md += std::string("| mode | ") + to_string(scenario.mode) + " |\n";
-  md += "| controller | " + scenario.controller.type + " |\n";
+  md += "| controller | " + controller_name(scenario.controller) +
+        (scenario.controller.plugin
+             ? " (plugin `" + scenario.controller.plugin->library.string() + "`)"
+             : std::string()) +
+        " |\n";
   md += std::string("| feedback | ") + to_string(scenario.feedback) + " |\n";
   md += std::string("| status | **") + to_string(result.status) + "**" +
         (result.reason.empty() ? "" : ": " + result.reason) + " |\n";

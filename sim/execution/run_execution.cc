@@ -16,7 +16,7 @@ RunDescription describe_run(const Scenario& scenario) {
           scenario.source.string(),
           scenario.robot.name,
           to_string(scenario.mode),
-          scenario.controller.type,
+          controller_name(scenario.controller),
           to_string(scenario.feedback),
           scenario.seed,
           scenario.physics.dt,

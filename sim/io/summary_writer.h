@@ -16,7 +16,7 @@ struct RunDescription {
   std::string scenario_file;  // the YAML file, as given
   std::string robot;          // the URDF's robot name
   std::string mode;           // "kinematic" or "physics"
-  std::string controller;     // the registered law's name
+  std::string controller;     // the registered law's name, or a plugin law's name()
   std::string feedback;       // "odometry" or "ground_truth"
   std::uint64_t seed{0};
   double physics_dt{0.0};      // [s]

@@ -1,8 +1,10 @@
 # Scenario and sweep files: the declared schema, the YAML reader, the loaders and the
-# registries of controllers and reference paths. The only user of yaml-cpp.
+# registries of controllers and reference paths, and the loader of controller plugins.
+# The only user of yaml-cpp.
 add_library(wmr_scenario
   builtin_controllers.cc
   builtin_trajectories.cc
+  controller_plugin_library.cc
   scenario.cc
   scenario_loader.cc
   scenario_reference.cc
@@ -16,4 +18,5 @@ add_library(wmr_scenario
 add_library(wmr::scenario ALIAS wmr_scenario)
 target_link_libraries(wmr_scenario
   PUBLIC wmr::bullet wmr::run wmr::run_outputs
-  PRIVATE yaml-cpp wmrsim_warnings nlohmann_json::nlohmann_json)
+  PRIVATE yaml-cpp wmrsim_warnings nlohmann_json::nlohmann_json wmrsim::controller_plugin
+    ${CMAKE_DL_LIBS})

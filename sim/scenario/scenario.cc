@@ -26,7 +26,12 @@ std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryC
 }
 
 std::unique_ptr<TrackingController> make_controller(const ControllerConfig& config) {
+  if (config.plugin) return config.plugin->loaded->make(config.plugin->parameters);
   return controller_registry().find(config.type)->make(config.gains, config.period);
+}
+
+std::string controller_name(const ControllerConfig& config) {
+  return config.plugin ? config.plugin->law_name : config.type;
 }
 
 const char* to_string(PlantMode mode) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/command_limits.h"
+#include "controller/parameter_values.h"
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
@@ -21,7 +22,7 @@
 #include "sim/run/expectations.h"
 #include "sim/run/metrics.h"
 #include "sim/run/run_config.h"
-#include "controller/parameter_values.h"
+#include "sim/scenario/controller_plugin_library.h"
 
 namespace wmr {
 
@@ -40,12 +41,26 @@ struct TrajectoryConfig {
   ParameterValues parameters;  // the entry's declared keys, validated, defaults filled in
 };
 
-/// A registered tracking law (sim/scenario/controller_registry.h) and how it is run.
+/// `controller.type` of a law from a plugin library (controller/plugin/wmrsim/
+/// controller_plugin.h) rather than the registry.
+inline constexpr const char* kPluginControllerType = "plugin";
+
+/// A law from a plugin library: `controller: {type: plugin, library: ..., parameters: ...}`.
+struct PluginControllerConfig {
+  std::filesystem::path library;  // resolved against the scenario's folder
+  ParameterValues parameters;     // controller.parameters, finite numbers in the order written
+  std::shared_ptr<const ControllerPluginLibrary> loaded;  // opened at load, never null
+  std::string law_name;  // name() of the instance built at load to validate the parameters
+};
+
+/// A tracking law, registered (sim/scenario/controller_registry.h) or from a plugin, and
+/// how it is run.
 struct ControllerConfig {
-  std::string type{"improved_smc"};  // a name in controller_registry()
+  std::string type{"improved_smc"};  // a name in controller_registry(), or "plugin"
   double period{0.1};     // control period h [s], a positive multiple of physics.dt (paper: 0.1)
-  ParameterValues gains;  // the entry's declared gains, defaults filled in
-  CommandLimits limits;   // paper section 3: 1.5 m/s, 1.5 rad/s
+  ParameterValues gains;  // the entry's declared gains, defaults filled in; empty for a plugin
+  std::optional<PluginControllerConfig> plugin;  // set exactly when type is "plugin"
+  CommandLimits limits;                          // paper section 3: 1.5 m/s, 1.5 rad/s
   std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
 };
 
@@ -88,7 +103,13 @@ RunConfig run_config(const Scenario& scenario);
 /// The scenario's reference and law, built from their registries.
 /// REQUIRES: a validated scenario (its types are registered, its parameters declared).
 std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryConfig& config);
+/// A plugin's law throws what its constructor throws (validated at load, so only what
+/// varies between constructions).
 std::unique_ptr<TrackingController> make_controller(const ControllerConfig& config);
+
+/// The name outputs (summary.json, reports, comparisons) give the law: the registered
+/// type, or the plugin law's own name().
+std::string controller_name(const ControllerConfig& config);
 
 /// Names used in outputs.
 const char* to_string(PlantMode mode);

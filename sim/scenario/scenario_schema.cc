@@ -1,6 +1,8 @@
 #include "sim/scenario/scenario_schema.h"
 
 #include <algorithm>
+#include <optional>
+#include <string_view>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -81,15 +83,77 @@ void read_trajectory(const YAML::Node& node, const std::string& path,
   map.finish();
 }
 
+/// A map as written, on one line: how a plugin's parameters are shown after "got".
+std::string flow_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+/// True for a name outputs can use as a folder: not empty, no slash, not . or ..
+bool is_plain_name(std::string_view name) {
+  return !name.empty() && name != "." && name != ".." &&
+         name.find_first_of("/\\") == std::string_view::npos;
+}
+
+/// `library` and `parameters` of a plugin law: the library is opened and one law built
+/// from the parameters, so that a plugin that cannot run them is bad input here.
+/// `map` is the controller map; finish() has already rejected unknown keys.
+void load_plugin(const YamlMap& map, const YAML::Node& library_node,
+                 const std::optional<YAML::Node>& parameters_node, PluginControllerConfig& plugin) {
+  const std::filesystem::path& file = map.file();
+  const std::string library_path = map.path_of("library");
+  std::error_code ec;
+  if (!std::filesystem::exists(plugin.library, ec)) {
+    throw_at(file, library_node, library_path, "no such file: " + plugin.library.string());
+  }
+  if (!std::filesystem::is_regular_file(plugin.library, ec)) {
+    throw_at(file, library_node, library_path, "not a regular file: " + plugin.library.string());
+  }
+  try {
+    plugin.loaded = ControllerPluginLibrary::open(plugin.library);
+  } catch (const PluginLoadError& e) {
+    throw_at(file, library_node, library_path, e.what());
+  }
+  std::optional<std::string> rejected;
+  try {
+    plugin.law_name = std::string(plugin.loaded->make(plugin.parameters)->name());
+  } catch (const std::exception& e) {
+    // Copied while the library, which may own the exception's type, is still loaded.
+    rejected = e.what();
+  }
+  if (rejected) {
+    const YAML::Node& at = parameters_node ? *parameters_node : map.node();
+    InputLocation where{file,
+                        0,
+                        0,
+                        map.path_of("parameters"),
+                        "rejected by " + plugin.library.filename().string() + ": " + *rejected,
+                        parameters_node ? flow_text(*parameters_node) : "none"};
+    if (!at.Mark().is_null()) {
+      where.line = at.Mark().line + 1;
+      where.column = at.Mark().column + 1;
+    }
+    throw InputError(where);
+  }
+  if (!is_plain_name(plugin.law_name)) {
+    throw_at(file, library_node, library_path,
+             "its law's name() must be a non-empty name without '/' (it returned \"" +
+                 plugin.law_name + "\")");
+  }
+}
+
 void read_controller(const YAML::Node& node, const std::string& path,
                      const std::filesystem::path& file, Scenario& scenario) {
   YamlMap map(node, path, file);
   ControllerConfig& c = scenario.controller;
   const ControllerRegistry& registry = controller_registry();
-  const ControllerEntry& entry =
-      registry
-          .entries()[as_choice(file, map.required("type"), map.path_of("type"), registry.names())];
-  c.type = entry.name;
+  std::vector<std::string> types = registry.names();
+  types.push_back(kPluginControllerType);
+  const std::size_t type = as_choice(file, map.required("type"), map.path_of("type"), types);
+  c.type = types[type];
   const YAML::Node period_node = map.required("period");
   c.period = as_finite_number(file, period_node, map.path_of("period"));
   const double dt = scenario.physics.dt;
@@ -99,11 +163,31 @@ void read_controller(const YAML::Node& node, const std::string& path,
     throw_at(file, period_node, map.path_of("period"),
              "must be a positive multiple of physics.dt = " + readable_text(dt));
   }
-  YamlMap gains(map.required("gains"), map.path_of("gains"), file);
-  read_parameters(gains, entry.gains, c.gains);
-  gains.finish();
+  c.gains = ParameterValues{};
+  c.plugin.reset();
+  std::optional<YAML::Node> library_node, parameters_node;
+  if (c.type == kPluginControllerType) {
+    PluginControllerConfig& plugin = c.plugin.emplace();
+    library_node = map.required("library");
+    plugin.library = file.parent_path() / as_string(file, *library_node, map.path_of("library"));
+    if ((parameters_node = map.optional("parameters"))) {
+      YamlMap parameters(*parameters_node, map.path_of("parameters"), file);
+      for (const auto& entry : *parameters_node) {
+        const std::string name = entry.first.Scalar();
+        const std::string key_path = parameters.path_of(name);
+        if (name.empty()) throw_at(file, entry.first, key_path, "expected a parameter name");
+        plugin.parameters.set(name, as_finite_number(file, *parameters.optional(name), key_path));
+      }
+      parameters.finish();
+    }
+  } else {
+    YamlMap gains(map.required("gains"), map.path_of("gains"), file);
+    read_parameters(gains, registry.entries()[type].gains, c.gains);
+    gains.finish();
+  }
   if (auto limits = map.optional("limits")) controller_limits_schema().read(*limits, file, c);
   map.finish();
+  if (c.plugin) load_plugin(map, *library_node, parameters_node, *c.plugin);
 }
 
 std::vector<MetricExpectation> read_expect(const YAML::Node& node, const std::string& path,
@@ -393,16 +477,37 @@ SectionDoc trajectory_section_doc() {
 }
 
 SectionDoc controller_section_doc() {
+  std::vector<std::string> types = controller_registry().names();
+  types.push_back(kPluginControllerType);
   return {"controller",
           "",
-          "the tracking law: `type` picks a registered law, whose gains follow",
-          {KeyDoc{"type", "choice", "", "required",
-                  "one of " + joined(controller_registry().names()), "the registered law"},
+          "the tracking law: `type` picks a registered law, whose gains follow, or a plugin "
+          "library's law (README.md, \"Bring your own controller\")",
+          {KeyDoc{"type", "choice", "", "required", "one of " + joined(types),
+                  "a registered law, or plugin"},
            KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",
                   "control period h (paper: 0.1)"},
-           section_key("gains", "controller.gains", "the law's gains (below, per law)", "map",
-                       "required"),
+           section_key("gains", "controller.gains", "a registered law's gains (below, per law)",
+                       "map", "required unless plugin"),
+           KeyDoc{"library", "string", "", "required for plugin", "",
+                  "type plugin: the shared library built with WMRSIM_CONTROLLER_PLUGIN, "
+                  "relative to the scenario file"},
+           section_key("parameters", "controller.parameters",
+                       "type plugin: the numbers its constructor reads", "map", "none"),
            section_key("limits", "controller.limits", "command limits")}};
+}
+
+SectionDoc controller_parameters_section_doc() {
+  SectionDoc doc{"controller.parameters",
+                 kPluginControllerType,
+                 "any names, each a finite number, handed to the plugin's constructor as "
+                 "wmr::PluginParameters in the order written; a missing or unsuitable one is "
+                 "the plugin's to refuse (by throwing), which fails the load",
+                 {KeyDoc{"NAME", "number", "", "none", "finite",
+                         "what the plugin reads with p.number(\"NAME\") or "
+                         "p.number(\"NAME\", default); sweepable as controller.parameters.NAME"}}};
+  doc.any_key = true;
+  return doc;
 }
 
 SectionDoc expect_section_doc() {

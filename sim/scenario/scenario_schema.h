@@ -23,6 +23,8 @@ const StructSchema<DriveJointNames>& drive_joints_schema();
 /// The keys of `trajectory` and `controller` besides the registered parameters.
 SectionDoc trajectory_section_doc();
 SectionDoc controller_section_doc();
+/// `controller.parameters` of a plugin: free names, each a number.
+SectionDoc controller_parameters_section_doc();
 /// `expect`: a map of metric names to bounds.
 SectionDoc expect_section_doc();
 

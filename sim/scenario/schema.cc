@@ -47,6 +47,7 @@ std::vector<SectionDoc> scenario_schema() {
     for (const ParameterSchema& p : c.gains) s.keys.push_back(parameter_doc(p));
     sections.push_back(s);
   }
+  sections.push_back(controller_parameters_section_doc());
   for (const SectionDoc& s : {controller_limits_schema().doc(), encoders_schema().doc(),
                               log_schema().doc(), render_schema().doc(), metrics_schema().doc(),
                               expect_section_doc(), drive_joints_schema().doc()}) {
@@ -79,6 +80,15 @@ std::optional<KeyPathProblem> scenario_key_problem(const std::vector<std::string
       }
       section = "expect.metric";
       continue;
+    }
+    const auto open = std::find_if(sections.begin(), sections.end(), [&](const SectionDoc& s) {
+      return s.path == section && s.any_key && !s.keys.empty();
+    });
+    if (open != sections.end()) {
+      // Any name (a plugin's parameter), each a number.
+      if (last) return std::nullopt;
+      return KeyPathProblem{part + " is a " + open->keys.front().type + ", not a map",
+                            components[i + 1]};
     }
     const std::vector<const KeyDoc*> keys =
         keys_of(section == "expect.metric" ? "expect" : section);

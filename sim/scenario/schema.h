@@ -38,6 +38,9 @@ struct SectionDoc {
   std::string variant{};  // the controller or trajectory type it belongs to; "" for all
   std::string doc{};
   std::vector<KeyDoc> keys{};
+  // Keys are free names (a plugin's parameters): every one is like keys[0], whose name
+  // is a placeholder.
+  bool any_key{false};
 };
 
 /// One number a registered controller or trajectory declares (its gains or its shape).

@@ -162,8 +162,8 @@ TEST_F(ScenarioLoader, NotANumber) {
 
 TEST_F(ScenarioLoader, UnknownTypes) {
   EXPECT_EQ(error_of(with_line(10, "  type: pid")),
-            "s.yaml:10:9: controller.type: expected one of improved_smc, classic_smc, kanayama "
-            "(got pid)");
+            "s.yaml:10:9: controller.type: expected one of improved_smc, classic_smc, kanayama, "
+            "plugin (got pid)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: spiral, speed: 1.0}")),
             "s.yaml:7:20: trajectory.type: expected one of line, circle, figure_eight (got "
             "spiral)");

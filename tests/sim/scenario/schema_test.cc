@@ -30,6 +30,9 @@ TEST(ScenarioKeyPath, AcceptsDeclaredKeysOfEverySection) {
            {"controller", "gains", "h1"},
            {"controller", "gains", "ktheta"},  // declared by kanayama
            {"controller", "limits", "wheel"},
+           {"controller", "library"},
+           {"controller", "parameters"},
+           {"controller", "parameters", "any_name"},  // a plugin's: free names
            {"trajectory", "angular_speed"},
            {"trajectory", "start", "2"},
            {"payload", "inertia", "0"},
@@ -65,6 +68,31 @@ TEST(ScenarioKeyPath, NamesTheFirstWrongComponent) {
   const auto scalar = problem({"duration", "x"});
   ASSERT_TRUE(scalar);
   EXPECT_EQ(scalar->message, "duration is a number, not a map");
+}
+
+TEST(ScenarioKeyPath, APluginParameterIsANumber) {
+  const auto below = problem({"controller", "parameters", "kx", "y"});
+  ASSERT_TRUE(below);
+  EXPECT_EQ(below->message, "kx is a number, not a map");
+  EXPECT_EQ(below->component, "y");
+  // Free names only below parameters: the other sections stay strict.
+  const auto typo = problem({"controller", "parameter", "kx"});
+  ASSERT_TRUE(typo);
+  EXPECT_EQ(typo->message,
+            "unknown key, expected one of gains, library, limits, parameters, period, type");
+}
+
+TEST(ScenarioSchema, PluginParametersAreOneSectionOfFreeNames) {
+  std::size_t open_sections = 0;
+  for (const SectionDoc& s : scenario_schema()) {
+    if (!s.any_key) continue;
+    ++open_sections;
+    EXPECT_EQ(s.path, "controller.parameters");
+    EXPECT_EQ(s.variant, "plugin");
+    ASSERT_EQ(s.keys.size(), 1u);
+    EXPECT_EQ(s.keys.front().type, "number");
+  }
+  EXPECT_EQ(open_sections, 1u);
 }
 
 TEST(ScenarioSchema, EveryRegisteredLawAndPathHasItsOwnSection) {
