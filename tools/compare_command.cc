@@ -27,13 +27,13 @@ namespace fs = std::filesystem;
 
 struct CompareOptions {
   fs::path scenario;
-  std::string controllers;        // comma-separated; every registered law by default
-  std::string out;                // empty: out/<scenario name>_compare
+  std::string controllers;  // comma-separated; empty: the scenario's plugin, then the registry
+  std::string out;          // empty: out/<scenario name>_compare
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool no_plots{false};
 };
 
-std::string all_controllers() {
+std::string registered_controllers() {
   std::string names;
   for (const std::string& name : controller_registry().names()) {
     names += (names.empty() ? "" : ",") + name;
@@ -41,17 +41,27 @@ std::string all_controllers() {
   return names;
 }
 
-std::vector<std::string> parse_controllers(const std::string& list) {
-  const ControllerRegistry& registry = controller_registry();
+/// What --controllers may name for `scenario`: its own plugin law first, when it has
+/// one, then every registered law.
+std::vector<std::string> known_controllers(const Scenario& scenario) {
+  std::vector<std::string> names;
+  if (scenario.controller.plugin) names.push_back(kPluginControllerType);
+  for (const std::string& name : controller_registry().names()) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> parse_controllers(const std::string& list, const Scenario& scenario) {
+  const std::vector<std::string> known = known_controllers(scenario);
+  if (list.empty()) return known;
   std::vector<std::string> types;
   std::stringstream items(list);
   std::string item;
   while (std::getline(items, item, ',')) {
-    if (registry.find(item) == nullptr) {
-      std::string known;
-      for (const std::string& name : registry.names()) known += (known.empty() ? "" : ", ") + name;
+    if (std::find(known.begin(), known.end(), item) == known.end()) {
+      std::string names;
+      for (const std::string& name : known) names += (names.empty() ? "" : ", ") + name;
       throw InputError("--controllers: unknown controller, expected a comma-separated list of " +
-                       known + " (got \"" + item + "\")");
+                       names + " (got \"" + item + "\")");
     }
     if (std::find(types.begin(), types.end(), item) != types.end()) {
       throw InputError("--controllers: listed twice (got \"" + item + "\")");
@@ -69,7 +79,10 @@ std::string markdown_document(const Scenario& scenario, const std::vector<Compar
   std::string md = "# Controller comparison: " + scenario.name + "\n\n";
   md += "Scenario `" + scenario.source.string() + "`, " + to_string(scenario.mode) + " mode, " +
         to_string(scenario.feedback) + " feedback, control period " + period +
-        " s. Gains: the scenario's for " + scenario.controller.type +
+        " s. Gains: the scenario's for " + controller_name(scenario.controller) +
+        (scenario.controller.plugin
+             ? " (plugin `" + scenario.controller.plugin->library.string() + "`)"
+             : std::string()) +
         ", `wmrsim compare` defaults for the others (tools/compare_command.h).\n\n";
   md += comparison_markdown(rows);
   if (with_plots) {
@@ -82,10 +95,23 @@ std::string markdown_document(const Scenario& scenario, const std::vector<Compar
 
 int compare(const CompareOptions& options) {
   return guarded_exit_code([&]() -> int {
-    const std::vector<std::string> types = parse_controllers(options.controllers);
     ScenarioLoadOptions load_options;
     load_options.mode_override = options.mode;
     const Scenario base = load_scenario(options.scenario, load_options);
+    const std::vector<std::string> types = parse_controllers(options.controllers, base);
+    // Rows and folders are named by the law: a plugin by its own name().
+    std::vector<std::string> names;
+    for (const std::string& type : types) {
+      Scenario scenario = base;
+      scenario.controller = comparison_controller(base, type);
+      const std::string name = controller_name(scenario.controller);
+      if (std::find(names.begin(), names.end(), name) != names.end()) {
+        throw InputError("--controllers: the scenario's plugin law is named " + name +
+                         " like a registered law; list only one of them (got \"" +
+                         options.controllers + "\")");
+      }
+      names.push_back(name);
+    }
     const fs::path out =
         options.out.empty() ? fs::path("out") / (base.name + "_compare") : fs::path(options.out);
     std::vector<ComparisonRow> rows;
@@ -93,9 +119,10 @@ int compare(const CompareOptions& options) {
     int code = kExitOk;
     {
       StopOnSignal stop;
-      for (const std::string& name : types) {
+      for (std::size_t i = 0; i < types.size(); ++i) {
+        const std::string& name = names[i];
         Scenario scenario = base;
-        scenario.controller = comparison_controller(base, name);
+        scenario.controller = comparison_controller(base, types[i]);
         scenario.expect.clear();
         const fs::path dir = out / name;
         const RunOutcome outcome = execute_run(scenario, dir, {}, stop.flag());
@@ -135,6 +162,7 @@ ControllerConfig comparison_controller(const Scenario& scenario, const std::stri
   if (type == scenario.controller.type) return config;
   config.type = type;
   config.gains = comparison_gains(*controller_registry().find(type));
+  config.plugin.reset();
   return config;
 }
 
@@ -143,9 +171,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run one scenario with several controllers and tabulate and plot the results");
   cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
-  options->controllers = all_controllers();
-  cmd->add_option("--controllers", options->controllers, "Comma-separated registered laws")
-      ->capture_default_str();
+  cmd->add_option("--controllers", options->controllers,
+                  "Comma-separated laws: registered ones (" + registered_controllers() +
+                      "), and plugin for the scenario's own plugin law (default: the "
+                      "scenario's plugin, if any, then every registered law)");
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>_compare)");
   add_mode_option(*cmd, options->mode, "Override the scenario's mode");
   cmd->add_flag("--no-plots", options->no_plots, "Write the tables only");
