@@ -13,3 +13,7 @@ wmr_add_test(compare_command_test compare_command_test.cc wmr::tools)
 add_dependencies(compare_command_test wmrsim)
 wmr_add_test(sweep_test sweep_test.cc wmr::tools)
 add_dependencies(sweep_test wmrsim)
+wmr_add_test(controller_plugin_command_test controller_plugin_command_test.cc wmr::tools
+  tinyxml2::tinyxml2)
+add_dependencies(controller_plugin_command_test wmrsim)
+wmr_use_test_plugins(controller_plugin_command_test)

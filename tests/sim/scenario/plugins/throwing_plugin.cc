@@ -1,0 +1,36 @@
+// A law whose update() throws on call number `fail_at` (1-based, default 3): a
+// std::runtime_error, or with `non_standard: 1` an int, which is no std::exception.
+// Until then it commands the reference's own velocities.
+#include <wmrsim/controller_plugin.h>
+
+#include <stdexcept>
+
+namespace {
+
+class ThrowingPlugin final : public wmr::TrackingController {
+ public:
+  explicit ThrowingPlugin(const wmr::PluginParameters& p)
+      : fail_at_(static_cast<long>(p.number("fail_at", 3.0))),
+        non_standard_(p.number("non_standard", 0.0) != 0.0) {}
+
+  wmr::ControllerOutput update(const wmr::ReferenceSample& r, const wmr::Pose2&) override {
+    if (++calls_ == fail_at_) {
+      if (non_standard_) throw 42;
+      throw std::runtime_error("no solution for this pose");
+    }
+    wmr::ControllerOutput out;
+    out.command = {r.u_r, r.w_r};
+    return out;
+  }
+  void reset() override { calls_ = 0; }
+  std::string_view name() const override { return "thrower"; }
+
+ private:
+  long fail_at_;
+  bool non_standard_;
+  long calls_{0};
+};
+
+}  // namespace
+
+WMRSIM_CONTROLLER_PLUGIN(ThrowingPlugin)

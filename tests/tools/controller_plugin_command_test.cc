@@ -1,0 +1,270 @@
+// Tests controller plugins (`controller: {type: plugin, ...}`) through the wmrsim
+// command: every broken library or parameter set is exit 2 with its whole one-line
+// message and writes nothing; a plugin whose update() throws is exit 4 in run and
+// check (a JUnit error, the other scenarios still checked) and one `error` row in a
+// sweep; compare runs the plugin beside the registered laws; sweeps set its parameters;
+// the README shows the example plugin that CI builds as it is.
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/tools/cli_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using wmr::testing::kSource;
+using wmr::testing::slurp;
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+class PluginCommand : public wmr::testing::CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    // Copies beside the scenarios, so that they are named relative to them.
+    fs::create_directories(dir_ / "plugins");
+    for (const char* plugin :
+         {WMRSIM_TEST_PLUGIN_kanayama_plugin, WMRSIM_TEST_PLUGIN_throwing_plugin,
+          WMRSIM_TEST_PLUGIN_no_entry_plugin, WMRSIM_TEST_PLUGIN_wrong_abi_plugin}) {
+      fs::copy_file(plugin, dir_ / "plugins" / fs::path(plugin).filename());
+    }
+  }
+  /// The paper's kinematic circle for 2 s with `controller` (lines indented by two
+  /// spaces, `type:` on line 9) as its controller block, written to dir_/name.
+  fs::path plugin_scenario(const std::string& name, const std::string& controller,
+                           const std::string& expect = "") {
+    std::ostringstream text;
+    text << "name: " << fs::path(name).stem().string() << "\n"                           // 1
+         << "robot: " << (kSource / "robots/paper_wmr/paper_wmr.urdf").string() << "\n"  // 2
+         << "mode: kinematic\n"                                                          // 3
+         << "duration: 2.0\n"                                                            // 4
+         << "physics: {dt: 0.001}\n"                                                     // 5
+         << "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}\n"               // 6
+         << "initial_pose: [0.0, -0.5, 0.0]\n"                                           // 7
+         << "controller:\n"                                                              // 8
+         << controller;                                                                  // 9...
+    if (!expect.empty()) text << "expect: " << expect << "\n";
+    std::ofstream(dir_ / name) << text.str();
+    return dir_ / name;
+  }
+  static std::string plugin_block(const std::string& library, const std::string& parameters) {
+    return "  type: plugin\n  period: 0.1\n  library: " + library + "\n" +    // 9, 10, 11
+           (parameters.empty() ? "" : "  parameters: " + parameters + "\n");  // 12
+  }
+  /// `wmrsim run s.yaml` on a scenario that must not load: exit 2, `message` alone on
+  /// stderr, nothing on stdout or under --out.
+  void expect_bad_input(const std::string& controller, const std::string& message) {
+    plugin_scenario("s.yaml", controller);
+    const auto r = wmrsim("run s.yaml --out o");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err, "wmrsim: error: " + message + "\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(dir_ / "o"));
+  }
+};
+
+TEST_F(PluginCommand, AMissingLibraryIsBadInput) {
+  expect_bad_input(plugin_block("plugins/libmissing.so", ""),
+                   "s.yaml:11:12: controller.library: no such file: plugins/libmissing.so (got "
+                   "plugins/libmissing.so)");
+}
+
+TEST_F(PluginCommand, AFileThatIsNoLibraryIsBadInput) {
+  std::ofstream(dir_ / "plugins/fake.so") << std::string(200, 'x');
+  expect_bad_input(
+      plugin_block("plugins/fake.so", ""),
+      "s.yaml:11:12: controller.library: cannot load it: " + (dir_ / "plugins/fake.so").string() +
+          ": invalid ELF header (got plugins/fake.so)");
+}
+
+TEST_F(PluginCommand, ALibraryWithoutTheEntrySymbolIsBadInput) {
+  expect_bad_input(plugin_block("plugins/libno_entry_plugin.so", ""),
+                   "s.yaml:11:12: controller.library: not a wmrsim controller plugin: it has no "
+                   "symbol wmrsim_controller_plugin (add WMRSIM_CONTROLLER_PLUGIN(YourLaw) to "
+                   "its source) (got plugins/libno_entry_plugin.so)");
+}
+
+TEST_F(PluginCommand, AnotherAbiVersionIsBadInput) {
+  expect_bad_input(plugin_block("plugins/libwrong_abi_plugin.so", ""),
+                   "s.yaml:11:12: controller.library: built for controller plugin ABI version "
+                   "999, this wmrsim loads version 1: rebuild it against this wmrsim's "
+                   "<wmrsim/controller_plugin.h> (got plugins/libwrong_abi_plugin.so)");
+}
+
+TEST_F(PluginCommand, AParameterTheConstructorNeedsIsBadInputWhenMissing) {
+  expect_bad_input(plugin_block("plugins/libkanayama_plugin.so", "{kx: 1.0, ktheta: 2.0}"),
+                   "s.yaml:12:15: controller.parameters: rejected by libkanayama_plugin.so: "
+                   "parameter ky is not set (got {kx: 1.0, ktheta: 2.0})");
+  // Without any parameters the error is placed at the controller map.
+  expect_bad_input(plugin_block("plugins/libkanayama_plugin.so", ""),
+                   "s.yaml:9:3: controller.parameters: rejected by libkanayama_plugin.so: "
+                   "parameter kx is not set (got none)");
+}
+
+TEST_F(PluginCommand, AParameterTheConstructorRefusesIsBadInput) {
+  expect_bad_input(plugin_block("plugins/libkanayama_plugin.so", "{kx: -1, ky: 1, ktheta: 2}"),
+                   "s.yaml:12:15: controller.parameters: rejected by libkanayama_plugin.so: kx "
+                   "must be >= 0 (got {kx: -1, ky: 1, ktheta: 2})");
+}
+
+TEST_F(PluginCommand, ANonNumericParameterIsBadInput) {
+  expect_bad_input(plugin_block("plugins/libkanayama_plugin.so", "{kx: fast, ky: 1, ktheta: 2}"),
+                   "s.yaml:12:20: controller.parameters.kx: expected a number (got fast)");
+}
+
+TEST_F(PluginCommand, PluginsTakeParametersNotGainsAndNeedALibrary) {
+  expect_bad_input(plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}") +
+                       "  gains: {kx: 1}\n",
+                   "s.yaml:13:3: controller.gains: unknown key, expected one of library, limits, "
+                   "parameters, period, type (got gains)");
+  expect_bad_input("  type: plugin\n  period: 0.1\n",
+                   "s.yaml:9:3: controller.library: missing required key (got controller "
+                   "without it)");
+  expect_bad_input(
+      "  type: kanayama\n  period: 0.1\n  gains: {kx: 1, ky: 1, ktheta: 2}\n"
+      "  library: plugins/libkanayama_plugin.so\n",
+      "s.yaml:12:3: controller.library: unknown key, expected one of gains, "
+      "limits, period, type (got library)");
+}
+
+TEST_F(PluginCommand, RunsAndNamesTheLawInItsSummary) {
+  plugin_scenario("s.yaml",
+                  plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"));
+  const auto r = wmrsim("run s.yaml --out o");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(kinematic mode, kanayama_plugin, ground_truth feedback): ok"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(slurp(dir_ / "o/summary.json").find("\"controller\": \"kanayama_plugin\""),
+            std::string::npos);
+}
+
+TEST_F(PluginCommand, AnUpdateThatThrowsIsAControllerErrorInRun) {
+  plugin_scenario("s.yaml", plugin_block("plugins/libthrowing_plugin.so", ""));
+  const auto r = wmrsim("run s.yaml --out o");
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  EXPECT_EQ(r.err,
+            "wmrsim: error: controller thrower failed at step 200 (t = 0.200000 s): no solution "
+            "for this pose\n");
+}
+
+TEST_F(PluginCommand, AnUpdateThatThrowsIsAJunitErrorInCheckAndTheOthersStillRun) {
+  fs::create_directories(dir_ / "suite");
+  plugin_scenario("suite/a_throws.yaml", plugin_block("../plugins/libthrowing_plugin.so", ""));
+  plugin_scenario("suite/b_plugin.yaml",
+                  plugin_block("../plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"),
+                  "{rms_position_error_m: {max: 1.0}}");
+  const auto r = wmrsim("check suite --junit junit.xml --out o");
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 passed"), std::string::npos) << r.out;
+
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
+  const auto* suites = doc.FirstChildElement("testsuites");
+  EXPECT_EQ(suites->IntAttribute("tests"), 2);
+  EXPECT_EQ(suites->IntAttribute("errors"), 1);
+  const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  EXPECT_STREQ(c->Attribute("name"), "a_throws");
+  const auto* error = c->FirstChildElement("error");
+  ASSERT_NE(error, nullptr);
+  EXPECT_STREQ(error->Attribute("type"), "controller_error");
+  EXPECT_STREQ(error->Attribute("message"),
+               "controller thrower failed at step 200 (t = 0.200000 s): no solution for this pose");
+  c = c->NextSiblingElement("testcase");
+  EXPECT_STREQ(c->Attribute("name"), "b_plugin");
+  EXPECT_EQ(c->FirstChildElement(), nullptr);
+}
+
+TEST_F(PluginCommand, SweepsSetItsParametersAndAThrowIsOneErrorRow) {
+  plugin_scenario("base.yaml", plugin_block("plugins/libthrowing_plugin.so", "{fail_at: 3}"));
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: throws\nbase: base.yaml\ngrid:\n  controller.parameters.fail_at: [3, 1000]\n";
+  const auto r = wmrsim("sweep sweep.yaml --jobs 2 --out sw");
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  const auto rows = lines(slurp(dir_ / "sw/results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].rfind("index,seed,controller.parameters.fail_at,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[0].substr(rows[0].rfind(',')), ",status");
+  EXPECT_EQ(rows[1].rfind("0,", 0), 0u);
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',')), ",error") << rows[1];
+  EXPECT_EQ(rows[2].substr(rows[2].rfind(',')), ",ok") << rows[2];
+  EXPECT_NE(r.err.find("run 0: controller thrower failed at step 200"), std::string::npos) << r.err;
+}
+
+TEST_F(PluginCommand, ASweepKeyBelowAParameterIsBadInput) {
+  plugin_scenario("base.yaml",
+                  plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"));
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: bad\nbase: base.yaml\ngrid:\n  controller.parameters.kx.y: [1]\n";
+  const auto r = wmrsim("sweep sweep.yaml --out sw");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "wmrsim: error: sweep.yaml:4:3: grid.controller.parameters.kx.y: kx is a number, "
+            "not a map (got y)\n");
+  // A parameter the plugin refuses: the run and its values are named at `base`.
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: bad\nbase: base.yaml\ngrid:\n  controller.parameters.kx: [1, -2]\n";
+  const auto refused = wmrsim("sweep sweep.yaml --out sw");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err,
+            "wmrsim: error: sweep.yaml:2:7: base: run 1 (controller.parameters.kx=-2): "
+            "controller.parameters: rejected by libkanayama_plugin.so: kx must be >= 0 (got "
+            "{kx: -2, ky: 1, ktheta: 2})\n");
+  EXPECT_FALSE(fs::exists(dir_ / "sw"));
+}
+
+TEST_F(PluginCommand, CompareRunsThePluginBesideTheRegisteredLaws) {
+  // The plugin computes Kanayama's law with compare's default Kanayama gains.
+  plugin_scenario("s.yaml",
+                  plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"));
+  const auto r = wmrsim("compare s.yaml --no-plots --out c");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto csv = lines(slurp(dir_ / "c/comparison.csv"));
+  ASSERT_EQ(csv.size(), 5u);
+  EXPECT_EQ(csv[1].rfind("kanayama_plugin,ok,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[2].rfind("improved_smc,ok,", 0), 0u) << csv[2];
+  EXPECT_EQ(csv[4].rfind("kanayama,ok,", 0), 0u) << csv[4];
+  EXPECT_EQ(csv[1].substr(csv[1].find(',')), csv[4].substr(csv[4].find(',')));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "c/kanayama_plugin/log.csv"));
+  EXPECT_NE(slurp(dir_ / "c/comparison.md").find("Gains: the scenario's for kanayama_plugin"),
+            std::string::npos);
+
+  const auto picked = wmrsim("compare s.yaml --controllers kanayama,plugin --no-plots --out d");
+  ASSERT_EQ(picked.exit_code, 0) << picked.err;
+  const auto two = lines(slurp(dir_ / "d/comparison.csv"));
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[2].rfind("kanayama_plugin,ok,", 0), 0u) << two[2];
+
+  const auto unknown = wmrsim("compare s.yaml --controllers pid --no-plots --out e");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err,
+            "wmrsim: error: --controllers: unknown controller, expected a comma-separated list "
+            "of plugin, improved_smc, classic_smc, kanayama (got \"pid\")\n");
+}
+
+TEST(ReadmeExample, ShowsTheExamplePluginThatCiBuildsVerbatim) {
+  const std::string readme = slurp(kSource / "README.md");
+  const fs::path example = kSource / "tools/examples/feedback_linearization_plugin";
+  for (const char* file : {"CMakeLists.txt", "feedback_linearization.cc"}) {
+    const std::string text = slurp(example / file);
+    ASSERT_FALSE(text.empty()) << file;
+    EXPECT_NE(
+        readme.find("```" + std::string(file[0] == 'C' ? "cmake" : "cpp") + "\n" + text + "```\n"),
+        std::string::npos)
+        << "README.md does not show " << file << " as it is";
+  }
+}
+
+}  // namespace
