@@ -8,6 +8,8 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # The libraries also go into the Python module, a shared object.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# `cmake --install` lays out bin/, include/wmrsim/ and lib/cmake/wmrsim/ (the plugin SDK).
+include(GNUInstallDirs)
 option(WMRSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WMRSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(WMRSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)

@@ -27,7 +27,7 @@ const std::vector<double>& column(const SampleTable& table, const char* name) {
   return table.values[*table.column_index(name)];
 }
 
-SampledTrajectory sampled_path(const ParameterValues& p) {
+SampledTrajectory sampled_path(const PathParameters& p) {
   const SampleTable& table = p.samples("file");
   return SampledTrajectory(column(table, "t"), column(table, "x"), column(table, "y"));
 }
@@ -41,7 +41,7 @@ SampledTrajectory sampled_path(const ParameterValues& p) {
 /// A reference drives forward and never stops: the samples' path must keep its speed
 /// above kStopSpeed, must not turn by pi/2 or more at a sample, and must not run against
 /// its theta column (when there is one).
-void check_sampled_path(const ParameterValues& p) {
+void check_sampled_path(const PathParameters& p) {
   const SampleTable& table = p.samples("file");
   const std::vector<double>& t = column(table, "t");
   const std::vector<double>& x = column(table, "x");
@@ -96,32 +96,32 @@ TrajectoryRegistry& trajectory_registry() {
     r.add({"line",
            "a straight line from start at constant speed",
            {{"speed", "m/s", Bound::kPositive, std::nullopt, "reference speed"}},
-           [](const Pose2& start, const ParameterValues& p) {
+           [](const Pose2& start, const PathParameters& p) {
              return std::make_unique<LineTrajectory>(start, p.number("speed"));
            },
            // Its speeds never change: one control period will do.
-           [](const ParameterValues&) { return 0.0; }});
+           [](const PathParameters&) { return 0.0; }});
     r.add({"circle",
            "a circle of radius speed / angular_speed through start, turning left for w > 0",
            {{"speed", "m/s", Bound::kPositive, std::nullopt, "reference speed"},
             {"angular_speed", "rad/s", Bound::kNonZero, std::nullopt, "reference turn rate"}},
-           [](const Pose2& start, const ParameterValues& p) {
+           [](const Pose2& start, const PathParameters& p) {
              return std::make_unique<CircleTrajectory>(start, p.number("speed"),
                                                        p.number("angular_speed"));
            },
-           [](const ParameterValues& p) {
+           [](const PathParameters& p) {
              return 2.0 * std::numbers::pi / std::abs(p.number("angular_speed"));
            }});
     r.add({"figure_eight",
            "Gerono's lemniscate whose crossing point is start",
            {{"half_width", "m", Bound::kPositive, std::nullopt, "half-width A of the figure"},
             {"period", "s", Bound::kPositive, std::nullopt, "time per loop"}},
-           [](const Pose2& start, const ParameterValues& p) {
+           [](const Pose2& start, const PathParameters& p) {
              return std::make_unique<LemniscateTrajectory>(start, p.number("half_width"),
                                                            p.number("period"));
            },
-           [](const ParameterValues& p) { return p.number("period"); }});
-    const auto sampled_end = [](const ParameterValues& p) { return sampled_path(p).end_time(); };
+           [](const PathParameters& p) { return p.number("period"); }});
+    const auto sampled_end = [](const PathParameters& p) { return sampled_path(p).end_time(); };
     r.add({.name = "csv",
            .doc = "timed samples of a path read from a CSV file, joined by not-a-knot cubic "
                   "splines x(t), y(t) (C²); the reference starts at the first sample and must "
@@ -133,7 +133,7 @@ TrajectoryRegistry& trajectory_registry() {
                "against the direction of travel (to within pi/2): the heading comes from the "
                "path (eq. 9)")},
            .make = [](const Pose2&,
-                      const ParameterValues& p) -> std::unique_ptr<ReferenceTrajectory> {
+                      const PathParameters& p) -> std::unique_ptr<ReferenceTrajectory> {
              return std::make_unique<SampledTrajectory>(sampled_path(p));
            },
            .repeat_period = sampled_end,
@@ -141,10 +141,10 @@ TrajectoryRegistry& trajectory_registry() {
            .end_key = "file",
            .check = check_sampled_path,
            .uses_start = false});
-    const auto waypoint_path = [](const ParameterValues& p) {
+    const auto waypoint_path = [](const PathParameters& p) {
       return WaypointTrajectory(p.points("points"), p.number("speed"));
     };
-    const auto waypoint_end = [waypoint_path](const ParameterValues& p) {
+    const auto waypoint_end = [waypoint_path](const PathParameters& p) {
       return waypoint_path(p).end_time();
     };
     r.add({.name = "waypoints",
@@ -155,7 +155,7 @@ TrajectoryRegistry& trajectory_registry() {
                                            "the points [x, y] the path passes through, in order"),
                           {"speed", "m/s", Bound::kPositive, std::nullopt,
                            "reference speed along the path"}},
-           .make = [waypoint_path](const Pose2&, const ParameterValues& p)
+           .make = [waypoint_path](const Pose2&, const PathParameters& p)
                -> std::unique_ptr<ReferenceTrajectory> {
              return std::make_unique<WaypointTrajectory>(waypoint_path(p));
            },

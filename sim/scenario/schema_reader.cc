@@ -110,7 +110,7 @@ std::shared_ptr<const SampleTable> read_samples(const std::filesystem::path& fil
 }  // namespace
 
 void read_parameters(YamlMap& map, const std::vector<ParameterSchema>& schema,
-                     ParameterValues& values) {
+                     PathParameters& values) {
   for (const ParameterSchema& p : schema) {
     switch (p.kind) {
       case ParameterKind::kPoints:

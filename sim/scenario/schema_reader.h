@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "controller/parameter_values.h"
+#include "controller/path_parameters.h"
 #include "controller/pose.h"
 #include "sim/io/number_text.h"
 #include "sim/scenario/schema.h"
@@ -26,7 +26,7 @@ namespace wmr {
 /// once. Keys outside `schema` are left for the caller's YamlMap (`map`) to reject in
 /// its finish(). Throws InputError (a sample file's own errors name its line).
 void read_parameters(YamlMap& map, const std::vector<ParameterSchema>& schema,
-                     ParameterValues& values);
+                     PathParameters& values);
 
 /// The reference entry of a declared number.
 KeyDoc parameter_doc(const ParameterSchema& parameter);

@@ -1,6 +1,5 @@
-#include "controller/parameter_values.h"
+#include "controller/path_parameters.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace wmr {
@@ -30,34 +29,19 @@ const Value& find_named(const std::vector<std::pair<std::string, Value>>& entrie
 
 }  // namespace
 
-void ParameterValues::set(std::string_view name, double value) { set_named(entries_, name, value); }
-
-bool ParameterValues::has(std::string_view name) const {
-  return std::any_of(entries_.begin(), entries_.end(),
-                     [&](const auto& entry) { return entry.first == name; });
-}
-
-double ParameterValues::number(std::string_view name) const {
-  return find_named(entries_, name, "parameter");
-}
-
-double ParameterValues::number(std::string_view name, double fallback) const {
-  return has(name) ? number(name) : fallback;
-}
-
-void ParameterValues::set_points(std::string_view name, std::vector<Eigen::Vector2d> points) {
+void PathParameters::set_points(std::string_view name, std::vector<Eigen::Vector2d> points) {
   set_named(points_, name, std::move(points));
 }
 
-const std::vector<Eigen::Vector2d>& ParameterValues::points(std::string_view name) const {
+const std::vector<Eigen::Vector2d>& PathParameters::points(std::string_view name) const {
   return find_named(points_, name, "points");
 }
 
-void ParameterValues::set_samples(std::string_view name, std::shared_ptr<const SampleTable> table) {
+void PathParameters::set_samples(std::string_view name, std::shared_ptr<const SampleTable> table) {
   set_named(samples_, name, std::move(table));
 }
 
-const SampleTable& ParameterValues::samples(std::string_view name) const {
+const SampleTable& PathParameters::samples(std::string_view name) const {
   return *find_named(samples_, name, "samples");
 }
 
