@@ -31,7 +31,7 @@ CirclePair circle_pair(const ScenarioLoadOptions& options) {
   TrajectoryConfig& circle = pair.analytic.trajectory;
   circle.type = "circle";
   circle.start = {0.0, 0.0, 0.0};
-  circle.parameters = ParameterValues();
+  circle.parameters = PathParameters();
   circle.parameters.set("speed", 1.0);
   circle.parameters.set("angular_speed", 1.0);
   return pair;
