@@ -30,5 +30,5 @@ set(WMRSIM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 include(GNUInstallDirs)
 set(WMRSIM_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/wmrsim
     CACHE PATH "Where cmake --install puts the wmrsim Python package")
-install(TARGETS wmrsim_python LIBRARY DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR})
+install(TARGETS wmrsim_python LIBRARY DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR} OPTIONAL)
 install(FILES wmrsim/__init__.py DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR})
