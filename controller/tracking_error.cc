@@ -9,10 +9,10 @@ namespace wmr {
 TrackingError tracking_error(const Pose2& reference, const Pose2& robot, double lookahead) {
   // Differences first, so that equal poses give exactly 0 for any look-ahead (a sum of
   // offsets leaves a 1e-16 residue, which a pure sgn() law turns into a full switch).
-  const double dx = (reference.x - robot.x) +
-                    lookahead * (std::cos(reference.theta) - std::cos(robot.theta));
-  const double dy = (reference.y - robot.y) +
-                    lookahead * (std::sin(reference.theta) - std::sin(robot.theta));
+  const double dx =
+      (reference.x - robot.x) + lookahead * (std::cos(reference.theta) - std::cos(robot.theta));
+  const double dy =
+      (reference.y - robot.y) + lookahead * (std::sin(reference.theta) - std::sin(robot.theta));
   const double c = std::cos(robot.theta);
   const double s = std::sin(robot.theta);
   return {c * dx + s * dy, -s * dx + c * dy, wrap_angle(reference.theta - robot.theta)};

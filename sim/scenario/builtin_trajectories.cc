@@ -122,25 +122,25 @@ TrajectoryRegistry& trajectory_registry() {
            },
            [](const PathParameters& p) { return p.number("period"); }});
     const auto sampled_end = [](const PathParameters& p) { return sampled_path(p).end_time(); };
-    r.add({.name = "csv",
-           .doc = "timed samples of a path read from a CSV file, joined by not-a-knot cubic "
-                  "splines x(t), y(t) (C²); the reference starts at the first sample and must "
-                  "keep driving forward: speed >= 0.01 m/s throughout, no turn of pi/2 or more "
-                  "at a sample",
-           .parameters = {sample_file_parameter(
-               "file", {{"t", "x", "y"}, {"theta"}, 4},
-               "the samples: t [s], x, y [m] and optionally theta [rad], which is only checked "
-               "against the direction of travel (to within pi/2): the heading comes from the "
-               "path (eq. 9)")},
-           .make = [](const Pose2&,
-                      const PathParameters& p) -> std::unique_ptr<ReferenceTrajectory> {
-             return std::make_unique<SampledTrajectory>(sampled_path(p));
-           },
-           .repeat_period = sampled_end,
-           .end_time = sampled_end,
-           .end_key = "file",
-           .check = check_sampled_path,
-           .uses_start = false});
+    r.add(
+        {.name = "csv",
+         .doc = "timed samples of a path read from a CSV file, joined by not-a-knot cubic "
+                "splines x(t), y(t) (C²); the reference starts at the first sample and must "
+                "keep driving forward: speed >= 0.01 m/s throughout, no turn of pi/2 or more "
+                "at a sample",
+         .parameters = {sample_file_parameter(
+             "file", {{"t", "x", "y"}, {"theta"}, 4},
+             "the samples: t [s], x, y [m] and optionally theta [rad], which is only checked "
+             "against the direction of travel (to within pi/2): the heading comes from the "
+             "path (eq. 9)")},
+         .make = [](const Pose2&, const PathParameters& p) -> std::unique_ptr<ReferenceTrajectory> {
+           return std::make_unique<SampledTrajectory>(sampled_path(p));
+         },
+         .repeat_period = sampled_end,
+         .end_time = sampled_end,
+         .end_key = "file",
+         .check = check_sampled_path,
+         .uses_start = false});
     const auto waypoint_path = [](const PathParameters& p) {
       return WaypointTrajectory(p.points("points"), p.number("speed"));
     };
