@@ -398,14 +398,10 @@ const StructSchema<Scenario>& scenario_root_schema() {
                     if (value < 0) throw_at(file, node, path, "must be >= 0");
                     s.seed = static_cast<std::uint64_t>(value);
                   })
-          .custom(
-              section_key("physics", "physics", "the physics step and the ground"),
-              [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                 Scenario& s) { physics_schema().read(node, file, s.physics); },
-              true)
-          .custom(section_key("motors", "motors", "drive motors and drivers"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { motors_schema().read(node, file, s.motors); })
+          .section(section_key("physics", "physics", "the physics step and the ground"),
+                   &Scenario::physics, &physics_schema, true)
+          .section(section_key("motors", "motors", "drive motors and drivers"), &Scenario::motors,
+                   &motors_schema)
           .custom(section_key("payload", "payload", "extra mass on the chassis", "map", "none"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) {
@@ -431,27 +427,21 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .choice("feedback", &Scenario::feedback, {"ground_truth", "odometry"},
                   "the pose the controller sees",
                   "ground_truth in kinematic mode, odometry in physics mode")
-          .custom(section_key("encoders", "encoders", "wheel encoders"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { encoders_schema().read(node, file, s.encoders); })
-          .custom(section_key("log", "log", "log.csv"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { log_schema().read(node, file, s.log); })
-          .custom(section_key("render", "render", "frames and video"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { render_schema().read(node, file, s.render); })
-          .custom(section_key("metrics", "metrics", "metric settings"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { metrics_schema().read(node, file, s.metrics); })
+          .section(section_key("encoders", "encoders", "wheel encoders"), &Scenario::encoders,
+                   &encoders_schema)
+          .section(section_key("log", "log", "log.csv"), &Scenario::log, &log_schema)
+          .section(section_key("render", "render", "frames and video"), &Scenario::render,
+                   &render_schema)
+          .section(section_key("metrics", "metrics", "metric settings"), &Scenario::metrics,
+                   &metrics_schema)
           .custom(
               section_key("expect", "expect", "thresholds that wmrsim check applies", "map",
                           "none"),
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
                  Scenario& s) { s.expect = read_expect(node, path, file); })
-          .custom(section_key("drive_joints", "drive_joints", "the driven wheels' joint names",
-                              "map", "left_wheel_joint, right_wheel_joint"),
-                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
-                     Scenario& s) { drive_joints_schema().read(node, file, s.drive_joints); })
+          .section(section_key("drive_joints", "drive_joints", "the driven wheels' joint names",
+                               "map", "left_wheel_joint, right_wheel_joint"),
+                   &Scenario::drive_joints, &drive_joints_schema)
           .custom(
               string_key("robot", "the robot's URDF, relative to the scenario file"),
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,

@@ -163,6 +163,17 @@ class StructSchema {
                  std::invoke(access, target) = Pose2{v[0], v[1], v[2]};
                });
   }
+  /// A nested section, read by its own schema into the field `access` names.
+  template <class Access, class Section>
+  StructSchema& section(KeyDoc key, Access access, const StructSchema<Section>& (*schema)(),
+                        bool required = false) {
+    return custom(
+        std::move(key),
+        [access, schema](const YAML::Node& node, const std::string&,
+                         const std::filesystem::path& file,
+                         T& target) { schema().read(node, file, std::invoke(access, target)); },
+        required);
+  }
   /// Anything else (a nested section, a registry lookup): documented by `key`, read by
   /// `reader`.
   StructSchema& custom(KeyDoc key, Reader reader, bool required = false) {
