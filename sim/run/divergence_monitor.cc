@@ -1,6 +1,8 @@
 #include "sim/run/divergence_monitor.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace wmr {
@@ -25,7 +27,37 @@ const char* first_non_finite(const PlantState& s) {
   return nullptr;
 }
 
+/// "flips between +330 and -306" when the speeds differ in sign, else
+/// "alternates between 17 and 23".
+void describe_chatter(std::ostream& out, const char* wheel, double before, double after) {
+  const bool flips = before * after < 0.0;
+  out << wheel << " wheel speed chatters: " << (flips ? "flips" : "alternates") << " between "
+      << std::setprecision(4) << (flips ? std::showpos : std::noshowpos) << before << " and "
+      << after << std::noshowpos
+      << " rad/s step to step (an unstable motor loop; lower physics.dt or the motor gains)";
+}
+
 }  // namespace
+
+bool DivergenceMonitor::ChatterTracker::update(double wheel_speed) {
+  if (!has_speed) {
+    has_speed = true;
+    speed = wheel_speed;
+    return false;
+  }
+  const double delta = wheel_speed - speed;
+  const double threshold = std::max(
+      kChatterMinChange, kChatterRelativeChange * std::max(std::abs(wheel_speed), std::abs(speed)));
+  const bool large = std::abs(delta) > threshold;
+  const bool reverses = has_change && large && change_large && delta * change < 0.0;
+  reversals = reverses ? reversals + 1 : 0;
+  has_change = true;
+  change = delta;
+  change_large = large;
+  before = speed;
+  speed = wheel_speed;
+  return reversals >= kChatterSteps;
+}
 
 DivergenceMonitor::DivergenceMonitor(double dt) : dt_(dt) {}
 
@@ -38,6 +70,13 @@ std::optional<std::string> DivergenceMonitor::check(const PlantState& state, lon
   }
   if (state.tilt > kMaxTilt) {
     why << "tilt " << state.tilt * 180.0 / 3.141592653589793 << " deg exceeds 45 deg";
+    return why.str();
+  }
+  const bool chatter_l = chatter_l_.update(state.wheel_w_l);
+  const bool chatter_r = chatter_r_.update(state.wheel_w_r);
+  if (chatter_l || chatter_r) {
+    const ChatterTracker& wheel = chatter_l ? chatter_l_ : chatter_r_;
+    describe_chatter(why, chatter_l ? "left" : "right", wheel.before, wheel.speed);
     return why.str();
   }
   airborne_steps_ = (!state.contact_l && !state.contact_r) ? airborne_steps_ + 1 : 0;
