@@ -3,6 +3,7 @@
 add_library(wmr_bullet
   dc_motor.cc
   ground_world.cc
+  motor_sizing.cc
   physics_plant.cc
   robot_model.cc
   robot_model_cache.cc
