@@ -33,20 +33,37 @@ DcMotor::DcMotor(const MotorConfig& config) : config_(config) {
 double DcMotor::step(double commanded_voltage, double wheel_speed, double dt) {
   const MotorConfig& c = config_;
   voltage_ = std::clamp(commanded_voltage, -c.supply_voltage, c.supply_voltage);
+  const bool voltage_clamped = voltage_ != commanded_voltage;
   const double motor_speed = c.gear_ratio * wheel_speed;  // [rad/s]
   const double steady_current = (voltage_ - c.back_emf_constant * motor_speed) / c.resistance;
+  // decay: the share of the old current left after dt (0 for L = 0); the new current
+  // depends on V and w through (1 - decay) i_ss.
+  double decay = 0.0;
   if (c.inductance > 0.0) {
-    const double decay = std::exp(-c.resistance * dt / c.inductance);
+    decay = std::exp(-c.resistance * dt / c.inductance);
     current_ = steady_current + (current_ - steady_current) * decay;
   } else {
     current_ = steady_current;
   }
+  const double unlimited_current = current_;
   current_ = std::clamp(current_, -c.current_limit, c.current_limit);
+  const bool current_clamped = current_ != unlimited_current;
 
   const double coulomb =
       c.coulomb_friction * std::clamp(wheel_speed / kCoulombSmoothingSpeed, -1.0, 1.0);
   wheel_torque_ =
       c.gear_ratio * c.torque_constant * current_ - c.viscous_friction * wheel_speed - coulomb;
+
+  // d tau / d i_ss = N k_t (1 - decay); d i_ss / d w = -k_e N / R, d i_ss / d V = 1 / R.
+  const double torque_per_steady_current =
+      current_clamped ? 0.0 : c.gear_ratio * c.torque_constant * (1.0 - decay);
+  torque_speed_slope_ =
+      -torque_per_steady_current * c.back_emf_constant * c.gear_ratio / c.resistance -
+      c.viscous_friction;
+  if (std::abs(wheel_speed) < kCoulombSmoothingSpeed) {
+    torque_speed_slope_ -= c.coulomb_friction / kCoulombSmoothingSpeed;
+  }
+  torque_voltage_slope_ = voltage_clamped ? 0.0 : torque_per_steady_current / c.resistance;
   return wheel_torque_;
 }
 

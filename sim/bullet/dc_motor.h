@@ -55,11 +55,25 @@ class DcMotor {
   /// N k_t / R [N m / V]: the stall torque per volt at the wheel (before the current limit).
   double torque_per_volt() const;
 
+  /// Slopes of the last step()'s torque, for an implicit coupling of the motor to the
+  /// wheel it drives (0 before the first step). With decay = exp(-R dt / L) (0 for L = 0):
+  ///
+  ///   d tau_w / d w_w = -N k_t (1 - decay) k_e N / R      (0 when the current limit held)
+  ///                     - b - tau_c / w_s                  (the last only for |w_w| < w_s)
+  ///
+  /// in N m s/rad, always <= 0, at the voltage held over the step.
+  double torque_speed_slope() const { return torque_speed_slope_; }
+  /// d tau_w / d V_cmd = N k_t (1 - decay) / R [N m / V], >= 0: 0 when the commanded
+  /// voltage was clamped to the supply or the current limit held.
+  double torque_voltage_slope() const { return torque_voltage_slope_; }
+
  private:
   MotorConfig config_;
-  double voltage_{0.0};       // armature voltage applied this step [V]
-  double current_{0.0};       // armature current [A]
-  double wheel_torque_{0.0};  // torque delivered to the wheel [N m]
+  double voltage_{0.0};               // armature voltage applied this step [V]
+  double current_{0.0};               // armature current [A]
+  double wheel_torque_{0.0};          // torque delivered to the wheel [N m]
+  double torque_speed_slope_{0.0};    // d tau_w / d w_w of the last step [N m s/rad]
+  double torque_voltage_slope_{0.0};  // d tau_w / d V_cmd of the last step [N m / V]
 };
 
 }  // namespace wmr

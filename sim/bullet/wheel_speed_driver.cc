@@ -34,7 +34,14 @@ double WheelSpeedDriver::update(double setpoint, double measured, double voltage
   const double unsaturated = feedforward + kp_ * error + ki_ * candidate_integral;
   const bool winding_up = (unsaturated > high && error > 0.0) || (unsaturated < low && error < 0.0);
   if (!winding_up) integral_ = candidate_integral;
-  voltage_ = std::clamp(feedforward + kp_ * error + ki_ * integral_, low, high);
+  const double output = feedforward + kp_ * error + ki_ * integral_;
+  voltage_ = std::clamp(output, low, high);
+  // d error / d measured = -1; the integral adds -T when it advanced.
+  if (voltage_ != output) {
+    speed_gain_ = 0.0;
+  } else {
+    speed_gain_ = winding_up ? -kp_ : -(kp_ + ki_ * period_);
+  }
   return voltage_;
 }
 

@@ -38,15 +38,20 @@ class WheelSpeedDriver {
 
   double voltage() const { return voltage_; }
   double period() const { return period_; }
+  /// d V / d w (measured) of the last update [V s/rad], <= 0 (0 before the first one):
+  /// -(k_p + k_i T) when the integral advanced, -k_p when anti-windup held it, 0 when the
+  /// output was clamped to the window. For an implicit coupling of driver, motor and wheel.
+  double speed_gain() const { return speed_gain_; }
 
  private:
-  double kp_;             // [V / (rad/s)]
-  double ki_;             // [V / rad]
-  double voltage_limit_;  // [V]
-  double period_;         // [s]
-  double feedforward_;    // k_ff [V / (rad/s)]
-  double integral_{0.0};  // integrated speed error z [rad]
-  double voltage_{0.0};   // last command [V]
+  double kp_;               // [V / (rad/s)]
+  double ki_;               // [V / rad]
+  double voltage_limit_;    // [V]
+  double period_;           // [s]
+  double feedforward_;      // k_ff [V / (rad/s)]
+  double integral_{0.0};    // integrated speed error z [rad]
+  double voltage_{0.0};     // last command [V]
+  double speed_gain_{0.0};  // d voltage_ / d measured of the last update [V s/rad]
 };
 
 }  // namespace wmr

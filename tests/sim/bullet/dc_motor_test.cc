@@ -76,6 +76,73 @@ TEST(PhysicsDcMotorTest, RejectsInvalidParametersNamingTheField) {
       std::invalid_argument);
 }
 
+// The slopes are those of a central finite difference of step() from the same state:
+// tau(V, w) is affine in V and w away from the clamps and the Coulomb ramp's corners, so
+// (tau(w + h) - tau(w - h)) / 2h equals the slope up to round-off, ~1e-16 |tau| / h; with
+// h = 1e-4 (inside the ramp's 0.01 rad/s) the bound 1e-8 N m s/rad is ~100x above that.
+struct SlopeCase {
+  const char* name;
+  double inductance;  // [H]
+  double voltage;     // commanded [V]
+  double speed;       // wheel speed [rad/s]
+};
+
+double torque_after_step(DcMotor motor, double voltage, double speed, double dt) {
+  return motor.step(voltage, speed, dt);  // motor taken by value: the state is copied
+}
+
+TEST(PhysicsDcMotorTest, SlopesMatchAFiniteDifferenceOfStep) {
+  const double dt = 1e-3, h = 1e-4;
+  const SlopeCase cases[] = {
+      {"static current", 0.0, 6.0, 3.0},
+      {"inductive, L / R = 2 ms", 1e-3, 6.0, 3.0},
+      {"inside the Coulomb ramp", 1e-3, 2.0, 0.004},
+      {"current limited (i_ss = 39 A)", 0.0, 20.0, 0.5},
+      {"voltage clamped to the supply (i = 8 A)", 0.0, 30.0, 20.0},
+  };
+  for (const SlopeCase& c : cases) {
+    MotorConfig config;
+    config.inductance = c.inductance;
+    DcMotor motor(config);
+    for (int k = 0; k < 5; ++k) motor.step(c.voltage, c.speed, dt);  // a current to carry
+    const DcMotor before = motor;
+    motor.step(c.voltage, c.speed, dt);
+    const double by_speed = (torque_after_step(before, c.voltage, c.speed + h, dt) -
+                             torque_after_step(before, c.voltage, c.speed - h, dt)) /
+                            (2.0 * h);
+    const double by_voltage = (torque_after_step(before, c.voltage + h, c.speed, dt) -
+                               torque_after_step(before, c.voltage - h, c.speed, dt)) /
+                              (2.0 * h);
+    EXPECT_NEAR(motor.torque_speed_slope(), by_speed, 1e-8) << c.name;
+    EXPECT_NEAR(motor.torque_voltage_slope(), by_voltage, 1e-8) << c.name;
+    EXPECT_LE(motor.torque_speed_slope(), 0.0) << c.name;
+  }
+}
+
+// The closed forms for the default motor (N = 20, k_t = k_e = 0.05, R = 0.5, b = 0.01,
+// tau_c = 0.1): L = 0 gives d tau / d w = -N^2 k_t k_e / R - b = -2 - 0.01 = -2.01 and
+// d tau / d V = N k_t / R = 2; in the Coulomb ramp the slope adds -0.1 / 0.01 = -10; with
+// L = 1 mH and dt = 1 ms, 1 - decay = 1 - exp(-0.5) = 0.3935; when the current limit
+// holds only the friction is left, -0.01. Exact up to round-off (1e-12).
+TEST(PhysicsDcMotorTest, SlopesHaveTheirClosedForms) {
+  MotorConfig config;
+  DcMotor motor(config);
+  motor.step(4.0, 5.0, 1e-3);  // i = (4 - 5) / 0.5 = -2 A: inside the limit
+  EXPECT_NEAR(motor.torque_speed_slope(), -2.01, 1e-12);
+  EXPECT_NEAR(motor.torque_voltage_slope(), 2.0, 1e-12);
+  motor.step(0.0, 0.005, 1e-3);
+  EXPECT_NEAR(motor.torque_speed_slope(), -12.01, 1e-12);
+  motor.step(24.0, 0.0, 1e-3);  // 48 A wanted, 10 A given
+  EXPECT_NEAR(motor.torque_speed_slope(), -10.01, 1e-12) << "ramp and viscous only";
+  EXPECT_EQ(motor.torque_voltage_slope(), 0.0);
+  config.inductance = 1e-3;
+  DcMotor inductive(config);
+  inductive.step(4.0, 5.0, 1e-3);
+  const double share = 1.0 - std::exp(-0.5);
+  EXPECT_NEAR(inductive.torque_speed_slope(), -2.0 * share - 0.01, 1e-12);
+  EXPECT_NEAR(inductive.torque_voltage_slope(), 2.0 * share, 1e-12);
+}
+
 // The same voltage step on both motors of the robot standing on mu = 0.9 ground. Rolling
 // straight without slip (v = r w), kinetic energy m v^2 / 2 + 2 I_w w^2 / 2 means each
 // motor drives J = I_w + m r^2 / 2 = 0.08 + 34 * 0.085^2 / 2 = 0.2028 kg m^2 (the caster

@@ -33,6 +33,41 @@ TEST(PhysicsWheelSpeedDriverTest, RejectsANonPositivePeriod) {
   EXPECT_THROW(WheelSpeedDriver(1.0, 1.0, 1.0, 0.0), std::invalid_argument);
 }
 
+// speed_gain() against a central finite difference of update() from the same state: the
+// command is affine in the measured speed while the anti-windup decision and the clamp
+// stay the same, so the difference quotient equals the gain up to round-off (~1e-16 |V|
+// / h = 1e-12 with h = 1e-4); the bound is 1e-9 V s/rad. Gains kp = 2, ki = 40, T = 1 ms:
+// -(kp + ki T) = -2.04 when the integral advances, -2 when it is held, 0 when clamped.
+TEST(PhysicsWheelSpeedDriverTest, SpeedGainMatchesAFiniteDifferenceOfUpdate) {
+  struct Case {
+    const char* name;
+    double setpoint, measured, low, high;  // [rad/s], [V]
+    double expected;                       // [V s/rad]
+  };
+  const Case cases[] = {
+      {"integral advances", 5.0, 4.0, -24.0, 24.0, -2.04},
+      // e = 10: u = 2 * 10 + 40 * 0.02 = 20.8 V leaves the 15 V window with e > 0, so z
+      // is held at 10 mrad, and 20 + 0.4 = 20.4 V is still clamped to 15 V.
+      {"clamped to the window", 10.0, 0.0, -15.0, 15.0, 0.0},
+      // e = 1: u = 2 + 40 * 0.011 = 2.44 V leaves [-24, 2.41] with e > 0, so z is held;
+      // 2 + 0.4 = 2.4 V then fits the window, unclamped.
+      {"integral held", 1.0, 0.0, -24.0, 2.41, -2.0},
+  };
+  for (const Case& c : cases) {
+    WheelSpeedDriver driver(2.0, 40.0, 24.0, 0.001);
+    for (int k = 0; k < 10; ++k) driver.update(1.0, 0.0);  // z = 10 * 1 * 1 ms = 10 mrad
+    const WheelSpeedDriver before = driver;
+    driver.update(c.setpoint, c.measured, c.low, c.high);
+    const double h = 1e-4;
+    WheelSpeedDriver up = before, down = before;
+    const double difference = (up.update(c.setpoint, c.measured + h, c.low, c.high) -
+                               down.update(c.setpoint, c.measured - h, c.low, c.high)) /
+                              (2.0 * h);
+    EXPECT_NEAR(driver.speed_gain(), c.expected, 1e-12) << c.name;
+    EXPECT_NEAR(driver.speed_gain(), difference, 1e-9) << c.name;
+  }
+}
+
 // Paper section 3: v_max = 1.5 m/s, i.e. 1.5 / 0.085 = 17.65 rad/s at the wheel. The
 // default motors (MotorConfig) must hold it, and with voltage to spare: the steady state
 // needs the back-EMF k_e N w = 17.6 V plus R i for the friction torque; 24 V leaves
