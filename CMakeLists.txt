@@ -28,6 +28,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 # Double-precision Bullet only: never mix with the single-precision libraries.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 

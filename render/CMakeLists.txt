@@ -1,6 +1,5 @@
 # Off-screen rendering: OSMesa context, scene from URDF visuals, PNG frames and MP4 video.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)

@@ -6,11 +6,13 @@
 #include <assimp/Importer.hpp>
 
 #include "render/render_error.h"
+#include "sim/bullet/mesh_file.h"
 
 namespace wmr {
 
 LoadedMesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
+  configure_mesh_importer(&importer);  // Collada's up axis as RViz treats it
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_GenNormals |
                                            aiProcess_PreTransformVertices | aiProcess_SortByPType);

@@ -1,5 +1,6 @@
 #include "render/robot_visuals.h"
 
+#include <algorithm>
 #include <map>
 
 #include "render/mesh_loader.h"
@@ -16,18 +17,6 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
           .normalized()
           .toRotationMatrix();
   return out;
-}
-
-std::filesystem::path resolve_mesh(const std::string& filename, const std::filesystem::path& urdf,
-                                   const std::string& link) {
-  constexpr std::string_view kFile = "file://";
-  if (filename.starts_with(kFile)) return filename.substr(kFile.size());
-  if (filename.find("://") != std::string::npos) {
-    throw RenderError(urdf.string() + ": link " + link + ": cannot resolve mesh '" + filename +
-                      "' (use a path relative to the URDF or file://)");
-  }
-  const std::filesystem::path path(filename);
-  return path.is_absolute() ? path : urdf.parent_path() / path;
 }
 
 // A strip that stands out on the wheel: light on a dark wheel, dark on a light one.
@@ -64,13 +53,15 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
     } else if (joint->type == urdf::Joint::PRISMATIC) {
       node.motion = 2;
     }
-    if (joint->name == model.drive_joints.left) node.drive = 1;
-    if (joint->name == model.drive_joints.right) node.drive = 2;
-    if (node.drive == 1) {
-      // Axle height: the wheel centre sits one radius above the ground.
-      base_height_ = model.wheel_radius - node.joint_origin.translation().z();
-    }
+    const auto lists = [&](const std::vector<std::string>& names) {
+      return std::find(names.begin(), names.end(), joint->name) != names.end();
+    };
+    if (lists(model.drive_joints.left)) node.drive = 1;
+    if (lists(model.drive_joints.right)) node.drive = 2;
   }
+  // The root link stands so that the axle centre (on the ground) is at the pose.
+  axle_centre_ = model.axle_centre;
+  base_height_ = -model.axle_centre.z();
 
   for (std::size_t i = 0; i < order.size(); ++i) {
     const urdf::Link& link = *order[i];
@@ -103,7 +94,8 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
         }
         case urdf::Geometry::MESH: {
           const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
-          const std::filesystem::path file = resolve_mesh(mesh.filename, model.source, link.name);
+          // Resolved and read at load (RobotModel::meshes); drawn from the same file.
+          const std::filesystem::path& file = model.mesh(link.name, mesh.filename).file;
           try {
             LoadedMesh loaded =
                 load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
@@ -138,8 +130,8 @@ std::vector<Eigen::Isometry3d> RobotVisuals::link_poses(const Pose2& pose, doubl
                                                         double wheel_angle_r) const {
   std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = Eigen::Vector3d(pose.x, pose.y, base_height_);
   base.linear() = Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  base.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0) - base.linear() * axle_centre_;
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const LinkNode& node = links_[i];
     if (node.parent < 0) {

@@ -21,20 +21,19 @@ struct VisualPart {
 /// The robot as drawn: every <visual> of the URDF (meshes through assimp, boxes,
 /// cylinders and spheres tessellated) and the kinematic tree that places them.
 ///
-/// Colour: the <visual>'s URDF material, else the mesh file's own, else grey. Mesh
-/// file names are relative to the URDF's folder, or `file://` absolute paths.
+/// Colour: the <visual>'s URDF material, else the mesh file's own, else grey. Meshes are
+/// the files RobotModel resolved at load (package://, file://, relative paths).
 /// A <cylinder> on a link that a revolute or continuous joint turns gets a radial
 /// marker strip in a contrasting colour, so that its rotation can be seen.
 class RobotVisuals {
  public:
-  /// Throws RenderError naming the link and file when a mesh cannot be loaded or a
-  /// mesh reference (e.g. package://) cannot be resolved.
+  /// Throws RenderError naming the link and file when a mesh cannot be loaded.
   explicit RobotVisuals(const RobotModel& model);
 
   const std::vector<VisualPart>& parts() const { return parts_; }
 
-  /// World pose of every link when base_link stands on flat ground at `pose` (its
-  /// height above the ground fixed so the drive wheels touch it) and the drive joints
+  /// World pose of every link when the robot stands on flat ground with its axle centre
+  /// (RobotModel::axle_centre) at `pose`, the drive wheels touching it, and the drive joints
   /// are at `wheel_angle_l`, `wheel_angle_r` [rad]; every other joint at 0.
   std::vector<Eigen::Isometry3d> link_poses(const Pose2& pose, double wheel_angle_l,
                                             double wheel_angle_r) const;
@@ -52,6 +51,7 @@ class RobotVisuals {
 
   std::vector<LinkNode> links_;
   std::vector<VisualPart> parts_;
+  Eigen::Vector3d axle_centre_{Eigen::Vector3d::Zero()};  // in the root link frame [m]
   double base_height_{0.0};
 };
 

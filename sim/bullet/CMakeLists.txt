@@ -4,12 +4,15 @@ add_library(wmr_bullet
   dc_motor.cc
   ground_world.cc
   motor_sizing.cc
+  mesh_file.cc
+  mesh_locator.cc
   physics_plant.cc
   robot_model.cc
   robot_model_cache.cc
+  urdf_document.cc
   urdf_multibody_builder.cc
   wheel_speed_driver.cc)
 add_library(wmr::bullet ALIAS wmr_bullet)
 target_link_libraries(wmr_bullet
   PUBLIC wmr::plant wmr::io PkgConfig::URDFDOM PkgConfig::BULLET
-  PRIVATE PkgConfig::TINYXML2 wmrsim_warnings)
+  PRIVATE PkgConfig::TINYXML2 PkgConfig::ASSIMP wmrsim_warnings)

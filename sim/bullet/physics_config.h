@@ -1,5 +1,7 @@
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 namespace wmr {
@@ -18,6 +20,8 @@ struct PhysicsConfig {
   double dt{0.001};                             // physics step [s], > 0
   double ground_friction{0.8};                  // Coulomb coefficient of the ground [-], >= 0
   std::vector<FrictionPatch> friction_patches;  // later entries win where they overlap
+  std::map<std::string, double> link_friction;  // robot-side coefficient per link [-], >= 0;
+                                                // overrides the URDF's, others 1.0
 };
 
 }  // namespace wmr

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "controller/angle.h"
 #include "sim/bullet/wheel_speed_driver.h"
@@ -22,37 +23,6 @@ constexpr double kSlipSpeedFloor = 1e-3;
 enum class Actuation { kWheelSpeed, kVoltage, kTorque };
 
 }  // namespace
-
-struct PhysicsPlant::Impl {
-  Impl(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options);
-
-  void apply_actuation();
-  void update_state();
-  btTransform initial_base_link_pose(const PhysicsPlantConfig& config) const;
-  void set_initial_velocity(const BodyVelocity& velocity);
-
-  // Declared before `robot`: the world outlives the bodies in it.
-  GroundWorld world;
-  double wheel_radius;  // [m]
-  std::unique_ptr<UrdfMultibody> robot;
-  DcMotor motor_l;
-  DcMotor motor_r;
-  WheelSpeedDriver driver_l;
-  WheelSpeedDriver driver_r;
-  long driver_steps{1};  // physics steps per driver update
-  long step_count{0};
-  Actuation actuation{Actuation::kWheelSpeed};
-  WheelSpeeds setpoints;      // [rad/s]
-  double voltage_cmd_l{0.0};  // [V]
-  double voltage_cmd_r{0.0};
-  double torque_cmd_l{0.0};  // [N m]
-  double torque_cmd_r{0.0};
-  double applied_torque_l{0.0};  // applied this step [N m]
-  double applied_torque_r{0.0};
-  double track_width{0.0};   // between the drive-wheel pivots [m]
-  double previous_yaw{0.0};  // wrapped [rad]
-  PlantState state;
-};
 
 namespace {
 
@@ -80,67 +50,166 @@ DcMotor make_motor(const MotorConfig& motors) {
   }
 }
 
+// Settling before t = 0 (wheels held, no torque): done when the base moves slower than
+// these for kSettleQuietSteps steps in a row, or after kMaxSettleTime.
+constexpr double kSettleSpeed = 1e-4;   // [m/s]
+constexpr double kSettleRate = 1e-3;    // [rad/s]
+constexpr long kSettleQuietSteps = 20;  // [-]
+constexpr double kMaxSettleTime = 1.0;  // [s]
+
 }  // namespace
+
+/// One driven wheel: its joint, motor and driver.
+struct DrivenWheel {
+  DriveWheelLink link;
+  DcMotor motor;
+  WheelSpeedDriver driver;
+  double inertia{0.0};         // of the wheel body about its axle [kg m^2]
+  double applied_torque{0.0};  // this step, forward positive [N m]
+};
+
+struct PhysicsPlant::Impl {
+  Impl(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options);
+
+  void apply_actuation();
+  void update_state();
+  btTransform root_pose_for(const Pose2& axle_pose) const;
+  void settle(const Pose2& pose);
+  void set_initial_velocity(const BodyVelocity& velocity);
+  double forward_speed(const DrivenWheel& wheel) const;
+
+  // Declared before `robot`: the world outlives the bodies in it.
+  GroundWorld world;
+  double wheel_radius;    // [m]
+  btVector3 axle_centre;  // in the root link frame [m]
+  std::unique_ptr<UrdfMultibody> robot;
+  std::vector<DrivenWheel> wheels;
+  long driver_steps{1};  // physics steps per driver update
+  long step_count{0};
+  Actuation actuation{Actuation::kWheelSpeed};
+  WheelSpeeds setpoints;      // [rad/s]
+  double voltage_cmd_l{0.0};  // [V]
+  double voltage_cmd_r{0.0};
+  double torque_cmd_l{0.0};  // [N m] per wheel
+  double torque_cmd_r{0.0};
+  double track_width{0.0};   // between the sides' mean pivots [m]
+  double previous_yaw{0.0};  // wrapped [rad]
+  PlantState state;
+};
 
 PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options)
     : world(config.physics),
       wheel_radius(config.robot.wheel_radius),
-      motor_l(make_motor(config.motors)),
-      motor_r(make_motor(config.motors)),
-      driver_l(make_driver(config.motors, config.physics.dt, &driver_steps)),
-      driver_r(make_driver(config.motors, config.physics.dt, &driver_steps)) {
+      axle_centre(config.robot.axle_centre.x(), config.robot.axle_centre.y(),
+                  config.robot.axle_centre.z()) {
   if (!(wheel_radius > 0.0)) {
     throw InputError(config.robot.source.string() + ": wheel radius must be > 0 (got " +
                      std::to_string(wheel_radius) + ")");
   }
+  MultibodyBuildOptions build = options;
+  for (const auto& [link, mu] : config.physics.link_friction) build.link_friction[link] = mu;
   robot = std::make_unique<UrdfMultibody>(config.robot, config.payload, btTransform::getIdentity(),
-                                          options, world.world());
-  track_width = (robot->joint_pivot_in_base(robot->left_wheel_link()) -
-                 robot->joint_pivot_in_base(robot->right_wheel_link()))
-                    .length();
-  btMultiBody& body = robot->body();
-  body.setBaseWorldTransform(initial_base_link_pose(config) * robot->base_inertial_frame());
+                                          build, world.world());
+  const btMultiBody& body = robot->body();
+  for (const DriveWheelLink& link : robot->drive_wheels()) {
+    // The wheel's inertia about its axle from Bullet's principal inertia and joint axis.
+    const btVector3 axis = body.getLink(link.link).getAxisTop(0);
+    const btVector3 principal = body.getLinkInertia(link.link);
+    const double inertia = principal.x() * axis.x() * axis.x() +
+                           principal.y() * axis.y() * axis.y() +
+                           principal.z() * axis.z() * axis.z();
+    wheels.push_back({link, make_motor(config.motors),
+                      make_driver(config.motors, config.physics.dt, &driver_steps), inertia, 0.0});
+  }
+  btVector3 left_sum(0, 0, 0), right_sum(0, 0, 0);
+  int left_count = 0, right_count = 0;
+  for (const DrivenWheel& wheel : wheels) {
+    const btVector3 pivot = robot->joint_pivot_in_base(wheel.link.link);
+    if (wheel.link.left) {
+      left_sum += pivot;
+      ++left_count;
+    } else {
+      right_sum += pivot;
+      ++right_count;
+    }
+  }
+  track_width = left_sum.y() / left_count - right_sum.y() / right_count;
+  settle(config.initial_pose);
   set_initial_velocity(config.initial_velocity);
   robot->update_transforms();
   previous_yaw = wrap_angle(config.initial_pose.theta);
   state.pose.theta = config.initial_pose.theta;
   update_state();
   state.pose.theta = config.initial_pose.theta;
-  state.contact_l = state.contact_r = true;  // placed touching; nothing solved yet
 }
 
-btTransform PhysicsPlant::Impl::initial_base_link_pose(const PhysicsPlantConfig& config) const {
-  const double axle_height = 0.5 * (robot->joint_pivot_in_base(robot->left_wheel_link()).z() +
-                                    robot->joint_pivot_in_base(robot->right_wheel_link()).z());
-  btTransform pose;
-  pose.setOrigin(
-      btVector3(config.initial_pose.x, config.initial_pose.y, wheel_radius - axle_height));
-  pose.setRotation(btQuaternion(btVector3(0, 0, 1), config.initial_pose.theta));
-  return pose;
+btTransform PhysicsPlant::Impl::root_pose_for(const Pose2& axle_pose) const {
+  // world <- axle frame (on the ground, heading theta) <- root link (axle centre at -c).
+  const btTransform axle(btQuaternion(btVector3(0, 0, 1), axle_pose.theta),
+                         btVector3(axle_pose.x, axle_pose.y, 0.0));
+  return axle * btTransform(btQuaternion::getIdentity(), -axle_centre);
+}
+
+void PhysicsPlant::Impl::settle(const Pose2& pose) {
+  // Placed level with the drive wheels touching z = 0, the robot rests on its contacts
+  // (a light chassis rocks onto its caster, soft contacts sink) with the wheels held,
+  // and is then moved back to the initial pose in x, y and heading, keeping the height,
+  // roll and pitch it settled at.
+  btMultiBody& body = robot->body();
+  body.setBaseWorldTransform(root_pose_for(pose) * robot->base_inertial_frame());
+  robot->update_transforms();
+  const double dt = world.physics().dt;
+  const long max_steps = std::max(1L, std::lround(kMaxSettleTime / dt));
+  long quiet = 0;
+  for (long step = 0; step < max_steps && quiet < kSettleQuietSteps; ++step) {
+    for (const DrivenWheel& wheel : wheels) body.setJointVel(wheel.link.link, 0.0);
+    world.step();
+    robot->sync_extra_colliders();
+    const bool still =
+        body.getBaseVel().length() < kSettleSpeed && body.getBaseOmega().length() < kSettleRate;
+    quiet = still ? quiet + 1 : 0;
+  }
+  const btTransform root = robot->base_link_world_transform();
+  const btVector3 forward = root.getBasis().getColumn(0);
+  const double yaw = std::atan2(forward.y(), forward.x());
+  const btVector3 axle = root * axle_centre;
+  // Turn about the axle centre by (theta - yaw), then move it onto (x, y).
+  const btTransform turn(btQuaternion(btVector3(0, 0, 1), pose.theta - yaw), btVector3(0, 0, 0));
+  btTransform moved = turn * btTransform(root.getBasis(), root.getOrigin() - axle);
+  moved.setOrigin(moved.getOrigin() + btVector3(pose.x, pose.y, axle.z()));
+  body.setBaseWorldTransform(moved * robot->base_inertial_frame());
+  body.setBaseVel(btVector3(0, 0, 0));
+  body.setBaseOmega(btVector3(0, 0, 0));
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    body.setJointVel(link, 0.0);
+  }
+  for (const DrivenWheel& wheel : wheels) body.setJointPos(wheel.link.link, 0.0);
+  robot->update_transforms();
 }
 
 void PhysicsPlant::Impl::set_initial_velocity(const BodyVelocity& velocity) {
   btMultiBody& body = robot->body();
   const btTransform base_link = robot->base_link_world_transform();
   const btVector3 omega(0, 0, velocity.w);
-  const btVector3 axle_velocity = base_link.getBasis() * btVector3(velocity.v, 0, 0);
-  const btVector3 com_offset = base_link.getBasis() * robot->base_inertial_frame().getOrigin();
-  body.setBaseVel(axle_velocity + omega.cross(com_offset));
+  const btVector3 forward = base_link.getBasis() * btVector3(velocity.v, 0, 0);
+  const btVector3 com_from_axle =
+      base_link.getBasis() * (robot->base_inertial_frame().getOrigin() - axle_centre);
+  body.setBaseVel(forward + omega.cross(com_from_axle));
   body.setBaseOmega(omega);
-  const double half_track = 0.5 * track_width;
-  body.setJointVel(
-      robot->left_wheel_link(),
-      robot->left_wheel_sign() * (velocity.v - velocity.w * half_track) / wheel_radius);
-  body.setJointVel(
-      robot->right_wheel_link(),
-      robot->right_wheel_sign() * (velocity.v + velocity.w * half_track) / wheel_radius);
+  // Each wheel rolls at its pivot's forward speed v - w (y - y_c).
+  for (const DrivenWheel& wheel : wheels) {
+    const btVector3 pivot = robot->joint_pivot_in_base(wheel.link.link);
+    const double rolling = velocity.v - velocity.w * (pivot.y() - axle_centre.y());
+    body.setJointVel(wheel.link.link, wheel.link.sign * rolling / wheel_radius);
+  }
   // Swivels trail along their pivot's velocity (body frame: v - w p_y, w p_x).
   for (int link = 0; link < body.getNumLinks(); ++link) {
-    if (link == robot->left_wheel_link() || link == robot->right_wheel_link()) continue;
-    if (robot->parent_link(link) != -1) continue;
+    const bool driven = std::any_of(wheels.begin(), wheels.end(),
+                                    [&](const DrivenWheel& w) { return w.link.link == link; });
+    if (driven || robot->parent_link(link) != -1) continue;
     const btVector3 axis = robot->joint_axis_in_base(link);
     if (std::abs(axis.z()) < 0.99) continue;
-    const btVector3 pivot = robot->joint_pivot_in_base(link);
+    const btVector3 pivot = robot->joint_pivot_in_base(link) - axle_centre;
     const double vx = velocity.v - velocity.w * pivot.y();
     const double vy = velocity.w * pivot.x();
     if (std::hypot(vx, vy) < 1e-9) continue;
@@ -148,33 +217,48 @@ void PhysicsPlant::Impl::set_initial_velocity(const BodyVelocity& velocity) {
   }
 }
 
+double PhysicsPlant::Impl::forward_speed(const DrivenWheel& wheel) const {
+  return wheel.link.sign * robot->body().getJointVel(wheel.link.link);
+}
+
 void PhysicsPlant::Impl::apply_actuation() {
   btMultiBody& body = robot->body();
-  const double w_l = robot->left_wheel_sign() * body.getJointVel(robot->left_wheel_link());
-  const double w_r = robot->right_wheel_sign() * body.getJointVel(robot->right_wheel_link());
   const double dt = world.physics().dt;
-  switch (actuation) {
-    case Actuation::kWheelSpeed:
-      if (step_count % driver_steps == 0) {
-        const auto [low_l, high_l] = motor_l.usable_voltage(w_l);
-        const auto [low_r, high_r] = motor_r.usable_voltage(w_r);
-        driver_l.update(setpoints.left, w_l, low_l, high_l);
-        driver_r.update(setpoints.right, w_r, low_r, high_r);
+  const bool driver_update = step_count % driver_steps == 0;
+  for (DrivenWheel& wheel : wheels) {
+    const double w = forward_speed(wheel);
+    double torque = 0.0;
+    double speed_gain = 0.0;  // dV/dw of this step's driver update [V s/rad]
+    switch (actuation) {
+      case Actuation::kWheelSpeed: {
+        if (driver_update) {
+          const auto [low, high] = wheel.motor.usable_voltage(w);
+          wheel.driver.update(wheel.link.left ? setpoints.left : setpoints.right, w, low, high);
+          speed_gain = wheel.driver.speed_gain();
+        }
+        torque = wheel.motor.step(wheel.driver.voltage(), w, dt);
+        break;
       }
-      applied_torque_l = motor_l.step(driver_l.voltage(), w_l, dt);
-      applied_torque_r = motor_r.step(driver_r.voltage(), w_r, dt);
-      break;
-    case Actuation::kVoltage:
-      applied_torque_l = motor_l.step(voltage_cmd_l, w_l, dt);
-      applied_torque_r = motor_r.step(voltage_cmd_r, w_r, dt);
-      break;
-    case Actuation::kTorque:
-      applied_torque_l = torque_cmd_l;
-      applied_torque_r = torque_cmd_r;
-      break;
+      case Actuation::kVoltage:
+        torque = wheel.motor.step(wheel.link.left ? voltage_cmd_l : voltage_cmd_r, w, dt);
+        break;
+      case Actuation::kTorque:
+        torque = wheel.link.left ? torque_cmd_l : torque_cmd_r;
+        break;
+    }
+    if (actuation != Actuation::kTorque) {
+      // Linearly implicit coupling: the motor and driver act as a damper D on the wheel
+      // (tau = a - D w). Applied explicitly, a stiff damper on a light wheel flips its
+      // speed every step once D dt / J > 2; evaluated at the end of the step instead,
+      // tau = (a - D w_k) / (1 + D dt / J), stable for any dt and any D, and equal to the
+      // explicit torque as D dt / J -> 0 (the paper robot: D dt / J ~ 1e-4).
+      const double damping =
+          -(wheel.motor.torque_speed_slope() + wheel.motor.torque_voltage_slope() * speed_gain);
+      torque /= 1.0 + std::max(0.0, damping) * dt / wheel.inertia;
+    }
+    wheel.applied_torque = torque;
+    body.addJointTorque(wheel.link.link, wheel.link.sign * torque);
   }
-  body.addJointTorque(robot->left_wheel_link(), robot->left_wheel_sign() * applied_torque_l);
-  body.addJointTorque(robot->right_wheel_link(), robot->right_wheel_sign() * applied_torque_r);
 }
 
 void PhysicsPlant::Impl::update_state() {
@@ -186,8 +270,9 @@ void PhysicsPlant::Impl::update_state() {
   const btVector3 z_axis = rotation.getColumn(2);
 
   const double yaw = std::atan2(x_axis.y(), x_axis.x());
-  state.pose.x = base_link.getOrigin().x();
-  state.pose.y = base_link.getOrigin().y();
+  const btVector3 axle = base_link * axle_centre;
+  state.pose.x = axle.x();
+  state.pose.y = axle.y();
   state.pose.theta += wrap_angle(yaw - previous_yaw);
   previous_yaw = yaw;
   state.tilt = std::acos(std::clamp(z_axis.z(), -1.0, 1.0));
@@ -198,30 +283,48 @@ void PhysicsPlant::Impl::update_state() {
   const auto velocity_of = [&](const btVector3& point_in_base) {
     return com_velocity + omega.cross(base_link * point_in_base - com);
   };
-  const btVector3 axle_velocity = velocity_of(btVector3(0, 0, 0));
+  const btVector3 axle_velocity = velocity_of(axle_centre);
   state.v = axle_velocity.dot(x_axis);
   state.v_lat = axle_velocity.dot(y_axis);
   state.w = omega.dot(z_axis);
 
-  const int left = robot->left_wheel_link();
-  const int right = robot->right_wheel_link();
-  state.wheel_angle_l = robot->left_wheel_sign() * body.getJointPos(left);
-  state.wheel_angle_r = robot->right_wheel_sign() * body.getJointPos(right);
-  state.wheel_w_l = robot->left_wheel_sign() * body.getJointVel(left);
-  state.wheel_w_r = robot->right_wheel_sign() * body.getJointVel(right);
-  const auto slip = [&](double wheel_speed, int link) {
-    const double rolling = wheel_radius * wheel_speed;
-    const double ground = velocity_of(robot->joint_pivot_in_base(link)).dot(x_axis);
-    return (rolling - ground) / std::max({std::abs(rolling), std::abs(ground), kSlipSpeedFloor});
-  };
-  state.slip_l = slip(state.wheel_w_l, left);
-  state.slip_r = slip(state.wheel_w_r, right);
-  state.torque_l = applied_torque_l;
-  state.torque_r = applied_torque_r;
+  // Per side: mean angle, speed, slip, current and voltage; summed torque and normal force.
+  struct Side {
+    double angle{0}, speed{0}, slip{0}, torque{0}, current{0}, voltage{0};
+    int count{0};
+  } left, right;
+  const bool motors_on = actuation != Actuation::kTorque;
+  for (const DrivenWheel& wheel : wheels) {
+    Side& side = wheel.link.left ? left : right;
+    const double speed = forward_speed(wheel);
+    const double rolling = wheel_radius * speed;
+    const double ground = velocity_of(robot->joint_pivot_in_base(wheel.link.link)).dot(x_axis);
+    side.angle += wheel.link.sign * body.getJointPos(wheel.link.link);
+    side.speed += speed;
+    side.slip +=
+        (rolling - ground) / std::max({std::abs(rolling), std::abs(ground), kSlipSpeedFloor});
+    side.torque += wheel.applied_torque;
+    side.current += motors_on ? wheel.motor.current() : 0.0;
+    side.voltage += motors_on ? wheel.motor.voltage() : 0.0;
+    ++side.count;
+  }
+  const auto mean = [](double sum, const Side& side) { return sum / side.count; };
+  state.wheel_angle_l = mean(left.angle, left);
+  state.wheel_angle_r = mean(right.angle, right);
+  state.wheel_w_l = mean(left.speed, left);
+  state.wheel_w_r = mean(right.speed, right);
+  state.slip_l = mean(left.slip, left);
+  state.slip_r = mean(right.slip, right);
+  state.torque_l = left.torque;
+  state.torque_r = right.torque;
+  state.motor_current_l = mean(left.current, left);
+  state.motor_current_r = mean(right.current, right);
+  state.motor_voltage_l = mean(left.voltage, left);
+  state.motor_voltage_r = mean(right.voltage, right);
 
   // Contact forces: impulse (normal and both friction directions) over dt, as the
   // force on the robot's collider; the normal force is its vertical (ground-normal) part.
-  double normal[3] = {0.0, 0.0, 0.0};  // left, right, everything else
+  double normal[3] = {0.0, 0.0, 0.0};  // left wheels, right wheels, everything else
   bool touching[3] = {false, false, false};
   const double dt = world.physics().dt;
   btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world.world()).getDispatcher();
@@ -232,7 +335,10 @@ void PhysicsPlant::Impl::update_state() {
     if (link_a.has_value() == link_b.has_value()) continue;  // not robot-versus-world
     const int link = link_a ? *link_a : *link_b;
     const double sign = link_a ? 1.0 : -1.0;  // normalWorldOnB points from B towards A
-    const int group = link == left ? 0 : (link == right ? 1 : 2);
+    int group = 2;
+    for (const DrivenWheel& wheel : wheels) {
+      if (wheel.link.link == link) group = wheel.link.left ? 0 : 1;
+    }
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
       const btVector3 impulse = point.m_normalWorldOnB * point.m_appliedImpulse +
@@ -248,12 +354,6 @@ void PhysicsPlant::Impl::update_state() {
   state.normal_force_caster = normal[2];
   state.contact_l = touching[0];
   state.contact_r = touching[1];
-
-  const bool motors_on = actuation != Actuation::kTorque;
-  state.motor_current_l = motors_on ? motor_l.current() : 0.0;
-  state.motor_current_r = motors_on ? motor_r.current() : 0.0;
-  state.motor_voltage_l = motors_on ? motor_l.voltage() : 0.0;
-  state.motor_voltage_r = motors_on ? motor_r.voltage() : 0.0;
 }
 
 PhysicsPlant::PhysicsPlant(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options) {
@@ -286,6 +386,7 @@ void PhysicsPlant::set_joint_torques(double left, double right) {
 void PhysicsPlant::step() {
   impl_->apply_actuation();
   impl_->world.step();
+  impl_->robot->sync_extra_colliders();
   ++impl_->step_count;
   impl_->update_state();
 }

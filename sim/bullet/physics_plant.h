@@ -16,22 +16,25 @@ namespace wmr {
 struct PhysicsPlantConfig {
   RobotModel robot;                      // the parsed URDF, drive joints and wheel radius
   PhysicsConfig physics;                 // dt, ground friction and patches
-  MotorConfig motors;                    // both drive wheels' motor and driver
+  MotorConfig motors;                    // every drive wheel's motor and driver
   std::optional<PayloadConfig> payload;  // extra mass on the chassis
   Pose2 initial_pose;                    // axle centre on the ground at t = 0 [m, m, rad]
   BodyVelocity initial_velocity;         // at t = 0 [m/s, rad/s]
 };
 
 /// The robot in Bullet: a btMultiBody from the URDF on a ground plane with friction
-/// patches, each drive wheel turned by a DC motor (DcMotor) under a PI wheel-speed
-/// driver (WheelSpeedDriver).
+/// patches, each drive wheel turned by its own DC motor (DcMotor) under a PI wheel-speed
+/// driver (WheelSpeedDriver); skid steer gives every wheel of a side that side's set-point.
 ///
 /// One step(), of physics.dt:
 ///   driver (every round(1 / (driver_rate dt)) steps, at least every step; speed
 ///   feed-forward k_ff = k_e N; output window DcMotor::usable_voltage, so the current
 ///   limit cannot wind its integral up)
-///     -> voltage -> motor -> wheel torque -> joint torque (applied once)
+///     -> voltage -> motor -> wheel torque, made implicit in the motor's damping
+///        (tau / (1 + D dt / J_wheel), see apply_actuation) -> joint torque (applied once)
 ///     -> stepSimulation(dt, 0, dt) -> state().
+/// State per side (left, right): mean wheel angle, speed, slip, motor current and voltage;
+/// summed joint torque and normal force.
 ///
 /// Actuation modes, chosen by the last setter called (the Plant interface's default is
 /// the driver):
@@ -42,8 +45,11 @@ struct PhysicsPlantConfig {
 /// All three take the "forward positive" wheel convention of WheelSpeeds; the URDF axis
 /// sign is handled here.
 ///
+/// Pose: of the axle centre (RobotModel::axle_centre) with the root link's heading.
 /// Initial state: config.initial_pose is the axle centre on the ground plane; the
-/// base is placed so that the drive wheels touch z = 0 and every joint is at 0 except a
+/// base is placed level so that the drive wheels touch z = 0, then settles onto its
+/// contacts with the wheels held (up to 1 s of physics before t = 0, until the base is
+/// still), and is moved back to the initial x, y and heading. Every joint is at 0 except a
 /// swivel (a joint of the base about its z axis, e.g. a caster), which is turned to
 /// trail along the initial velocity of its pivot. config.initial_velocity (v, w) sets
 /// the base velocity and the drive-wheel speeds (v -/+ w b/2) / r for rolling without
@@ -64,7 +70,8 @@ class PhysicsPlant final : public Plant {
   void set_wheel_speed_setpoints(const WheelSpeeds& setpoints) override;
   /// Open-loop armature voltages [V] (clamped to the supply), held until changed.
   void set_motor_voltages(double left, double right);
-  /// Joint torques [N m], held until changed; bypasses driver and motors.
+  /// Joint torques per wheel of each side [N m], held until changed; bypasses driver and
+  /// motors.
   void set_joint_torques(double left, double right);
 
   void step() override;

@@ -2,7 +2,9 @@
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -11,6 +13,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -34,6 +37,9 @@ struct CollisionPart {
   urdf::GeometrySharedPtr geometry;
   Isometry3d pose_in_body;
   bool drive_wheel{false};
+  std::string link;      // the URDF link it belongs to (merged bodies hold several)
+  double friction{1.0};  // robot side's coefficient [-]
+  Isometry3d wheel_in_body{Isometry3d::Identity()};  // drive wheel: its link frame
 };
 
 // One Bullet body (the base or a link): a URDF link with its fixed descendants merged.
@@ -78,7 +84,8 @@ bool is_moving_joint(int type) {
 
 class Planner {
  public:
-  Planner(const RobotModel& robot) : robot_(robot) {}
+  Planner(const RobotModel& robot, const MultibodyBuildOptions& options)
+      : robot_(robot), options_(options) {}
 
   std::vector<BodyPlan> plan() {
     const urdf::LinkConstSharedPtr root = robot_.urdf->getRoot();
@@ -102,10 +109,26 @@ class Planner {
           {in.mass, inertial_in_body.translation(), r * local * r.transpose()});
     }
     const bool drive_wheel = link_is_drive_wheel(link);
+    double friction = options_.collider_friction;
+    // A caster fixed to the chassis stands for a ball or skid caster that rolls or swivels
+    // freely: frictionless unless the URDF or the scenario gives it a coefficient.
+    if (std::find(robot_.fixed_casters.begin(), robot_.fixed_casters.end(), link.name) !=
+        robot_.fixed_casters.end()) {
+      friction = 0.0;
+    }
+    if (const auto urdf = robot_.link_friction.find(link.name);
+        urdf != robot_.link_friction.end()) {
+      friction = urdf->second;
+    }
+    if (const auto given = options_.link_friction.find(link.name);
+        given != options_.link_friction.end()) {
+      friction = given->second;
+    }
     for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
-      plans_[index].collisions.push_back(
-          {collision->geometry, link_in_body * to_isometry(collision->origin), drive_wheel});
+      plans_[index].collisions.push_back({collision->geometry,
+                                          link_in_body * to_isometry(collision->origin),
+                                          drive_wheel, link.name, friction, link_in_body});
     }
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = robot_.urdf->getLink(joint->child_link_name);
@@ -131,11 +154,13 @@ class Planner {
 
   bool link_is_drive_wheel(const urdf::Link& link) const {
     const urdf::JointConstSharedPtr parent = link.parent_joint;
-    return parent &&
-           (parent->name == robot_.drive_joints.left || parent->name == robot_.drive_joints.right);
+    if (!parent) return false;
+    const std::vector<std::string> joints = robot_.all_drive_joints();
+    return std::find(joints.begin(), joints.end(), parent->name) != joints.end();
   }
 
   const RobotModel& robot_;
+  const MultibodyBuildOptions& options_;
   std::vector<BodyPlan> plans_;
 };
 
@@ -184,6 +209,72 @@ void combine_mass(const RobotModel& robot, BodyPlan& plan) {
 
 btVector3 to_bullet(const Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 
+/// A mesh collider as PyBullet makes one: the convex hull of its points, simplified to
+/// at most kMaxHullPoints by btShapeHull when it has more.
+constexpr int kMaxHullPoints = 100;
+
+std::unique_ptr<btCollisionShape> make_hull(const RobotModel& robot, const CollisionPart& part,
+                                            const urdf::Mesh& mesh, double margin) {
+  const Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+  btConvexHullShape full;
+  for (const Vector3d& p : robot.mesh(part.link, mesh.filename).points->points) {
+    full.addPoint(to_bullet(Vector3d(scale.cwiseProduct(p))), false);
+  }
+  full.recalcLocalAabb();
+  full.setMargin(0.0);
+  if (full.getNumPoints() <= kMaxHullPoints) {
+    auto hull = std::make_unique<btConvexHullShape>(&full.getUnscaledPoints()[0].getX(),
+                                                    full.getNumPoints(), sizeof(btVector3));
+    hull->optimizeConvexHull();
+    hull->setMargin(margin);
+    return hull;
+  }
+  btShapeHull simplified(&full);
+  simplified.buildHull(0.0);
+  auto hull = std::make_unique<btConvexHullShape>(&simplified.getVertexPointer()->getX(),
+                                                  simplified.numVertices(), sizeof(btVector3));
+  hull->setMargin(margin);
+  return hull;
+}
+
+/// The collider of one URDF <collision>. A drive wheel is a sphere of the wheel radius on
+/// its axle under the default contact model (`pose` moves to the wheel's link frame when
+/// its geometry was a mesh).
+std::unique_ptr<btCollisionShape> make_shape(const RobotModel& robot, const CollisionPart& part,
+                                             const MultibodyBuildOptions& options, Isometry3d* pose,
+                                             bool* soft) {
+  const urdf::Geometry& geometry = *part.geometry;
+  const bool wheel_sphere = part.drive_wheel && options.wheel_contact == WheelContactModel::kSphere;
+  if (geometry.type == urdf::Geometry::BOX) {
+    const urdf::Vector3& d = dynamic_cast<const urdf::Box&>(geometry).dim;
+    auto shape = std::make_unique<btBoxShape>(btVector3(d.x / 2, d.y / 2, d.z / 2));
+    shape->setMargin(options.collision_margin);
+    return shape;
+  }
+  if (geometry.type == urdf::Geometry::CYLINDER) {
+    const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
+    if (wheel_sphere) return std::make_unique<btSphereShape>(cylinder.radius);
+    auto shape = std::make_unique<btCylinderShapeZ>(
+        btVector3(cylinder.radius, cylinder.radius, cylinder.length / 2));
+    shape->setMargin(options.collision_margin);
+    *soft =
+        *soft || (part.drive_wheel && options.wheel_contact == WheelContactModel::kSoftCylinder);
+    return shape;
+  }
+  if (geometry.type == urdf::Geometry::SPHERE) {
+    return std::make_unique<btSphereShape>(dynamic_cast<const urdf::Sphere&>(geometry).radius);
+  }
+  if (geometry.type == urdf::Geometry::MESH) {
+    if (wheel_sphere) {
+      *pose = part.wheel_in_body;
+      return std::make_unique<btSphereShape>(robot.wheel_radius);
+    }
+    return make_hull(robot, part, dynamic_cast<const urdf::Mesh&>(geometry),
+                     options.collision_margin);
+  }
+  fail(robot, "link " + part.link + ": unknown collision geometry");
+}
+
 }  // namespace
 
 UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<PayloadConfig>& payload,
@@ -191,7 +282,7 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
                              const MultibodyBuildOptions& options, btMultiBodyDynamicsWorld& world)
     : world_(&world) {
   if (!robot.urdf) fail(robot, "robot model holds no parsed URDF");
-  for (const std::string& name : {robot.drive_joints.left, robot.drive_joints.right}) {
+  for (const std::string& name : robot.all_drive_joints()) {
     const urdf::JointConstSharedPtr joint = robot.urdf->getJoint(name);
     if (!joint) fail(robot, "drive joint " + name + " not found");
     if (joint->type != urdf::Joint::CONTINUOUS && joint->type != urdf::Joint::REVOLUTE) {
@@ -199,7 +290,7 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
     }
   }
 
-  std::vector<BodyPlan> plans = Planner(robot).plan();
+  std::vector<BodyPlan> plans = Planner(robot, options).plan();
   if (payload && payload->mass > 0.0) {
     const Vector3d inertia(payload->inertia[0], payload->inertia[1], payload->inertia[2]);
     plans[0].masses.push_back(
@@ -248,8 +339,14 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
     link_in_base_[slot] = (parent_link < 0 ? btTransform::getIdentity()
                                            : link_in_base_[static_cast<std::size_t>(parent_link)]) *
                           parent_to_joint;
-    if (plan.joint->name == robot.drive_joints.left) left_wheel_link_ = link;
-    if (plan.joint->name == robot.drive_joints.right) right_wheel_link_ = link;
+    const auto& left = robot.drive_joints.left;
+    const auto& right = robot.drive_joints.right;
+    if (std::find(left.begin(), left.end(), plan.joint->name) != left.end()) {
+      drive_wheels_.push_back({link, true, 1.0});
+    }
+    if (std::find(right.begin(), right.end(), plan.joint->name) != right.end()) {
+      drive_wheels_.push_back({link, false, 1.0});
+    }
   }
   body_->finalizeMultiDof();
   body_->setCanSleep(false);
@@ -259,63 +356,51 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
   body_->setHasSelfCollision(false);
   body_->setUseGyroTerm(true);
 
-  left_wheel_sign_ = joint_axis_in_base(left_wheel_link_).y() >= 0.0 ? 1.0 : -1.0;
-  right_wheel_sign_ = joint_axis_in_base(right_wheel_link_).y() >= 0.0 ? 1.0 : -1.0;
+  for (DriveWheelLink& wheel : drive_wheels_) {
+    wheel.sign = joint_axis_in_base(wheel.link).y() >= 0.0 ? 1.0 : -1.0;
+  }
 
-  // Colliders: one compound per body, children placed relative to its inertial frame.
+  // Colliders: one compound per body and robot-side friction (Bullet keeps friction per
+  // collision object), children placed relative to the body's inertial frame.
   for (int i = 0; i <= link_count; ++i) {
     const BodyPlan& plan = plans[static_cast<std::size_t>(i)];
-    if (plan.collisions.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-    bool soft = false;
+    std::vector<double> frictions;  // in first-use order: deterministic
     for (const CollisionPart& part : plan.collisions) {
-      std::unique_ptr<btCollisionShape> shape;
-      const urdf::Geometry& geometry = *part.geometry;
-      const bool wheel_sphere =
-          part.drive_wheel && options.wheel_contact == WheelContactModel::kSphere;
-      if (geometry.type == urdf::Geometry::BOX) {
-        const urdf::Vector3& d = dynamic_cast<const urdf::Box&>(geometry).dim;
-        shape = std::make_unique<btBoxShape>(btVector3(d.x / 2, d.y / 2, d.z / 2));
-        shape->setMargin(options.collision_margin);
-      } else if (geometry.type == urdf::Geometry::CYLINDER) {
-        const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
-        if (wheel_sphere) {
-          shape = std::make_unique<btSphereShape>(cylinder.radius);
-        } else {
-          shape = std::make_unique<btCylinderShapeZ>(
-              btVector3(cylinder.radius, cylinder.radius, cylinder.length / 2));
-          shape->setMargin(options.collision_margin);
-          soft = soft ||
-                 (part.drive_wheel && options.wheel_contact == WheelContactModel::kSoftCylinder);
-        }
-      } else if (geometry.type == urdf::Geometry::SPHERE) {
-        shape = std::make_unique<btSphereShape>(dynamic_cast<const urdf::Sphere&>(geometry).radius);
-      } else {
-        fail(robot, "link " + plan.link_name +
-                        ": mesh collision geometry is not supported (use box, cylinder or sphere)");
+      if (std::find(frictions.begin(), frictions.end(), part.friction) == frictions.end()) {
+        frictions.push_back(part.friction);
       }
-      compound->addChildShape(to_bullet(plan.inertial_frame.inverse() * part.pose_in_body),
-                              shape.get());
-      shapes_.push_back(std::move(shape));
     }
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
-    collider->setCollisionShape(compound.get());
-    collider->setFriction(options.collider_friction);
-    collider->setRestitution(0.0);
-    collider->setRollingFriction(0.0);
-    collider->setSpinningFriction(0.0);
-    collider->setActivationState(DISABLE_DEACTIVATION);
-    if (soft) {
-      collider->setContactStiffnessAndDamping(options.wheel_contact_stiffness,
-                                              options.wheel_contact_damping);
+    for (std::size_t group = 0; group < frictions.size(); ++group) {
+      auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+      bool soft = false;
+      for (const CollisionPart& part : plan.collisions) {
+        if (part.friction != frictions[group]) continue;
+        Isometry3d pose = part.pose_in_body;
+        std::unique_ptr<btCollisionShape> shape = make_shape(robot, part, options, &pose, &soft);
+        compound->addChildShape(to_bullet(plan.inertial_frame.inverse() * pose), shape.get());
+        shapes_.push_back(std::move(shape));
+      }
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
+      collider->setCollisionShape(compound.get());
+      collider->setFriction(frictions[group]);
+      collider->setRestitution(0.0);
+      collider->setRollingFriction(0.0);
+      collider->setSpinningFriction(0.0);
+      collider->setActivationState(DISABLE_DEACTIVATION);
+      if (soft) {
+        collider->setContactStiffnessAndDamping(options.wheel_contact_stiffness,
+                                                options.wheel_contact_damping);
+      }
+      if (group > 0) {
+        extra_colliders_.push_back({collider.get(), colliders_.back().get()});
+      } else if (i == 0) {
+        body_->setBaseCollider(collider.get());
+      } else {
+        body_->getLink(i - 1).m_collider = collider.get();
+      }
+      shapes_.push_back(std::move(compound));
+      colliders_.push_back(std::move(collider));
     }
-    if (i == 0) {
-      body_->setBaseCollider(collider.get());
-    } else {
-      body_->getLink(i - 1).m_collider = collider.get();
-    }
-    shapes_.push_back(std::move(compound));
-    colliders_.push_back(std::move(collider));
   }
   update_transforms();
   world.addMultiBody(body_.get());
@@ -380,6 +465,14 @@ void UrdfMultibody::update_transforms() {
   btAlignedObjectArray<btVector3> local_origin;
   body_->forwardKinematics(world_to_local, local_origin);
   body_->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  sync_extra_colliders();
+}
+
+void UrdfMultibody::sync_extra_colliders() {
+  for (const auto& [extra, primary] : extra_colliders_) {
+    extra->setWorldTransform(primary->getWorldTransform());
+    extra->setInterpolationWorldTransform(primary->getWorldTransform());
+  }
 }
 
 }  // namespace wmr

@@ -2,9 +2,11 @@
 
 #include <LinearMath/btTransform.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/bullet/payload_config.h"
@@ -42,6 +44,16 @@ struct MultibodyBuildOptions {
   double max_coordinate_velocity{1000.0};  // joint speed clamp [rad/s] (Bullet: 100)
   double collision_margin{0.001};          // box and cylinder margin [m] (Bullet's 0.04 exceeds the
                                            // paper wheel's 0.02 m half-width)
+  std::map<std::string, double> link_friction;  // robot-side coefficient per link, overriding
+                                                // the URDF's (RobotModel::link_friction)
+};
+
+/// A drive wheel as built: its Bullet link and how its joint turns.
+struct DriveWheelLink {
+  int link{-1};      // Bullet link index
+  bool left{true};   // the side it drives
+  double sign{1.0};  // +1 when a positive joint rotation rolls it forward (axis along +y
+                     // of the base), -1 when the URDF axis points the other way
 };
 
 /// A URDF robot as a floating-base btMultiBody inside a world, owning its shapes,
@@ -58,14 +70,18 @@ struct MultibodyBuildOptions {
 /// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
 ///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
 /// - an optional payload adds a point-like rigid mass to the base (same merge rule);
-/// - boxes, cylinders and spheres become colliders; meshes are rejected;
+/// - boxes, cylinders and spheres become colliders, meshes their convex hull (at most 100
+///   points); drive wheels are spheres of the wheel radius under the default contact model;
+/// - friction is the robot side's coefficient of each link (scenario override, else the
+///   URDF's Gazebo mu1/mu2, else 0 for a fixed caster (RobotModel::fixed_casters: an ideal
+///   ball caster), else collider_friction): one collider per body and coefficient;
 /// - damping 0, no sleeping, self-collision off, restitution 0, no rolling friction.
 /// Joint <dynamics> (damping, friction) is ignored: motor friction lives in DcMotor.
 class UrdfMultibody {
  public:
   /// `base_link_in_world`: pose of the root link frame. Throws InputError naming the
   /// link or joint for: a drive joint missing or not continuous/revolute, a floating or
-  /// planar joint, a moving link (or the base) without mass, a mesh collider, a
+  /// planar joint, a moving link (or the base) without mass, a
   /// non-positive-definite merged inertia.
   UrdfMultibody(const RobotModel& robot, const std::optional<PayloadConfig>& payload,
                 const btTransform& base_link_in_world, const MultibodyBuildOptions& options,
@@ -77,13 +93,9 @@ class UrdfMultibody {
   btMultiBody& body() { return *body_; }
   const btMultiBody& body() const { return *body_; }
 
-  /// Bullet link indices of the drive wheels.
-  int left_wheel_link() const { return left_wheel_link_; }
-  int right_wheel_link() const { return right_wheel_link_; }
-  /// +1 when a positive joint rotation rolls that wheel forward (axis along +y of the
-  /// base), -1 when the URDF axis points the other way.
-  double left_wheel_sign() const { return left_wheel_sign_; }
-  double right_wheel_sign() const { return right_wheel_sign_; }
+  /// Every drive wheel, in the order of RobotModel::all_drive_joints's joints as the tree
+  /// reaches them (left and right interleave as the URDF orders them).
+  const std::vector<DriveWheelLink>& drive_wheels() const { return drive_wheels_; }
 
   /// Pose of the base's Bullet frame (its principal inertial frame) in the root link frame.
   const btTransform& base_inertial_frame() const { return base_inertial_frame_; }
@@ -107,6 +119,9 @@ class UrdfMultibody {
   /// Recomputes the link and collider transforms after joint positions or the base pose
   /// were set directly.
   void update_transforms();
+  /// Moves the colliders Bullet does not know belong to a link (a body's second friction
+  /// group onwards) onto their link; call after every world step.
+  void sync_extra_colliders();
 
  private:
   btMultiBodyDynamicsWorld* world_;
@@ -119,10 +134,9 @@ class UrdfMultibody {
                                            // link frame at zero joint positions
   std::vector<btVector3> axis_in_joint_;   // per Bullet link: joint axis in its joint frame
   btTransform base_inertial_frame_;
-  int left_wheel_link_{-1};
-  int right_wheel_link_{-1};
-  double left_wheel_sign_{1.0};
-  double right_wheel_sign_{1.0};
+  std::vector<DriveWheelLink> drive_wheels_;
+  // (extra collider, the body's primary collider whose pose it copies)
+  std::vector<std::pair<btMultiBodyLinkCollider*, btMultiBodyLinkCollider*>> extra_colliders_;
 };
 
 }  // namespace wmr

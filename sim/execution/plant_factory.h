@@ -12,6 +12,11 @@ namespace wmr {
 /// Throws InputError when the robot or its configuration cannot be built.
 std::unique_ptr<Plant> make_plant(const Scenario& scenario);
 
+/// The scenario's motors: its motors: block, else motors sized from the robot
+/// (size_motors: mass with payload, wheel radius and inertia, the command limits, the
+/// ground's friction, the drive joints' URDF effort and velocity limits, dt).
+MotorConfig motors_for(const Scenario& scenario);
+
 /// The Bullet plant's part of a scenario.
 PhysicsPlantConfig physics_plant_config(const Scenario& scenario);
 

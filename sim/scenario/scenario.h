@@ -79,12 +79,13 @@ struct Scenario {
   std::string name;
   std::filesystem::path robot_file;  // resolved against the scenario's folder
   DriveJointNames drive_joints;
+  std::vector<std::filesystem::path> package_paths;  // searched for package:// meshes first
   RobotModel robot;
   PlantMode mode{PlantMode::kPhysics};
   double duration{0.0};   // simulated time [s], > 0
   std::uint64_t seed{0};  // seeds every random source of the run
   PhysicsConfig physics;
-  MotorConfig motors;
+  std::optional<MotorConfig> motors;  // unset: sized from the robot at plant construction
   std::optional<PayloadConfig> payload;
   TrajectoryConfig trajectory;
   Pose2 initial_pose;             // robot pose at t = 0 [m, m, rad]

@@ -91,9 +91,15 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
         sc.mode == PlantMode::kKinematic ? FeedbackSource::kGroundTruth : FeedbackSource::kOdometry;
   }
   check_across_sections(document, file, sc, options);
-  sc.robot = options.robot_cache != nullptr
-                 ? options.robot_cache->get(sc.robot_file, sc.drive_joints)
-                 : load_robot_model(sc.robot_file, sc.drive_joints);
+  const RobotLoadOptions robot_options{sc.drive_joints, sc.package_paths};
+  sc.robot = options.robot_cache != nullptr ? options.robot_cache->get(sc.robot_file, robot_options)
+                                            : load_robot_model(sc.robot_file, robot_options);
+  for (const auto& [link, mu] : sc.physics.link_friction) {
+    if (sc.robot.urdf->getLink(link)) continue;
+    const YAML::Node node = document["physics"]["link_friction"][link];
+    throw_at(file, node, "physics.link_friction." + link,
+             "no link named '" + link + "' in " + sc.robot_file.string());
+  }
   return sc;
 }
 

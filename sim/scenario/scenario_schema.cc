@@ -257,7 +257,22 @@ const StructSchema<PhysicsConfig>& physics_schema() {
                   "robot's 1.0)")
           .custom(section_key("friction_patches", "physics.friction_patches[]",
                               "rectangles of other friction", "list of maps", "none"),
-                  read_friction_patches);
+                  read_friction_patches)
+          .custom({"link_friction", "map of link: number", "-", "none", ">= 0",
+                   "the robot side's coefficient per link (a contact uses its product with the "
+                   "ground's); overrides the URDF's <gazebo reference><mu1>; others 1.0"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, PhysicsConfig& physics) {
+                    if (!node.IsMap()) throw_at(file, node, path, "expected a map of link: number");
+                    for (const auto& entry : node) {
+                      const std::string link = entry.first.IsScalar() ? entry.first.Scalar() : "";
+                      if (link.empty()) throw_at(file, entry.first, path, "expected a link name");
+                      const std::string key = path + "." + link;
+                      const double mu = as_finite_number(file, entry.second, key);
+                      if (mu < 0.0) throw_at(file, entry.second, key, "must be >= 0");
+                      physics.link_friction[link] = mu;
+                    }
+                  });
   return schema;
 }
 
@@ -366,17 +381,30 @@ const StructSchema<MetricsConfig>& metrics_schema() {
 }
 
 const StructSchema<DriveJointNames>& drive_joints_schema() {
-  const auto name = [](std::string DriveJointNames::*member) {
-    return
-        [member](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
-                 DriveJointNames& joints) { joints.*member = as_string(file, node, path); };
+  // One joint name, or a list of them (skid steer: every driven joint of that side).
+  const auto names = [](std::vector<std::string> DriveJointNames::*member) {
+    return [member](const YAML::Node& node, const std::string& path,
+                    const std::filesystem::path& file, DriveJointNames& joints) {
+      std::vector<std::string>& out = joints.*member;
+      out.clear();
+      if (!node.IsSequence()) {
+        out.push_back(as_string(file, node, path));
+        return;
+      }
+      if (node.size() == 0) throw_at(file, node, path, "expected at least one joint name");
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        out.push_back(as_string(file, node[i], path + "[" + std::to_string(i) + "]"));
+      }
+    };
   };
   static const auto schema =
-      StructSchema<DriveJointNames>("drive_joints", "the URDF joints of the two driven wheels")
-          .custom(string_key("left", "left wheel joint (default left_wheel_joint)"),
-                  name(&DriveJointNames::left), true)
-          .custom(string_key("right", "right wheel joint (default right_wheel_joint)"),
-                  name(&DriveJointNames::right), true);
+      StructSchema<DriveJointNames>("drive_joints", "the URDF joints of the driven wheels")
+          .custom({"left", "string or list of strings", "", "left_wheel_joint", "",
+                   "left side's driven joint, or all of them (skid steer)"},
+                  names(&DriveJointNames::left))
+          .custom({"right", "string or list of strings", "", "right_wheel_joint", "",
+                   "right side's driven joint, or all of them (skid steer)"},
+                  names(&DriveJointNames::right));
   return schema;
 }
 
@@ -400,8 +428,14 @@ const StructSchema<Scenario>& scenario_root_schema() {
                   })
           .section(section_key("physics", "physics", "the physics step and the ground"),
                    &Scenario::physics, &physics_schema, true)
-          .section(section_key("motors", "motors", "drive motors and drivers"), &Scenario::motors,
-                   &motors_schema)
+          .custom(section_key("motors", "motors", "drive motors and drivers", "map",
+                              "sized from the robot (sim/bullet/motor_sizing.h)"),
+                  [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
+                     Scenario& s) {
+                    MotorConfig motors;  // a given block starts from the paper robot's motors
+                    motors_schema().read(node, file, motors);
+                    s.motors = motors;
+                  })
           .custom(section_key("payload", "payload", "extra mass on the chassis", "map", "none"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) {
@@ -442,6 +476,24 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .section(section_key("drive_joints", "drive_joints", "the driven wheels' joint names",
                                "map", "left_wheel_joint, right_wheel_joint"),
                    &Scenario::drive_joints, &drive_joints_schema)
+          .custom({"package_paths", "list of strings", "", "none", "",
+                   "folders searched for package:// meshes before $ROS_PACKAGE_PATH, relative "
+                   "to the scenario file"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    if (!node.IsSequence())
+                      throw_at(file, node, path, "expected a list of folders");
+                    for (std::size_t i = 0; i < node.size(); ++i) {
+                      const std::string item = path + "[" + std::to_string(i) + "]";
+                      const std::filesystem::path folder =
+                          file.parent_path() / as_string(file, node[i], item);
+                      std::error_code ec;
+                      if (!std::filesystem::is_directory(folder, ec)) {
+                        throw_at(file, node[i], item, "not a folder: " + folder.string());
+                      }
+                      s.package_paths.push_back(folder);
+                    }
+                  })
           .custom(
               string_key("robot", "the robot's URDF, relative to the scenario file"),
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,

@@ -18,7 +18,7 @@ inline const char* paper_urdf_path() {
 
 /// The paper robot's model through the project's loader (wheel radius 0.085 m, track
 /// 0.504 m, 34 kg: URDF header and paper section 3).
-inline RobotModel paper_robot() { return load_robot_model(paper_urdf_path(), DriveJointNames{}); }
+inline RobotModel paper_robot() { return load_robot_model(paper_urdf_path(), RobotLoadOptions{}); }
 
 /// The paper robot on uniform ground of friction `mu`, at rest at the origin.
 inline PhysicsPlantConfig paper_plant_config(double mu = 0.9) {

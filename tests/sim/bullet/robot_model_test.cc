@@ -53,7 +53,7 @@ class BadRobot : public ::testing::Test {
   }
   std::string error_of(const std::filesystem::path& path, const DriveJointNames& joints = {}) {
     try {
-      load_robot_model(path, joints);
+      load_robot_model(path, RobotLoadOptions{joints, {}});
     } catch (const InputError& e) {
       return e.what();
     }
@@ -135,15 +135,15 @@ TEST_F(BadRobot, InertiaBreakingTheTriangleInequality) {
 TEST_F(BadRobot, MissingInertialOnAMovingLink) {
   const auto path = write("no_inertial.urdf", robot(good_, ""));
   const std::string message = error_of(path);
-  EXPECT_NE(
-      message.find(": link 'lw': inertial: missing (every moving link needs mass and inertia)"),
-      std::string::npos)
+  EXPECT_NE(message.find(": link 'lw': inertial: missing (every moving link needs mass and "
+                         "inertia, on it or on a link fixed to it)"),
+            std::string::npos)
       << message;
 }
 
 TEST_F(BadRobot, MissingDriveJoint) {
   const auto path = write("ok2.urdf", robot(good_, good_));
-  EXPECT_EQ(error_of(path, {"left_wheel_joint", "rear_wheel_joint"}),
+  EXPECT_EQ(error_of(path, {{"left_wheel_joint"}, {"rear_wheel_joint"}}),
             path.string() +
                 ": drive_joints.right: no joint named 'rear_wheel_joint' (got joints: "
                 "left_wheel_joint, right_wheel_joint)");

@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -76,14 +77,17 @@ TEST(PhysicsUrdfBuilderTest, PaperRobotHasThePapersMassProperties) {
   EXPECT_NEAR(t.com.x(), 0.14, 1e-4);
   EXPECT_NEAR(t.com.y(), 0.0, 1e-9);
   EXPECT_NEAR(t.yaw_inertia_about_axle, 4.89, 0.01 * 4.89);
-  const btVector3 left = body.localPosToWorld(plant.robot().left_wheel_link(), btVector3(0, 0, 0));
-  const btVector3 right =
-      body.localPosToWorld(plant.robot().right_wheel_link(), btVector3(0, 0, 0));
+  ASSERT_EQ(plant.robot().drive_wheels().size(), 2u);
+  const DriveWheelLink& left_wheel = plant.robot().drive_wheels()[0];
+  const DriveWheelLink& right_wheel = plant.robot().drive_wheels()[1];
+  ASSERT_TRUE(left_wheel.left && !right_wheel.left);
+  const btVector3 left = body.localPosToWorld(left_wheel.link, btVector3(0, 0, 0));
+  const btVector3 right = body.localPosToWorld(right_wheel.link, btVector3(0, 0, 0));
   EXPECT_NEAR(left.y(), 0.252, 1e-4);
   EXPECT_NEAR(right.y(), -0.252, 1e-4);
   EXPECT_NEAR(left.z(), 0.085, 1e-4);
   EXPECT_NEAR(right.z(), 0.085, 1e-4);
-  EXPECT_DOUBLE_EQ(plant.robot().left_wheel_sign(), 1.0);
+  EXPECT_DOUBLE_EQ(left_wheel.sign, 1.0);
 }
 
 constexpr const char* kMergedUrdf = R"(<?xml version="1.0"?>
@@ -115,7 +119,7 @@ RobotModel model_from_string(const std::string& xml) {
   RobotModel robot;
   robot.source = "inline.urdf";
   robot.urdf = urdf::parseURDF(xml);
-  robot.drive_joints = {"jl", "jr"};
+  robot.drive_joints = {{"jl"}, {"jr"}};
   robot.wheel_radius = 0.1;
   return robot;
 }
@@ -161,11 +165,14 @@ TEST(PhysicsUrdfBuilderTest, FixedJointsMergeMassComAndInertia) {
   // The joint below the merged link keeps its place: wr's pivot in a is b's origin plus
   // Rz(pi/2) (-0.5, 0, -0.1) = (0, 0.2, 0.1) + (0, -0.5, -0.1) = (0, -0.3, 0).
   ASSERT_EQ(body.getNumLinks(), 2);
-  const btVector3 pivot = built.joint_pivot_in_base(built.right_wheel_link());
+  const auto right = std::find_if(built.drive_wheels().begin(), built.drive_wheels().end(),
+                                  [](const DriveWheelLink& wheel) { return !wheel.left; });
+  ASSERT_NE(right, built.drive_wheels().end());
+  const btVector3 pivot = built.joint_pivot_in_base(right->link);
   EXPECT_NEAR(pivot.x(), 0.0, 1e-12);
   EXPECT_NEAR(pivot.y(), -0.3, 1e-12);
   EXPECT_NEAR(pivot.z(), 0.0, 1e-12);
-  const btVector3 axis = built.joint_axis_in_base(built.right_wheel_link());
+  const btVector3 axis = built.joint_axis_in_base(right->link);
   EXPECT_NEAR(axis.y(), 1.0, 1e-12);  // x in b is y in a
 }
 
@@ -180,7 +187,7 @@ TEST(PhysicsUrdfBuilderTest, PayloadAddsMassToTheBase) {
 
 TEST(PhysicsUrdfBuilderTest, RejectsAMissingDriveJointNamingIt) {
   RobotModel robot = model_from_string(kMergedUrdf);
-  robot.drive_joints.right = "nope";
+  robot.drive_joints.right = {"nope"};
   GroundWorld world(PhysicsConfig{});
   try {
     UrdfMultibody built(robot, std::nullopt, btTransform::getIdentity(), MultibodyBuildOptions{},
@@ -189,17 +196,6 @@ TEST(PhysicsUrdfBuilderTest, RejectsAMissingDriveJointNamingIt) {
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(), "inline.urdf: drive joint nope not found");
   }
-}
-
-TEST(PhysicsUrdfBuilderTest, RejectsMeshColliders) {
-  std::string xml = kMergedUrdf;
-  const std::string box = R"(<box size="0.4 0.2 0.1"/>)";
-  xml.replace(xml.find(box), box.size(), R"(<mesh filename="chassis.stl"/>)");
-  const RobotModel robot = model_from_string(xml);
-  GroundWorld world(PhysicsConfig{});
-  EXPECT_THROW(UrdfMultibody(robot, std::nullopt, btTransform::getIdentity(),
-                             MultibodyBuildOptions{}, world.world()),
-               InputError);
 }
 
 }  // namespace

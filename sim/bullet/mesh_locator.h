@@ -1,0 +1,56 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wmr {
+
+/// Finds the files that URDF mesh URIs name, as ROS tools do:
+/// - `package://NAME/rest`: NAME is the package whose package.xml says <name>NAME</name>,
+///   searched like rospack / catkin crawl ROS_PACKAGE_PATH: each root in order (the
+///   caller's extra roots first, then $ROS_PACKAGE_PATH, colon-separated; then
+///   $AMENT_PREFIX_PATH's share/NAME as ament installs them), depth first in name order;
+///   a folder holding a package.xml is a package and is not descended further; folders
+///   holding CATKIN_IGNORE, COLCON_IGNORE or AMENT_IGNORE, and hidden folders, are
+///   skipped. The first root that has the package wins.
+/// - `file:///abs/path`: that path;
+/// - anything else: a path, relative to the URDF's folder unless absolute.
+/// Other schemes (http://, model://) are not resolved.
+/// The crawl stops at kMaxCrawlDepth levels and kMaxCrawlFolders folders per root, so
+/// that a root of / cannot hang a run. Not thread-safe (caches packages found).
+class MeshLocator {
+ public:
+  static constexpr int kMaxCrawlDepth = 8;
+  static constexpr int kMaxCrawlFolders = 20000;
+
+  /// `extra_roots` are searched before the environment's.
+  MeshLocator(std::vector<std::filesystem::path> extra_roots, const std::filesystem::path& urdf);
+
+  /// The file `uri` names, or an explanation of why none: "no package 'NAME' in
+  /// ROS_PACKAGE_PATH (...)", "unsupported scheme ...". Does not check that it exists.
+  struct Result {
+    std::optional<std::filesystem::path> file;
+    std::string why_not;  // when !file
+  };
+  Result locate(const std::string& uri);
+
+  /// The roots searched for packages, in order (for messages).
+  const std::vector<std::filesystem::path>& roots() const { return roots_; }
+
+ private:
+  std::optional<std::filesystem::path> find_package(const std::string& name);
+
+  std::filesystem::path urdf_folder_;
+  std::vector<std::filesystem::path> roots_;
+  std::vector<std::filesystem::path> ament_prefixes_;
+  std::map<std::string, std::optional<std::filesystem::path>> packages_;
+  std::optional<std::map<std::string, std::filesystem::path>> crawled_;  // name -> folder
+};
+
+/// The <name> of the package.xml in `folder`, or "" when it has none or it is unreadable.
+std::string package_name(const std::filesystem::path& folder);
+
+}  // namespace wmr

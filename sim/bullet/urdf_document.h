@@ -1,0 +1,61 @@
+#pragma once
+
+#include <tinyxml2.h>
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wmr {
+
+/// A <mesh filename="..." scale="..."/> of a link's <visual> or <collision>, as written.
+struct MeshElement {
+  std::string link;  // the link it belongs to
+  int line{0};       // of the <mesh> element
+  std::string uri;   // filename as written: package://, file://, absolute or relative
+  bool collision{false};
+};
+
+/// A link's contact friction from `<gazebo reference="LINK"><mu1>..</mu1><mu2>..</mu2>`.
+struct GazeboFriction {
+  double mu1{1.0};  // [-], >= 0
+  double mu2{1.0};  // [-], >= 0 (mu1 when absent)
+  int line{0};      // of the <gazebo> element
+};
+
+/// The URDF as XML, read before urdfdom sees it: urdfdom reports neither lines nor the
+/// conventions it ignores (xacro leftovers, Gazebo extensions). Every check throws
+/// InputError "FILE:LINE: what".
+class UrdfDocument {
+ public:
+  /// Parses `xml` (REQUIRES: valid UTF-8) and checks, in order: XML syntax, a <robot>
+  /// root, no leftover xacro (an element in the xacro namespace, or `${...}` / `$(...)`
+  /// in an attribute or text, which xacro would have expanded), joints that form a tree
+  /// (each link the child of at most one joint, no self-joint, no cycle), and numeric
+  /// Gazebo mu1/mu2.
+  UrdfDocument(const std::string& xml, const std::filesystem::path& file);
+
+  /// "FILE:LINE: " of <tag name="name"> (a direct child of <robot>), or "FILE: ".
+  std::string at(const std::string& tag, const std::string& name) const;
+  /// "FILE:LINE: ".
+  std::string at_line(int line) const;
+
+  const std::vector<MeshElement>& meshes() const { return meshes_; }
+  const std::map<std::string, GazeboFriction>& gazebo_friction() const { return friction_; }
+
+ private:
+  void check_no_xacro(const tinyxml2::XMLElement& element) const;
+  void check_joint_tree() const;
+  void read_meshes();
+  void read_gazebo_friction();
+
+  std::filesystem::path file_;
+  tinyxml2::XMLDocument document_;
+  std::map<std::string, int> lines_;  // "tag:name" -> line
+  std::vector<MeshElement> meshes_;
+  std::map<std::string, GazeboFriction> friction_;
+};
+
+}  // namespace wmr
