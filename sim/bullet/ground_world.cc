@@ -27,6 +27,7 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
       : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config), physics_(physics) {}
 
   void set_ground(const btCollisionObject* ground) { ground_ = ground; }
+  void set_world_from_sim(const btTransform& world_from_sim) { world_from_sim_ = world_from_sim; }
 
   void solveConstraints(btContactSolverInfo& solver_info) override {
     btDispatcher* dispatcher = getDispatcher();
@@ -39,8 +40,8 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
       const btCollisionObject* other = ground_is_a ? manifold->getBody1() : manifold->getBody0();
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
         btManifoldPoint& point = manifold->getContactPoint(p);
-        const btVector3& on_ground =
-            ground_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+        const btVector3 on_ground = world_from_sim_ * (ground_is_a ? point.getPositionWorldOnA()
+                                                                   : point.getPositionWorldOnB());
         point.m_combinedFriction =
             other->getFriction() * ground_friction_at(*physics_, on_ground.x(), on_ground.y());
       }
@@ -51,6 +52,7 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
  private:
   const PhysicsConfig* physics_;
   const btCollisionObject* ground_{nullptr};
+  btTransform world_from_sim_{btTransform::getIdentity()};
 };
 
 void validate(const PhysicsConfig& physics) {
@@ -110,6 +112,12 @@ GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   btContactSolverInfo& info = b.world->getSolverInfo();
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
   info.m_restitution = 0;
+  // Iterate the contact solver to convergence (residual 1e-10), at most 50 sweeps: with
+  // Bullet's fixed 10 a 1 kg robot's wheels creep 0.3-0.9 % against the ground even at
+  // 0.0008 N m of torque (its odometry drifted 6 cm on a 20 s circle; converged, 0.9 mm),
+  // while a converged step usually takes fewer than 10 sweeps.
+  info.m_numIterations = 50;
+  info.m_leastSquaresResidualThreshold = 1e-10;
   b.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
 
   btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, nullptr, &b.ground_shape);
@@ -129,6 +137,11 @@ GroundWorld::~GroundWorld() {
 }
 
 btMultiBodyDynamicsWorld& GroundWorld::world() { return *bullet_->world; }
+
+void GroundWorld::set_world_from_sim(const btTransform& world_from_sim) {
+  bullet_->world->set_world_from_sim(world_from_sim);
+}
+
 const btMultiBodyDynamicsWorld& GroundWorld::world() const { return *bullet_->world; }
 const btCollisionObject& GroundWorld::ground() const { return *bullet_->ground; }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <LinearMath/btTransform.h>
+
 #include <memory>
 
 #include "sim/bullet/physics_config.h"
@@ -23,6 +25,14 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y);
 /// crossing a patch edge meets no step or seam (thin boxes on the plane would add a
 /// second, overlapping contact and an edge to climb).
 ///
+/// Friction is Bullet's pyramid: mu N along each of two directions that the multibody
+/// solver fixes to the world's x and y (btPlaneSpace1 of the ground normal; a direction set
+/// on the contact point is overwritten), so a sliding contact carries up to sqrt(2) mu N
+/// when it slides diagonally to the world axes (PhysicsPlant therefore simulates in a
+/// frame that turns with the robot, set_world_from_sim).
+///
+/// The contact solver iterates to convergence (residual 1e-10, at most 50 sweeps).
+///
 /// Determinism: the world, solver and ground are created fresh per instance, solver
 /// order randomisation stays off and overlapping pairs are sorted, so the same inputs
 /// give bit-identical results. Not thread-safe; one world per thread.
@@ -39,6 +49,11 @@ class GroundWorld {
   const btMultiBodyDynamicsWorld& world() const;
   const btCollisionObject& ground() const;
   const PhysicsConfig& physics() const { return physics_; }
+
+  /// Where the simulation's frame lies in the world (default identity), for a plant that
+  /// simulates in a frame turned about z: friction patches are looked up at the world
+  /// point of each contact.
+  void set_world_from_sim(const btTransform& world_from_sim);
 
   /// One physics step of physics.dt: stepSimulation(dt, 0, dt), i.e. exactly one
   /// internal step, after which Bullet clears the applied forces and joint torques.

@@ -75,6 +75,7 @@ struct PhysicsPlant::Impl {
   void update_state();
   btTransform root_pose_for(const Pose2& axle_pose) const;
   void settle(const Pose2& pose);
+  void align_with_heading();
   void set_initial_velocity(const BodyVelocity& velocity);
   double forward_speed(const DrivenWheel& wheel) const;
 
@@ -94,6 +95,9 @@ struct PhysicsPlant::Impl {
   double torque_cmd_r{0.0};
   double track_width{0.0};   // between the sides' mean pivots [m]
   double previous_yaw{0.0};  // wrapped [rad]
+  // The world pose of the simulation's frame, which turns with the robot (see
+  // align_with_heading); everything reported is mapped through it.
+  btTransform world_from_sim{btTransform::getIdentity()};
   PlantState state;
 };
 
@@ -137,6 +141,7 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
   settle(config.initial_pose);
   set_initial_velocity(config.initial_velocity);
   robot->update_transforms();
+  align_with_heading();
   previous_yaw = wrap_angle(config.initial_pose.theta);
   state.pose.theta = config.initial_pose.theta;
   update_state();
@@ -185,6 +190,32 @@ void PhysicsPlant::Impl::settle(const Pose2& pose) {
   }
   for (const DrivenWheel& wheel : wheels) body.setJointPos(wheel.link.link, 0.0);
   robot->update_transforms();
+}
+
+void PhysicsPlant::Impl::align_with_heading() {
+  // Bullet's multibody solver fixes the two friction directions of a ground contact to the
+  // world's x and y (ground_world.h): a friction box that turns relative to the robot as it
+  // turns, so that a skidding robot's resistance would depend on its heading. The physics
+  // of a level, uniform ground is the same in any frame turned about z, so the simulation
+  // runs in one that keeps the robot heading along x: after every step the whole robot is
+  // turned back about the vertical through its root link by its heading there, and the
+  // turn is added to world_from_sim (friction patches, and every reported quantity, go
+  // through it). Rolling wheels, which stay inside the box, are unaffected.
+  btMultiBody& body = robot->body();
+  const btTransform root = robot->base_link_world_transform();
+  const btVector3 forward = root.getBasis().getColumn(0);
+  const double yaw = std::atan2(forward.y(), forward.x());
+  if (yaw == 0.0) return;
+  const btVector3 pivot(root.getOrigin().x(), root.getOrigin().y(), 0.0);
+  const btTransform turn = btTransform(btQuaternion::getIdentity(), pivot) *
+                           btTransform(btQuaternion(btVector3(0, 0, 1), -yaw)) *
+                           btTransform(btQuaternion::getIdentity(), -pivot);
+  body.setBaseWorldTransform(turn * body.getBaseWorldTransform());
+  body.setBaseVel(turn.getBasis() * body.getBaseVel());
+  body.setBaseOmega(turn.getBasis() * body.getBaseOmega());
+  robot->update_transforms();
+  world_from_sim = world_from_sim * turn.inverse();
+  world.set_world_from_sim(world_from_sim);
 }
 
 void PhysicsPlant::Impl::set_initial_velocity(const BodyVelocity& velocity) {
@@ -263,7 +294,7 @@ void PhysicsPlant::Impl::apply_actuation() {
 
 void PhysicsPlant::Impl::update_state() {
   const btMultiBody& body = robot->body();
-  const btTransform base_link = robot->base_link_world_transform();
+  const btTransform base_link = world_from_sim * robot->base_link_world_transform();
   const btMatrix3x3& rotation = base_link.getBasis();
   const btVector3 x_axis = rotation.getColumn(0);
   const btVector3 y_axis = rotation.getColumn(1);
@@ -277,9 +308,10 @@ void PhysicsPlant::Impl::update_state() {
   previous_yaw = yaw;
   state.tilt = std::acos(std::clamp(z_axis.z(), -1.0, 1.0));
 
-  const btVector3 omega = body.getBaseOmega();
-  const btVector3 com = body.getBasePos();
-  const btVector3 com_velocity = body.getBaseVel();
+  const btMatrix3x3& to_world = world_from_sim.getBasis();
+  const btVector3 omega = to_world * body.getBaseOmega();
+  const btVector3 com = world_from_sim * body.getBasePos();
+  const btVector3 com_velocity = to_world * body.getBaseVel();
   const auto velocity_of = [&](const btVector3& point_in_base) {
     return com_velocity + omega.cross(base_link * point_in_base - com);
   };
@@ -387,6 +419,7 @@ void PhysicsPlant::step() {
   impl_->apply_actuation();
   impl_->world.step();
   impl_->robot->sync_extra_colliders();
+  impl_->align_with_heading();
   ++impl_->step_count;
   impl_->update_state();
 }

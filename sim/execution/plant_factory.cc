@@ -59,7 +59,7 @@ PhysicsPlantConfig physics_plant_config(const Scenario& scenario) {
 std::unique_ptr<Plant> make_plant(const Scenario& scenario) {
   if (scenario.mode == PlantMode::kKinematic) {
     return std::make_unique<KinematicPlant>(
-        DifferentialDrive(scenario.robot.wheel_radius, scenario.robot.track_width),
+        DifferentialDrive(scenario.robot.wheel_radius, model_track_width(scenario)),
         scenario.initial_pose, scenario.initial_velocity, scenario.physics.dt);
   }
   return std::make_unique<PhysicsPlant>(physics_plant_config(scenario));

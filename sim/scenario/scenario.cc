@@ -13,12 +13,16 @@ RunConfig run_config(const Scenario& scenario) {
   config.limits = scenario.controller.limits;
   config.wheel_speed_limit = scenario.controller.wheel_speed_limit;
   config.wheel_radius = scenario.robot.wheel_radius;
-  config.track_width = scenario.robot.track_width;
+  config.track_width = model_track_width(scenario);
   config.initial_pose = scenario.initial_pose;
   config.feedback = scenario.feedback;
   config.encoders = scenario.encoders;
   config.seed = scenario.seed;
   return config;
+}
+
+double model_track_width(const Scenario& scenario) {
+  return scenario.track_width ? *scenario.track_width : scenario.robot.track_width;
 }
 
 std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryConfig& config) {

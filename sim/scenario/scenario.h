@@ -81,6 +81,8 @@ struct Scenario {
   DriveJointNames drive_joints;
   std::vector<std::filesystem::path> package_paths;  // searched for package:// meshes first
   RobotModel robot;
+  std::optional<double> track_width;  // b of the controller, odometry and kinematic model
+                                      // [m]; unset: robot.track_width
   PlantMode mode{PlantMode::kPhysics};
   double duration{0.0};   // simulated time [s], > 0
   std::uint64_t seed{0};  // seeds every random source of the run
@@ -98,6 +100,10 @@ struct Scenario {
   MetricsConfig metrics;
   std::vector<MetricExpectation> expect;
 };
+
+/// The track width b that the controller, the odometry and the kinematic model use [m]:
+/// the scenario's track_width, else the URDF's (RobotModel::track_width).
+double model_track_width(const Scenario& scenario);
 
 /// The run loop's part of a scenario.
 RunConfig run_config(const Scenario& scenario);

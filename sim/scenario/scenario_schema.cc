@@ -476,6 +476,15 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .section(section_key("drive_joints", "drive_joints", "the driven wheels' joint names",
                                "map", "left_wheel_joint, right_wheel_joint"),
                    &Scenario::drive_joints, &drive_joints_schema)
+          .custom({"track_width", "number", "m", "the URDF's drive-joint track", "> 0",
+                   "b of the controller, odometry and kinematic model (skid steer: the "
+                   "effective track, its geometric one times ~1.5-2)"},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    const double b = as_finite_number(file, node, path);
+                    if (!(b > 0.0)) throw_at(file, node, path, "must be > 0");
+                    s.track_width = b;
+                  })
           .custom({"package_paths", "list of strings", "", "none", "",
                    "folders searched for package:// meshes before $ROS_PACKAGE_PATH, relative "
                    "to the scenario file"},

@@ -104,7 +104,7 @@ TEST_F(ScenarioLoader, UnknownKey) {
             "s.yaml:13:1: colour: unknown key, expected one of controller, drive_joints, "
             "duration, encoders, expect, feedback, initial_pose, initial_velocity, log, "
             "metrics, mode, motors, name, package_paths, payload, physics, render, robot, seed, "
-            "trajectory "
+            "track_width, trajectory "
             "(got colour)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: line, speed: 1.0, angular_speed: 1.0}")),
             "s.yaml:7:38: trajectory.angular_speed: unknown key, expected one of speed, start, "
