@@ -16,7 +16,7 @@ controller:
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
   limits: {v: 1.5, w: 1.5}
 expect:
-  rms_position_error_m: {max: 0.25}     # measured 0.175
-  final_position_error_m: {max: 0.02}   # measured 0.0011
+  rms_position_error_m: {max: 0.25}     # measured 0.158
+  final_position_error_m: {max: 0.02}   # measured 0.0031
   odometry_drift_m: {max: 0.01}         # measured 0.001
-  max_lateral_velocity_mps: {max: 0.02}  # measured 0.004: no skid at 1 m/s on mu 0.9
+  max_lateral_velocity_mps: {max: 0.02}  # measured 0.0023: no skid at 1 m/s on mu 0.9

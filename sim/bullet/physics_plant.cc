@@ -65,6 +65,8 @@ struct DrivenWheel {
   DcMotor motor;
   WheelSpeedDriver driver;
   double inertia{0.0};         // of the wheel body about its axle [kg m^2]
+  double torque_bound{0.0};    // N k_t I_max + tau_c: no motor torque is larger [N m]
+  double viscous{0.0};         // viscous friction at the wheel [N m s/rad]
   double applied_torque{0.0};  // this step, forward positive [N m]
 };
 
@@ -78,6 +80,9 @@ struct PhysicsPlant::Impl {
   void align_with_heading();
   void set_initial_velocity(const BodyVelocity& velocity);
   double forward_speed(const DrivenWheel& wheel) const;
+  /// The motor's torque on `wheel` this step at wheel speed `speed` (the driver updated
+  /// first when due), advancing its motor and driver; *slope = d torque / d speed.
+  double drive_torque(DrivenWheel& wheel, double speed, bool driver_update, double* slope) const;
 
   // Declared before `robot`: the world outlives the bodies in it.
   GroundWorld world;
@@ -122,8 +127,11 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
     const double inertia = principal.x() * axis.x() * axis.x() +
                            principal.y() * axis.y() * axis.y() +
                            principal.z() * axis.z() * axis.z();
-    wheels.push_back({link, make_motor(config.motors),
-                      make_driver(config.motors, config.physics.dt, &driver_steps), inertia, 0.0});
+    const MotorConfig& m = config.motors;
+    wheels.push_back({link, make_motor(m), make_driver(m, config.physics.dt, &driver_steps),
+                      inertia,
+                      m.gear_ratio * m.torque_constant * m.current_limit + m.coulomb_friction,
+                      m.viscous_friction, 0.0});
   }
   btVector3 left_sum(0, 0, 0), right_sum(0, 0, 0);
   int left_count = 0, right_count = 0;
@@ -252,40 +260,68 @@ double PhysicsPlant::Impl::forward_speed(const DrivenWheel& wheel) const {
   return wheel.link.sign * robot->body().getJointVel(wheel.link.link);
 }
 
+double PhysicsPlant::Impl::drive_torque(DrivenWheel& wheel, double speed, bool driver_update,
+                                        double* slope) const {
+  const double dt = world.physics().dt;
+  double speed_gain = 0.0;  // dV/dw of this step's driver update [V s/rad]
+  double torque = 0.0;
+  if (actuation == Actuation::kWheelSpeed) {
+    if (driver_update) {
+      const auto [low, high] = wheel.motor.usable_voltage(speed);
+      wheel.driver.update(wheel.link.left ? setpoints.left : setpoints.right, speed, low, high);
+      speed_gain = wheel.driver.speed_gain();
+    }
+    torque = wheel.motor.step(wheel.driver.voltage(), speed, dt);
+  } else {
+    torque = wheel.motor.step(wheel.link.left ? voltage_cmd_l : voltage_cmd_r, speed, dt);
+  }
+  if (slope != nullptr) {
+    *slope = wheel.motor.torque_speed_slope() + wheel.motor.torque_voltage_slope() * speed_gain;
+  }
+  return torque;
+}
+
 void PhysicsPlant::Impl::apply_actuation() {
   btMultiBody& body = robot->body();
   const double dt = world.physics().dt;
   const bool driver_update = step_count % driver_steps == 0;
   for (DrivenWheel& wheel : wheels) {
     const double w = forward_speed(wheel);
-    double torque = 0.0;
-    double speed_gain = 0.0;  // dV/dw of this step's driver update [V s/rad]
-    switch (actuation) {
-      case Actuation::kWheelSpeed: {
-        if (driver_update) {
-          const auto [low, high] = wheel.motor.usable_voltage(w);
-          wheel.driver.update(wheel.link.left ? setpoints.left : setpoints.right, w, low, high);
-          speed_gain = wheel.driver.speed_gain();
-        }
-        torque = wheel.motor.step(wheel.driver.voltage(), w, dt);
-        break;
-      }
-      case Actuation::kVoltage:
-        torque = wheel.motor.step(wheel.link.left ? voltage_cmd_l : voltage_cmd_r, w, dt);
-        break;
-      case Actuation::kTorque:
-        torque = wheel.link.left ? torque_cmd_l : torque_cmd_r;
-        break;
-    }
+    double torque = wheel.link.left ? torque_cmd_l : torque_cmd_r;
     if (actuation != Actuation::kTorque) {
-      // Linearly implicit coupling: the motor and driver act as a damper D on the wheel
-      // (tau = a - D w). Applied explicitly, a stiff damper on a light wheel flips its
-      // speed every step once D dt / J > 2; evaluated at the end of the step instead,
-      // tau = (a - D w_k) / (1 + D dt / J), stable for any dt and any D, and equal to the
-      // explicit torque as D dt / J -> 0 (the paper robot: D dt / J ~ 1e-4).
-      const double damping =
-          -(wheel.motor.torque_speed_slope() + wheel.motor.torque_voltage_slope() * speed_gain);
-      torque /= 1.0 + std::max(0.0, damping) * dt / wheel.inertia;
+      // Implicit coupling. The motor and driver act on the wheel as a stiff, saturating
+      // damper tau = f(w); applied explicitly (f(w_k) held over the step) it flips a light
+      // wheel's speed every step once -f' dt / J > 2 (a 1 kg robot's 2e-5 kg m^2 wheel on
+      // the paper's motors: -f' dt / J ~ 600). Instead the torque solves
+      //   tau = f(w_k + tau dt / J),  J: the wheel's own inertia about its axle,
+      // i.e. f is evaluated at the speed the wheel would reach by the end of the step
+      // (implicit Euler on the wheel alone; a wheel on the ground carries more inertia and
+      // moves less, so this never overshoots). g(tau) = tau - f(w_k + tau dt / J) is
+      // increasing (f' <= 0), so the root is unique: safeguarded Newton from the explicit
+      // torque, inside a bracket that |f| <= M bounds. The motor and driver then advance
+      // once, at that speed. On the paper robot -f' dt / J ~ 1e-4: the root is the
+      // explicit torque to 1e-4 relative.
+      const double c = dt / wheel.inertia;  // [rad/s per N m]
+      const auto g = [&](double tau, double* derivative) {
+        DrivenWheel trial = wheel;  // the motor and driver are small values: try on a copy
+        double slope = 0.0;
+        const double value = tau - drive_torque(trial, w + c * tau, driver_update, &slope);
+        if (derivative != nullptr) *derivative = 1.0 - slope * c;
+        return value;
+      };
+      double derivative = 1.0;
+      double tau = -g(0.0, &derivative) / derivative;  // Newton from 0: the linear implicit
+      const double bound = wheel.torque_bound + wheel.viscous * std::abs(w) + 1e-12;
+      double low = -bound, high = bound;
+      for (int iteration = 0; iteration < 60; ++iteration) {
+        const double value = g(tau, &derivative);
+        if (std::abs(value) <= 1e-12 * (std::abs(tau) + 1e-9)) break;
+        (value > 0.0 ? high : low) = tau;
+        double next = tau - value / derivative;
+        if (!(next > low && next < high)) next = 0.5 * (low + high);  // keep to the bracket
+        tau = next;
+      }
+      torque = drive_torque(wheel, w + c * tau, driver_update, nullptr);
     }
     wheel.applied_torque = torque;
     body.addJointTorque(wheel.link.link, wheel.link.sign * torque);
