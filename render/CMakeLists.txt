@@ -4,6 +4,8 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# stb_image (Debian libstb-dev), header-only: texture_image.cc compiles its decoder.
+find_path(STB_IMAGE_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 add_library(wmr_render
   camera.cc
@@ -16,6 +18,7 @@ add_library(wmr_render
   robot_visuals.cc
   scene_renderer.cc
   text_painter.cc
+  texture_image.cc
   triangle_mesh.cc
   video_encoder.cc)
 add_library(wmr::render ALIAS wmr_render)

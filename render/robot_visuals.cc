@@ -67,21 +67,21 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
     const urdf::Link& link = *order[i];
     for (const urdf::VisualSharedPtr& visual : link.visual_array) {
       if (!visual || !visual->geometry) continue;
-      VisualPart part;
-      part.link = static_cast<int>(i);
-      part.link_to_visual = to_isometry(visual->origin);
-      std::optional<Eigen::Vector4f> mesh_colour;
+      std::vector<MeshSurface> surfaces;  // of a <mesh>; one untextured for a primitive
+      const auto add_primitive = [&surfaces](TriangleMesh mesh) {
+        surfaces.emplace_back().mesh = std::move(mesh);
+      };
       bool marked_cylinder = false;
       double cylinder_radius = 0, cylinder_length = 0;
       switch (visual->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& box = static_cast<const urdf::Box&>(*visual->geometry);
-          part.mesh = make_box_mesh(Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z));
+          add_primitive(make_box_mesh(Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z)));
           break;
         }
         case urdf::Geometry::CYLINDER: {
           const auto& cylinder = static_cast<const urdf::Cylinder&>(*visual->geometry);
-          part.mesh = make_cylinder_mesh(cylinder.radius, cylinder.length, 40);
+          add_primitive(make_cylinder_mesh(cylinder.radius, cylinder.length, 40));
           marked_cylinder = turns[i];
           cylinder_radius = cylinder.radius;
           cylinder_length = cylinder.length;
@@ -89,7 +89,7 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
         }
         case urdf::Geometry::SPHERE: {
           const auto& sphere = static_cast<const urdf::Sphere&>(*visual->geometry);
-          part.mesh = make_sphere_mesh(sphere.radius, 24, 12);
+          add_primitive(make_sphere_mesh(sphere.radius, 24, 12));
           break;
         }
         case urdf::Geometry::MESH: {
@@ -97,30 +97,36 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
           // Resolved and read at load (RobotModel::meshes); drawn from the same file.
           const std::filesystem::path& file = model.mesh(link.name, mesh.filename).file;
           try {
-            LoadedMesh loaded =
-                load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
-            part.mesh = std::move(loaded.mesh);
-            mesh_colour = loaded.colour;
+            surfaces =
+                load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)).surfaces;
           } catch (const RenderError& e) {
             throw RenderError(model.source.string() + ": link " + link.name + ": " + e.what());
           }
           break;
         }
       }
-      if (visual->material) {
-        const urdf::Color& c = visual->material->color;
-        part.colour = Eigen::Vector4f(c.r, c.g, c.b, c.a);
-      } else if (mesh_colour) {
-        part.colour = *mesh_colour;
-      }
-      if (marked_cylinder) {
-        VisualPart marker = part;
-        marker.mesh = make_cylinder_marker_mesh(cylinder_radius, cylinder_length);
-        marker.colour = contrasting(part.colour);
-        parts_.push_back(std::move(part));
-        parts_.push_back(std::move(marker));
-      } else {
-        parts_.push_back(std::move(part));
+      for (MeshSurface& surface : surfaces) {
+        VisualPart part;
+        part.link = static_cast<int>(i);
+        part.link_to_visual = to_isometry(visual->origin);
+        part.mesh = std::move(surface.mesh);
+        part.texture = std::move(surface.texture);
+        part.texture_file = std::move(surface.texture_file);
+        if (visual->material) {
+          const urdf::Color& c = visual->material->color;
+          part.colour = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+        } else if (surface.colour) {
+          part.colour = *surface.colour;
+        }
+        if (marked_cylinder) {
+          VisualPart marker = part;
+          marker.mesh = make_cylinder_marker_mesh(cylinder_radius, cylinder_length);
+          marker.colour = contrasting(part.colour);
+          parts_.push_back(std::move(part));
+          parts_.push_back(std::move(marker));
+        } else {
+          parts_.push_back(std::move(part));
+        }
       }
     }
   }

@@ -1,33 +1,42 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "controller/pose.h"
+#include "render/texture_image.h"
 #include "render/triangle_mesh.h"
 #include "sim/bullet/robot_model.h"
 
 namespace wmr {
 
-/// One URDF <visual>: its triangles in the visual's frame and its colour.
+/// One URDF <visual>, or one material's surface of its mesh: its triangles in the
+/// visual's frame, its colour and, for a textured surface, its texture.
 struct VisualPart {
   int link{0};                                                      // index into link_poses()
   Eigen::Isometry3d link_to_visual{Eigen::Isometry3d::Identity()};  // the <origin>
-  TriangleMesh mesh;
+  TriangleMesh mesh;                               // textured exactly when `texture` is set
   Eigen::Vector4f colour{0.6f, 0.6f, 0.6f, 1.0f};  // linear RGBA in [0, 1]
+  std::shared_ptr<const TextureImage> texture;     // drawn lit, instead of `colour`
+  std::filesystem::path texture_file;              // where it came from ("" when embedded)
 };
 
 /// The robot as drawn: every <visual> of the URDF (meshes through assimp, boxes,
 /// cylinders and spheres tessellated) and the kinematic tree that places them.
 ///
-/// Colour: the <visual>'s URDF material, else the mesh file's own, else grey. Meshes are
-/// the files RobotModel resolved at load (package://, file://, relative paths).
+/// Colour: the <visual>'s URDF material, else the mesh file's own (per material), else
+/// grey. A mesh material's diffuse texture is drawn whatever the URDF material says, as
+/// RViz keeps a mesh's own materials (load_mesh). Meshes are the files RobotModel
+/// resolved at load (package://, file://, relative paths).
 /// A <cylinder> on a link that a revolute or continuous joint turns gets a radial
 /// marker strip in a contrasting colour, so that its rotation can be seen.
 class RobotVisuals {
  public:
-  /// Throws RenderError naming the link and file when a mesh cannot be loaded.
+  /// Throws RenderError naming the URDF, the link and the file when a mesh or its
+  /// texture cannot be loaded.
   explicit RobotVisuals(const RobotModel& model);
 
   const std::vector<VisualPart>& parts() const { return parts_; }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 
 #include "render/triangle_mesh.h"
@@ -26,11 +27,34 @@ unsigned compile_mesh(const TriangleMesh& mesh) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
   glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+  if (mesh.textured()) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, mesh.texcoords.data());
+  }
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.corner_count()));
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glEndList();
   return list;
+}
+
+// A GL texture of `image`: repeating (as Collada and OBJ texture coordinates may),
+// trilinear over generated mipmaps so that a distant texture does not shimmer.
+unsigned upload_texture(const TextureImage& image) {
+  unsigned texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               image.rgba.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
 }
 
 // A line strip on the plane z = `z` through the (x, y) pairs `xy`.
@@ -102,7 +126,19 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
   glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 
-  for (const VisualPart& part : robot_.parts()) part_lists_.push_back(compile_mesh(part.mesh));
+  // Texture colour times the lighting; one GL texture per image, shared by its parts.
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  std::map<const TextureImage*, unsigned> uploaded;
+  for (const VisualPart& part : robot_.parts()) {
+    part_lists_.push_back(compile_mesh(part.mesh));
+    unsigned texture = 0;
+    if (part.texture) {
+      auto [found, added] = uploaded.emplace(part.texture.get(), 0u);
+      if (added) found->second = upload_texture(*part.texture);
+      texture = found->second;
+    }
+    part_textures_.push_back(texture);
+  }
   marker_list_ = compile_mesh(make_sphere_mesh(0.05, 16, 8));
 
   // Ground layers, back to front: plane, patches, grid, reference path.
@@ -230,8 +266,15 @@ const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail
         (links[static_cast<std::size_t>(part.link)] * part.link_to_visual).matrix();
     glPushMatrix();
     glMultMatrixd(pose.data());
-    glColor4fv(part.colour.data());
+    if (part_textures_[i] != 0) {
+      glColor4f(1.0f, 1.0f, 1.0f, 1.0f);  // lit white, modulated by the texture
+      glBindTexture(GL_TEXTURE_2D, part_textures_[i]);
+      glEnable(GL_TEXTURE_2D);
+    } else {
+      glColor4fv(part.colour.data());
+    }
     glCallList(part_lists_[i]);
+    glDisable(GL_TEXTURE_2D);
     glPopMatrix();
   }
   glDisable(GL_LIGHTING);

@@ -81,9 +81,10 @@ class SceneRenderer {
   RobotVisuals robot_;
   TextPainter text_;
   GroundBounds path_bounds_;
-  std::vector<unsigned> part_lists_;  // one GL display list per robot visual part
-  unsigned ground_list_{0};           // ground, patches, grid and reference path
-  unsigned marker_list_{0};           // the reference-point marker at the origin
+  std::vector<unsigned> part_lists_;     // one GL display list per robot visual part
+  std::vector<unsigned> part_textures_;  // its GL texture, 0 when untextured
+  unsigned ground_list_{0};              // ground, patches, grid and reference path
+  unsigned marker_list_{0};              // the reference-point marker at the origin
   RgbImage image_;
 };
 

@@ -32,6 +32,13 @@ void TriangleMesh::add_corner(const Eigen::Vector3d& position, const Eigen::Vect
   }
 }
 
+void TriangleMesh::add_corner(const Eigen::Vector3d& position, const Eigen::Vector3d& normal,
+                              const Eigen::Vector2d& texcoord) {
+  add_corner(position, normal);
+  texcoords.push_back(static_cast<float>(texcoord.x()));
+  texcoords.push_back(static_cast<float>(texcoord.y()));
+}
+
 void TriangleMesh::append(const TriangleMesh& other, const Eigen::Isometry3d& pose) {
   for (std::size_t i = 0; i < other.corner_count(); ++i) {
     const Eigen::Vector3d p(other.positions[3 * i], other.positions[3 * i + 1],
@@ -40,6 +47,7 @@ void TriangleMesh::append(const TriangleMesh& other, const Eigen::Isometry3d& po
                             other.normals[3 * i + 2]);
     add_corner(pose * p, pose.linear() * n);
   }
+  texcoords.insert(texcoords.end(), other.texcoords.begin(), other.texcoords.end());
 }
 
 TriangleMesh make_box_mesh(const Eigen::Vector3d& size) {

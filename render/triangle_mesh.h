@@ -6,14 +6,24 @@
 namespace wmr {
 
 /// A triangle soup ready for glDrawArrays: three corners per triangle, each with a
-/// unit normal. Lengths in metres, in the frame of the shape that made it.
+/// unit normal and, on a textured mesh, texture coordinates. Lengths in metres, in the
+/// frame of the shape that made it.
+///
+/// Invariant: texcoords is empty (untextured) or holds two floats per corner.
 struct TriangleMesh {
   std::vector<float> positions;  // x, y, z per corner [m]
   std::vector<float> normals;    // x, y, z per corner, unit length
+  std::vector<float> texcoords;  // s, t per corner: s to the right, t down from the
+                                 // texture's top row (TextureImage's order), 1 = one image
 
   std::size_t corner_count() const { return positions.size() / 3; }
+  bool textured() const { return !texcoords.empty(); }
   void add_corner(const Eigen::Vector3d& position, const Eigen::Vector3d& normal);
-  /// Appends `other` transformed by `pose` (normals rotated only).
+  /// A corner of a textured mesh. REQUIRES: every corner so far was added this way.
+  void add_corner(const Eigen::Vector3d& position, const Eigen::Vector3d& normal,
+                  const Eigen::Vector2d& texcoord);
+  /// Appends `other` transformed by `pose` (normals rotated only). REQUIRES: both
+  /// textured or both not, unless this mesh is empty.
   void append(const TriangleMesh& other, const Eigen::Isometry3d& pose);
 };
 
