@@ -20,7 +20,8 @@ add_library(wmr_render
   text_painter.cc
   texture_image.cc
   triangle_mesh.cc
-  video_encoder.cc)
+  video_encoder.cc
+  view_scale.cc)
 add_library(wmr::render ALIAS wmr_render)
 target_include_directories(wmr_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_render PUBLIC cxx_std_20)

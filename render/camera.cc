@@ -61,14 +61,15 @@ CameraView look_at_camera(const Eigen::Vector3d& eye, const Eigen::Vector3d& tar
   return {look_at(eye, target, Eigen::Vector3d::UnitZ()), perspective(fov_y, aspect, 0.05, 200.0)};
 }
 
-CameraView follow_camera(const Pose2& robot, double aspect) {
+CameraView follow_camera(const Pose2& robot, double aspect, double scale) {
   const Eigen::Vector3d position(robot.x, robot.y, 0.0);
   const Eigen::Vector3d heading(std::cos(robot.theta), std::sin(robot.theta), 0.0);
   const Eigen::Vector3d right(std::sin(robot.theta), -std::cos(robot.theta), 0.0);
   // Behind and to the right: the right wheel's spokes and marker stay in view.
-  return look_at_camera(position - 2.4 * heading + 1.2 * right + Eigen::Vector3d(0, 0, 1.6),
-                        position + 0.8 * heading + Eigen::Vector3d(0, 0, 0.1), kFieldOfView,
-                        aspect);
+  return look_at_camera(position - (2.4 * scale) * heading + (1.2 * scale) * right +
+                            Eigen::Vector3d(0, 0, 1.6 * scale),
+                        position + (0.8 * scale) * heading + Eigen::Vector3d(0, 0, 0.1 * scale),
+                        kFieldOfView, aspect);
 }
 
 CameraView top_camera(const GroundBounds& bounds, double aspect) {

@@ -31,9 +31,11 @@ struct CameraView {
 CameraView look_at_camera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, double fov_y,
                           double aspect);
 
-/// The chase camera: 2.4 m behind the robot, 1.2 m to its right and 1.6 m up,
-/// looking at a point 0.8 m ahead of it, turning with its heading.
-CameraView follow_camera(const Pose2& robot, double aspect);
+/// The chase camera, turning with the robot's heading: 2.4 s m behind it, 1.2 s m to its
+/// right and 1.6 s m up, looking at a point 0.8 s m ahead of it and 0.1 s m up, where s
+/// is the robot's size relative to the paper robot (ViewScale::ratio, > 0), so that
+/// any robot fills the frame as the paper robot (s = 1) does.
+CameraView follow_camera(const Pose2& robot, double aspect, double scale = 1.0);
 
 /// Straight down, orthographic, world x to the right and y up in the image, showing
 /// all of `bounds` (centred, the shorter side padded to the image's aspect).

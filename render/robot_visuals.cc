@@ -130,6 +130,16 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
       }
     }
   }
+
+  const std::vector<Eigen::Isometry3d> rest = link_poses(Pose2{}, 0.0, 0.0);
+  for (const VisualPart& part : parts_) {
+    const Eigen::Isometry3d pose = rest[static_cast<std::size_t>(part.link)] * part.link_to_visual;
+    for (std::size_t c = 0; c < part.mesh.corner_count(); ++c) {
+      const Eigen::Vector3d p(part.mesh.positions[3 * c], part.mesh.positions[3 * c + 1],
+                              part.mesh.positions[3 * c + 2]);
+      rest_bounds_.extend(pose * p);
+    }
+  }
 }
 
 std::vector<Eigen::Isometry3d> RobotVisuals::link_poses(const Pose2& pose, double wheel_angle_l,

@@ -49,6 +49,10 @@ class RobotVisuals {
 
   double base_height() const { return base_height_; }  // base_link above the ground [m]
 
+  /// The box around every visual's triangles with the robot at rest: axle centre at the
+  /// origin, heading +x, every joint at 0 [m].
+  const Eigen::AlignedBox3d& rest_bounds() const { return rest_bounds_; }
+
  private:
   struct LinkNode {
     int parent{-1};  // index of the parent link, -1 for the root; parents come first
@@ -62,6 +66,7 @@ class RobotVisuals {
   std::vector<VisualPart> parts_;
   Eigen::Vector3d axle_centre_{Eigen::Vector3d::Zero()};  // in the root link frame [m]
   double base_height_{0.0};
+  Eigen::AlignedBox3d rest_bounds_;
 };
 
 }  // namespace wmr

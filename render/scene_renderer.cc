@@ -16,7 +16,6 @@ namespace {
 // Heights of the ground layers [m]; they are drawn in order without depth testing,
 // so these only matter for how they sit under the robot in perspective.
 constexpr double kTrailHeight = 0.004;
-constexpr double kMarkerHeight = 0.30;  // reference-point ball above the ground [m]
 
 void gl_colour(Rgb8 c) { glColor3ub(c[0], c[1], c[2]); }
 
@@ -89,6 +88,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
     : scenario_(scenario),
       context_(std::move(context)),
       robot_(scenario.robot),
+      view_(wmr::view_scale(scenario.robot.track_width, robot_.rest_bounds())),
       text_(std::max(11, context_->height() / 30)) {
   // The reference path over the whole run, and the ground it covers.
   const std::unique_ptr<ReferenceTrajectory> reference =
@@ -106,7 +106,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
          std::max(b.y_max, p.y)};
     if (clamped >= scenario.duration) break;
   }
-  const double margin = 0.6;  // [m] a robot footprint beyond the path
+  const double margin = view_.ground_margin();  // a robot footprint beyond the path
   path_bounds_ = {b.x_min - margin, b.x_max + margin, b.y_min - margin, b.y_max + margin};
 
   context_->make_current();
@@ -139,7 +139,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
     }
     part_textures_.push_back(texture);
   }
-  marker_list_ = compile_mesh(make_sphere_mesh(0.05, 16, 8));
+  marker_list_ = compile_mesh(make_sphere_mesh(view_.marker_radius(), 16, 8));
 
   // Ground layers, back to front: plane, patches, grid, reference path.
   const double x0 = std::floor(path_bounds_.x_min) - 10, x1 = std::ceil(path_bounds_.x_max) + 10;
@@ -181,7 +181,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
   glDisable(GL_LINE_SMOOTH);
   glDisable(GL_BLEND);
   gl_colour(SceneColours::kReference);
-  glLineWidth(3.0f);
+  glLineWidth(view_.reference_path_width(scenario.render.camera));
   glEnable(GL_LINE_STIPPLE);
   glLineStipple(3, 0x3F3F);
   draw_polyline(path, kTrailHeight);
@@ -208,7 +208,7 @@ CameraView SceneRenderer::camera(const FrameState& state) const {
     case CameraMode::kFollow:
       break;
   }
-  return follow_camera(state.pose, aspect);
+  return follow_camera(state.pose, aspect, view_.ratio);
 }
 
 const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
@@ -237,10 +237,10 @@ const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail
   glDisable(GL_LINE_SMOOTH);
   glDisable(GL_BLEND);
   // Odometry thinner and on top: where it coincides with the truth, both still show.
-  glLineWidth(4.0f);
+  glLineWidth(view_.truth_trail_width(scenario_.render.camera));
   gl_colour(SceneColours::kTruth);
   draw_polyline(truth.points(), kTrailHeight);
-  glLineWidth(2.0f);
+  glLineWidth(view_.odometry_trail_width(scenario_.render.camera));
   gl_colour(SceneColours::kOdometry);
   draw_polyline(odometry.points(), kTrailHeight);
 
@@ -250,11 +250,11 @@ const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail
   gl_colour(SceneColours::kReference);
   glBegin(GL_LINES);
   glVertex3d(state.reference.x, state.reference.y, 0.0);
-  glVertex3d(state.reference.x, state.reference.y, kMarkerHeight);
+  glVertex3d(state.reference.x, state.reference.y, view_.marker_height());
   glEnd();
   glEnable(GL_LIGHTING);
   glPushMatrix();
-  glTranslated(state.reference.x, state.reference.y, kMarkerHeight);
+  glTranslated(state.reference.x, state.reference.y, view_.marker_height());
   glCallList(marker_list_);
   glPopMatrix();
 

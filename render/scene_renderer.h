@@ -11,6 +11,7 @@
 #include "render/rgb_image.h"
 #include "render/robot_visuals.h"
 #include "render/text_painter.h"
+#include "render/view_scale.h"
 #include "sim/scenario/scenario.h"
 
 namespace wmr {
@@ -47,7 +48,8 @@ Rgb8 friction_tint(double mu);
 ///   a marker at the current reference point, a legend naming the three colours;
 /// - the robot from its URDF visuals at the true pose, drive wheels at their angles;
 /// - an overlay: time, controller, mode, position error, v and w.
-/// Camera: the scenario's render.camera (follow, top or fixed).
+/// Camera: the scenario's render.camera (follow, top or fixed). The follow camera, the
+/// reference marker and the trails scale with the robot's size (ViewScale).
 ///
 /// Rendering is deterministic: one state and trails give the same image, byte for
 /// byte, on one machine. Not thread safe; the context must be current on the calling
@@ -71,6 +73,9 @@ class SceneRenderer {
   /// The ground the top camera frames: the reference path and initial pose with a margin.
   const GroundBounds& path_bounds() const { return path_bounds_; }
 
+  /// The robot's size and what scales with it.
+  const ViewScale& view_scale() const { return view_; }
+
   OffscreenGlContext& context() { return *context_; }
 
  private:
@@ -79,6 +84,7 @@ class SceneRenderer {
   const Scenario& scenario_;
   std::unique_ptr<OffscreenGlContext> context_;
   RobotVisuals robot_;
+  ViewScale view_;
   TextPainter text_;
   GroundBounds path_bounds_;
   std::vector<unsigned> part_lists_;     // one GL display list per robot visual part

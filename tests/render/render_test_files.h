@@ -213,6 +213,7 @@ inline void write_box_obj(const std::filesystem::path& dir, const std::string& o
 /// A differential-drive URDF in the paper robot's proportions scaled by `k`: a chassis
 /// 0.70 k x 0.44 k x 0.20 k m centred 0.12 k ahead of the axle (the `chassis` geometry
 /// element replaces its box when given), wheels of radius 0.085 k at y = +-0.252 k.
+/// Its size by view_scale's rule is 0.70 k m.
 inline std::string box_robot_urdf(double k, const std::string& chassis = "") {
   std::ostringstream u;
   const auto inertial = [&](double mass) {

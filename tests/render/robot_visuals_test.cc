@@ -1,6 +1,6 @@
 // Tests render/robot_visuals.h: a Z_UP Collada visual stays tall along z in its link
-// frame, a mesh's texture wins over the URDF colour, and mesh errors name the URDF and
-// the link.
+// frame, a mesh's texture wins over the URDF colour, mesh errors name the URDF and the
+// link, and the rest bounds of the paper robot.
 #include "render/robot_visuals.h"
 
 #include <gtest/gtest.h>
@@ -79,6 +79,21 @@ TEST_F(RobotVisualsTest, MissingTextureNamesTheUrdfLinkMeshAndTexture) {
                              "texture image \\(No such file or directory\\)")))
         << e.what();
   }
+}
+
+TEST_F(RobotVisualsTest, RestBoundsOfThePaperRobotSpanItsChassisAndWheels) {
+  const RobotModel model = load_robot_model(
+      std::filesystem::path(WMRSIM_SOURCE_DIR) / "robots" / "paper_wmr" / "paper_wmr.urdf", {});
+  const Eigen::AlignedBox3d& box = RobotVisuals(model).rest_bounds();
+  // Chassis shell 0.70 m long centred 0.12 m ahead of the axle; the wheel markers,
+  // proud of the tyres, reach y = +-(0.252 + 0.0215); the top (heading arrow) is
+  // 0.2205 + 0.002 m above the axle, which is 0.085 m up; the ground at z = 0.
+  EXPECT_NEAR(box.min().x(), -0.23, 1e-6);
+  EXPECT_NEAR(box.max().x(), 0.47, 1e-6);
+  EXPECT_NEAR(box.max().y(), 0.2735, 1e-6);
+  EXPECT_NEAR(box.min().y(), -0.2735, 1e-6);
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-3);
+  EXPECT_NEAR(box.max().z(), 0.085 + 0.2225, 1e-6);
 }
 
 }  // namespace
