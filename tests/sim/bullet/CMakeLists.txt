@@ -1,5 +1,6 @@
 wmr_add_test(dc_motor_test dc_motor_test.cc wmr::bullet)
 wmr_add_test(ground_world_test ground_world_test.cc wmr::bullet)
+wmr_add_test(mesh_locator_test mesh_locator_test.cc wmr::bullet)
 wmr_add_test(motor_sizing_test motor_sizing_test.cc wmr::bullet)
 wmr_add_test(physics_plant_determinism_test physics_plant_determinism_test.cc wmr::bullet)
 wmr_add_test(physics_plant_rest_test physics_plant_rest_test.cc wmr::bullet)
