@@ -6,6 +6,8 @@ wmr_add_test(physics_plant_determinism_test physics_plant_determinism_test.cc wm
 wmr_add_test(physics_plant_rest_test physics_plant_rest_test.cc wmr::bullet)
 wmr_add_test(physics_plant_rolling_test physics_plant_rolling_test.cc wmr::bullet)
 wmr_add_test(physics_plant_skid_test physics_plant_skid_test.cc wmr::bullet)
+# Sized motors come from plant_factory's motors_for, as a scenario without motors: gets them.
+wmr_add_test(physics_plant_small_robot_test physics_plant_small_robot_test.cc wmr::execution)
 wmr_add_test(physics_plant_straight_line_test physics_plant_straight_line_test.cc wmr::bullet)
 wmr_add_test(robot_model_conventions_test robot_model_conventions_test.cc wmr::bullet)
 wmr_add_test(robot_model_test robot_model_test.cc wmr::bullet)
