@@ -30,8 +30,11 @@ struct MotorSizingInput {
 ///    replaces it; one below w_max too, and then the robot cannot reach its command
 ///    limits (callers compare no_load_wheel_speed() with w_max and warn). Sets N.
 /// 2. Peak wheel torque tau_pk = N k_t I_max = min(0.9 mu m g r / n, URDF effort): 10 %
-///    under the traction limit, so a full set-point step does not spin the wheels (the
-///    paper default's 10 N m against 11.3 N m). Sets I_max.
+///    under the traction limit of an equal share of the weight (the paper default's 10 N m
+///    against 11.3 N m). Sets I_max. A robot whose wheels carry less than that share
+///    while it accelerates (weight moved onto a rear axle, m a h / L, or onto a caster) can
+///    still spin them briefly on a full step: measured, the skid steer's front wheels at
+///    slip 0.4 for 0.14 s on an 8 rad/s step, the mini robot's at 0.96 on 15 rad/s.
 /// 3. Stall current V / R = 4.8 I_max, the default's 48 A / 10 A: at w_max the back-EMF
 ///    takes V / 1.35 = 74 % of the supply and R I_max = V / 4.8 = 21 % stays below the
 ///    26 % left, so the full current-limited torque is there up to

@@ -152,9 +152,20 @@ void UrdfDocument::read_gazebo_friction() {
        gazebo = gazebo->NextSiblingElement("gazebo")) {
     const char* reference = gazebo->Attribute("reference");
     if (reference == nullptr) continue;  // a plugin block for the whole robot
-    // Gazebo classic writes <mu1> directly, SDF-style blocks nest it under <surface>.
+    // Gazebo classic writes <mu1> directly under <gazebo>; an SDF-style block nests it
+    // as <collision><surface><friction><ode><mu> (and <mu2>).
+    const auto sdf_ode = [&]() -> const tinyxml2::XMLElement* {
+      const tinyxml2::XMLElement* e = gazebo->FirstChildElement("collision");
+      for (const char* tag : {"surface", "friction", "ode"}) {
+        if (e != nullptr) e = e->FirstChildElement(tag);
+      }
+      return e;
+    }();
     const auto coefficient = [&](const char* tag) -> std::optional<double> {
       const tinyxml2::XMLElement* e = gazebo->FirstChildElement(tag);
+      if (e == nullptr && sdf_ode != nullptr) {
+        e = sdf_ode->FirstChildElement(std::string(tag) == "mu1" ? "mu" : tag);
+      }
       if (e == nullptr) return std::nullopt;
       // Older files write <mu1 value="..."/>.
       const char* text = e->GetText() ? e->GetText() : e->Attribute("value");

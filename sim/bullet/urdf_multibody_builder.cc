@@ -227,6 +227,7 @@ std::unique_ptr<btCollisionShape> make_hull(const RobotModel& robot, const Colli
                                                     full.getNumPoints(), sizeof(btVector3));
     hull->optimizeConvexHull();
     hull->setMargin(margin);
+    hull->recalcLocalAabb();  // the cached box was made with Bullet's default margin
     return hull;
   }
   btShapeHull simplified(&full);
@@ -234,6 +235,7 @@ std::unique_ptr<btCollisionShape> make_hull(const RobotModel& robot, const Colli
   auto hull = std::make_unique<btConvexHullShape>(&simplified.getVertexPointer()->getX(),
                                                   simplified.numVertices(), sizeof(btVector3));
   hull->setMargin(margin);
+  hull->recalcLocalAabb();
   return hull;
 }
 

@@ -139,8 +139,11 @@ TEST_F(WmrsimCli, UnwritableOutputFolder) {
 
 // Starts wmrsim with `args`, lets it run for `wait`, sends `signal`, returns the exit
 // status of the process.
-int run_and_signal(const std::vector<std::string>& args, std::chrono::milliseconds wait,
-                   int signal) {
+/// Starts wmrsim with `args`, waits until `started` exists (the run is past loading; at
+/// most 30 s, so a loaded machine cannot signal it during start-up) and then `wait`, and
+/// sends `signal`; returns the wait status.
+int run_and_signal(const std::vector<std::string>& args, const fs::path& started,
+                   std::chrono::milliseconds wait, int signal) {
   std::vector<std::string> argv_text{WMRSIM_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -152,6 +155,10 @@ int run_and_signal(const std::vector<std::string>& args, std::chrono::millisecon
   pid_t pid = 0;
   EXPECT_EQ(posix_spawn(&pid, WMRSIM_BINARY, &actions, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(started) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   std::this_thread::sleep_for(wait);
   kill(pid, signal);
   int status = 0;
@@ -168,7 +175,7 @@ TEST_F(WmrsimCli, SigtermWritesTheLogSoFarAndExits130) {
   for (const int signal : {SIGTERM, SIGINT}) {
     fs::remove_all(out);
     const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
-                                      std::chrono::milliseconds(700), signal);
+                                      out / ".log.csv.tmp", std::chrono::milliseconds(300), signal);
     ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
     EXPECT_EQ(WEXITSTATUS(status), 130);
     const std::string summary = slurp(out / "summary.json");
@@ -185,7 +192,7 @@ TEST_F(WmrsimCli, KillNineLeavesNoPartialFileUnderAFinalName) {
   const fs::path scenario = write_scenario("long.yaml", text);
   const fs::path out = dir_ / "killed";
   const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
-                                    std::chrono::milliseconds(500), SIGKILL);
+                                    out / ".log.csv.tmp", std::chrono::milliseconds(200), SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_FALSE(fs::exists(out / "log.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
