@@ -1,6 +1,7 @@
 # The stepping loop and what it feeds: encoders, odometry, divergence, metrics and
 # expectations. No YAML, no Bullet.
 add_library(wmr_run
+  command_channel.cc
   divergence_monitor.cc
   encoder_model.cc
   expectations.cc

@@ -5,6 +5,7 @@
 
 #include "controller/command_limits.h"
 #include "controller/pose.h"
+#include "sim/run/command_channel.h"
 #include "sim/run/encoder_model.h"
 #include "sim/run/metrics.h"
 
@@ -26,7 +27,8 @@ struct RunConfig {
   Pose2 initial_pose;                       // where odometry starts [m, m, rad]
   FeedbackSource feedback{FeedbackSource::kOdometry};
   EncoderConfig encoders;
-  std::uint64_t seed{0};  // seeds the encoders' fault streams
+  CommunicationConfig communication;  // delay and loss between controller and drivers
+  std::uint64_t seed{0};              // seeds the encoders' fault streams and the command losses
 };
 
 /// Physics steps in the duration: round(duration / dt).

@@ -12,6 +12,16 @@ EncoderModel make_encoder(const EncoderConfig& config, std::uint64_t seed, doubl
   return EncoderModel(counts, config.noise_counts, config.missed_count_probability, seed, angle);
 }
 
+/// An independent stream for the command channel from the run's seed (splitmix64 of the
+/// seed and a tag, so it shares no state with the encoders' seed * 2 + 1, seed * 2 + 2).
+std::uint64_t channel_seed(std::uint64_t seed) {
+  std::uint64_t z = seed ^ 0x636f6d6d616e6473ULL;  // "commands"
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
 
 const char* to_string(RunStatus status) {
@@ -48,6 +58,7 @@ Simulation::Simulation(const RunConfig& config, std::unique_ptr<Plant> plant,
       odometry_(make_encoder(config.encoders, config.seed * 2 + 1, plant_->state().wheel_angle_l),
                 make_encoder(config.encoders, config.seed * 2 + 2, plant_->state().wheel_angle_r),
                 drive_, config.initial_pose, plant_->state()),
+      channel_(config.communication, config.dt, channel_seed(config.seed)),
       divergence_(config.dt),
       total_steps_(total_steps(config)),
       control_every_(steps_per_control_period(config)) {}
@@ -75,7 +86,7 @@ void Simulation::command(const ControllerOutput& control) {
   record_.command = drive_.body_velocity(record_.setpoints);
   record_.saturated = std::abs(record_.command.v - record_.control.command.v) > 1e-12 ||
                       std::abs(record_.command.w - record_.control.command.w) > 1e-12;
-  plant_->set_wheel_speed_setpoints(record_.setpoints);
+  channel_.send(step_, record_.setpoints);
   record_.control_tick = true;
   observed_ = false;
   finish_step();
@@ -131,6 +142,9 @@ bool Simulation::advance() {
 }
 
 void Simulation::finish_step() {
+  if (const std::optional<WheelSpeeds> arrived = channel_.receive(step_)) {
+    plant_->set_wheel_speed_setpoints(*arrived);
+  }
   for (RunObserver* observer : observers_) observer->on_step(record_);
   plant_->step();
   ++step_;

@@ -11,6 +11,7 @@
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
 #include "sim/plant/plant.h"
+#include "sim/run/command_channel.h"
 #include "sim/run/divergence_monitor.h"
 #include "sim/run/odometry_estimator.h"
 #include "sim/run/run_config.h"
@@ -102,6 +103,7 @@ class Simulation {
   DifferentialDrive drive_;
   double wheel_speed_limit_;  // [rad/s]
   OdometryEstimator odometry_;
+  CommandChannel channel_;
   DivergenceMonitor divergence_;
   long total_steps_;
   long control_every_;

@@ -17,6 +17,7 @@ RunConfig run_config(const Scenario& scenario) {
   config.initial_pose = scenario.initial_pose;
   config.feedback = scenario.feedback;
   config.encoders = scenario.encoders;
+  config.communication = scenario.communication;
   config.seed = scenario.seed;
   return config;
 }

@@ -95,6 +95,7 @@ struct Scenario {
   ControllerConfig controller;
   FeedbackSource feedback{FeedbackSource::kOdometry};
   EncoderConfig encoders;
+  CommunicationConfig communication;
   LogConfig log;
   RenderConfig render;
   MetricsConfig metrics;

@@ -350,6 +350,19 @@ const StructSchema<EncoderConfig>& encoders_schema() {
   return schema;
 }
 
+const StructSchema<CommunicationConfig>& communication_schema() {
+  using C = CommunicationConfig;
+  static const auto schema =
+      StructSchema<C>(
+          "communication",
+          "the link from the controller to the wheel drivers (sim/run/command_channel.h)")
+          .number("delay", &C::delay, Bound::kNonNegative, "s",
+                  "transport delay of every command, a multiple of physics.dt")
+          .number("drop_probability", &C::drop_probability, Bound::kProbability, "-",
+                  "chance that a command is lost (seeded; the drivers hold the last one), < 1");
+  return schema;
+}
+
 const StructSchema<LogConfig>& log_schema() {
   static const auto schema =
       StructSchema<LogConfig>("log", "what log.csv holds")
@@ -463,6 +476,21 @@ const StructSchema<Scenario>& scenario_root_schema() {
                   "ground_truth in kinematic mode, odometry in physics mode")
           .section(section_key("encoders", "encoders", "wheel encoders"), &Scenario::encoders,
                    &encoders_schema)
+          .custom(section_key("communication", "communication",
+                              "delay and loss of commands on their way to the drivers"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    communication_schema().read(node, file, s.communication);
+                    const double ratio = s.communication.delay / s.physics.dt;
+                    if (std::abs(ratio - std::round(ratio)) > 1e-6 * std::max(1.0, ratio)) {
+                      throw_at(file, node["delay"], path + ".delay",
+                               "must be a multiple of physics.dt = " + readable_text(s.physics.dt));
+                    }
+                    if (!(s.communication.drop_probability < 1.0)) {
+                      throw_at(file, node["drop_probability"], path + ".drop_probability",
+                               "must be < 1 (a link that loses every command)");
+                    }
+                  })
           .section(section_key("log", "log", "log.csv"), &Scenario::log, &log_schema)
           .section(section_key("render", "render", "frames and video"), &Scenario::render,
                    &render_schema)

@@ -19,6 +19,7 @@ const StructSchema<LogConfig>& log_schema();
 const StructSchema<RenderConfig>& render_schema();
 const StructSchema<MetricsConfig>& metrics_schema();
 const StructSchema<DriveJointNames>& drive_joints_schema();
+const StructSchema<CommunicationConfig>& communication_schema();
 
 /// The keys of `trajectory` and `controller` besides the registered parameters.
 SectionDoc trajectory_section_doc();

@@ -48,9 +48,10 @@ std::vector<SectionDoc> scenario_schema() {
     sections.push_back(s);
   }
   sections.push_back(controller_parameters_section_doc());
-  for (const SectionDoc& s : {controller_limits_schema().doc(), encoders_schema().doc(),
-                              log_schema().doc(), render_schema().doc(), metrics_schema().doc(),
-                              expect_section_doc(), drive_joints_schema().doc()}) {
+  for (const SectionDoc& s :
+       {controller_limits_schema().doc(), encoders_schema().doc(), log_schema().doc(),
+        render_schema().doc(), metrics_schema().doc(), expect_section_doc(),
+        drive_joints_schema().doc(), communication_schema().doc()}) {
     sections.push_back(s);
   }
   return sections;
