@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -86,8 +87,9 @@ struct PhysicsPlant::Impl {
 
   // Declared before `robot`: the world outlives the bodies in it.
   GroundWorld world;
-  double wheel_radius;    // [m]
-  btVector3 axle_centre;  // in the root link frame [m]
+  double wheel_radius;                // nominal [m]
+  std::array<double, 2> true_radius;  // left, right as simulated (uncertainty) [m]
+  btVector3 axle_centre;              // in the root link frame [m]
   std::unique_ptr<UrdfMultibody> robot;
   std::vector<DrivenWheel> wheels;
   long driver_steps{1};  // physics steps per driver update
@@ -109,6 +111,8 @@ struct PhysicsPlant::Impl {
 PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options)
     : world(config.physics),
       wheel_radius(config.robot.wheel_radius),
+      true_radius{config.robot.wheel_radius * config.uncertainty.wheel_radius_scale[0],
+                  config.robot.wheel_radius * config.uncertainty.wheel_radius_scale[1]},
       axle_centre(config.robot.axle_centre.x(), config.robot.axle_centre.y(),
                   config.robot.axle_centre.z()) {
   if (!(wheel_radius > 0.0)) {
@@ -117,6 +121,7 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
   }
   MultibodyBuildOptions build = options;
   for (const auto& [link, mu] : config.physics.link_friction) build.link_friction[link] = mu;
+  build.uncertainty = config.uncertainty;
   robot = std::make_unique<UrdfMultibody>(config.robot, config.payload, btTransform::getIdentity(),
                                           build, world.world());
   const btMultiBody& body = robot->body();
@@ -239,7 +244,8 @@ void PhysicsPlant::Impl::set_initial_velocity(const BodyVelocity& velocity) {
   for (const DrivenWheel& wheel : wheels) {
     const btVector3 pivot = robot->joint_pivot_in_base(wheel.link.link);
     const double rolling = velocity.v - velocity.w * (pivot.y() - axle_centre.y());
-    body.setJointVel(wheel.link.link, wheel.link.sign * rolling / wheel_radius);
+    body.setJointVel(wheel.link.link,
+                     wheel.link.sign * rolling / true_radius[wheel.link.left ? 0 : 1]);
   }
   // Swivels trail along their pivot's velocity (body frame: v - w p_y, w p_x).
   for (int link = 0; link < body.getNumLinks(); ++link) {
@@ -365,7 +371,7 @@ void PhysicsPlant::Impl::update_state() {
   for (const DrivenWheel& wheel : wheels) {
     Side& side = wheel.link.left ? left : right;
     const double speed = forward_speed(wheel);
-    const double rolling = wheel_radius * speed;
+    const double rolling = true_radius[wheel.link.left ? 0 : 1] * speed;
     const double ground = velocity_of(robot->joint_pivot_in_base(wheel.link.link)).dot(x_axis);
     side.angle += wheel.link.sign * body.getJointPos(wheel.link.link);
     side.speed += speed;

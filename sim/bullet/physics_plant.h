@@ -20,6 +20,7 @@ struct PhysicsPlantConfig {
   std::optional<PayloadConfig> payload;  // extra mass on the chassis
   Pose2 initial_pose;                    // axle centre on the ground at t = 0 [m, m, rad]
   BodyVelocity initial_velocity;         // at t = 0 [m/s, rad/s]
+  UncertaintyConfig uncertainty{};       // the simulated robot's deviation from the URDF
 };
 
 /// The robot in Bullet: a btMultiBody from the URDF on a ground plane with friction

@@ -40,6 +40,7 @@ struct CollisionPart {
   std::string link;      // the URDF link it belongs to (merged bodies hold several)
   double friction{1.0};  // robot side's coefficient [-]
   Isometry3d wheel_in_body{Isometry3d::Identity()};  // drive wheel: its link frame
+  double radius_scale{1.0};                          // drive wheel: true / nominal contact radius
 };
 
 // One Bullet body (the base or a link): a URDF link with its fixed descendants merged.
@@ -105,8 +106,9 @@ class Planner {
       Matrix3d local;
       local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       const Matrix3d& r = inertial_in_body.linear();
+      const double scale = options_.uncertainty.mass_scale;
       plans_[index].masses.push_back(
-          {in.mass, inertial_in_body.translation(), r * local * r.transpose()});
+          {scale * in.mass, inertial_in_body.translation(), scale * (r * local * r.transpose())});
     }
     const bool drive_wheel = link_is_drive_wheel(link);
     double friction = options_.collider_friction;
@@ -124,11 +126,13 @@ class Planner {
         given != options_.link_friction.end()) {
       friction = given->second;
     }
+    const double radius_scale =
+        drive_wheel ? options_.uncertainty.wheel_radius_scale[is_left_wheel(link) ? 0 : 1] : 1.0;
     for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
-      plans_[index].collisions.push_back({collision->geometry,
-                                          link_in_body * to_isometry(collision->origin),
-                                          drive_wheel, link.name, friction, link_in_body});
+      plans_[index].collisions.push_back(
+          {collision->geometry, link_in_body * to_isometry(collision->origin), drive_wheel,
+           link.name, friction, link_in_body, radius_scale});
     }
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = robot_.urdf->getLink(joint->child_link_name);
@@ -143,6 +147,14 @@ class Planner {
         plan.parent = body;
         plan.joint = joint;
         plan.joint_in_parent_body = joint_in_body;
+        if (body == 0 && link_is_drive_wheel(*child)) {
+          // A true track differing from the URDF's: the joint moves sideways about the
+          // axle centre (body 0's frame is the root link's).
+          const double centre = robot_.axle_centre.y();
+          const double y = plan.joint_in_parent_body.translation().y();
+          plan.joint_in_parent_body.translation().y() =
+              centre + options_.uncertainty.track_width_scale * (y - centre);
+        }
         plans_.push_back(std::move(plan));
         collect(*child, static_cast<int>(plans_.size()) - 1, Isometry3d::Identity());
       } else {
@@ -150,6 +162,12 @@ class Planner {
                          ": only fixed, continuous, revolute and prismatic joints are supported");
       }
     }
+  }
+
+  bool is_left_wheel(const urdf::Link& link) const {
+    const auto& left = robot_.drive_joints.left;
+    return link.parent_joint &&
+           std::find(left.begin(), left.end(), link.parent_joint->name) != left.end();
   }
 
   bool link_is_drive_wheel(const urdf::Link& link) const {
@@ -255,21 +273,22 @@ std::unique_ptr<btCollisionShape> make_shape(const RobotModel& robot, const Coll
   }
   if (geometry.type == urdf::Geometry::CYLINDER) {
     const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
-    if (wheel_sphere) return std::make_unique<btSphereShape>(cylinder.radius);
-    auto shape = std::make_unique<btCylinderShapeZ>(
-        btVector3(cylinder.radius, cylinder.radius, cylinder.length / 2));
+    const double radius = part.radius_scale * cylinder.radius;
+    if (wheel_sphere) return std::make_unique<btSphereShape>(radius);
+    auto shape = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, cylinder.length / 2));
     shape->setMargin(options.collision_margin);
     *soft =
         *soft || (part.drive_wheel && options.wheel_contact == WheelContactModel::kSoftCylinder);
     return shape;
   }
   if (geometry.type == urdf::Geometry::SPHERE) {
-    return std::make_unique<btSphereShape>(dynamic_cast<const urdf::Sphere&>(geometry).radius);
+    return std::make_unique<btSphereShape>(part.radius_scale *
+                                           dynamic_cast<const urdf::Sphere&>(geometry).radius);
   }
   if (geometry.type == urdf::Geometry::MESH) {
     if (wheel_sphere) {
       *pose = part.wheel_in_body;
-      return std::make_unique<btSphereShape>(robot.wheel_radius);
+      return std::make_unique<btSphereShape>(part.radius_scale * robot.wheel_radius);
     }
     return make_hull(robot, part, dynamic_cast<const urdf::Mesh&>(geometry),
                      options.collision_margin);

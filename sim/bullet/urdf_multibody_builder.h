@@ -11,6 +11,7 @@
 
 #include "sim/bullet/payload_config.h"
 #include "sim/bullet/robot_model.h"
+#include "sim/bullet/uncertainty_config.h"
 
 class btCollisionObject;
 class btCollisionShape;
@@ -46,6 +47,7 @@ struct MultibodyBuildOptions {
                                            // paper wheel's 0.02 m half-width)
   std::map<std::string, double> link_friction;  // robot-side coefficient per link, overriding
                                                 // the URDF's (RobotModel::link_friction)
+  UncertaintyConfig uncertainty;                // the built robot's deviation from the URDF
 };
 
 /// A drive wheel as built: its Bullet link and how its joint turns.
@@ -70,6 +72,8 @@ struct DriveWheelLink {
 /// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
 ///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
 /// - an optional payload adds a point-like rigid mass to the base (same merge rule);
+/// - options.uncertainty scales the drive wheels' contact radius per side, the drive
+///   joints' lateral distance from the axle centre, and every URDF mass and inertia;
 /// - boxes, cylinders and spheres become colliders, meshes their convex hull (at most 100
 ///   points); drive wheels are spheres of the wheel radius under the default contact model;
 /// - friction is the robot side's coefficient of each link (scenario override, else the

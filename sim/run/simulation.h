@@ -90,6 +90,8 @@ class Simulation {
   RunResult finish();
 
   const PlantState& state() const { return plant_->state(); }
+  /// The odometry's pose at its last encoder read (every control tick and at finish()).
+  const Pose2& odometry_pose() const { return odometry_.pose(); }
 
  private:
   void control_with_law();

@@ -18,6 +18,7 @@
 #include "sim/bullet/payload_config.h"
 #include "sim/bullet/physics_config.h"
 #include "sim/bullet/robot_model.h"
+#include "sim/bullet/uncertainty_config.h"
 #include "sim/io/log_writer.h"
 #include "sim/run/encoder_model.h"
 #include "sim/run/expectations.h"
@@ -89,6 +90,7 @@ struct Scenario {
   PhysicsConfig physics;
   std::optional<MotorConfig> motors;  // unset: sized from the robot at plant construction
   std::optional<PayloadConfig> payload;
+  UncertaintyConfig uncertainty;
   TrajectoryConfig trajectory;
   Pose2 initial_pose;             // robot pose at t = 0 [m, m, rad]
   BodyVelocity initial_velocity;  // robot body velocity at t = 0 [m/s, rad/s]

@@ -34,6 +34,15 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
              "asks for " + readable_text(steps) + " physics steps, more than " +
                  readable_text(kMaxPhysicsSteps) + "; pass --allow-huge to run it anyway");
   }
+  const UncertaintyConfig nominal;
+  if (sc.mode == PlantMode::kKinematic &&
+      (sc.uncertainty.wheel_radius_scale != nominal.wheel_radius_scale ||
+       sc.uncertainty.track_width_scale != nominal.track_width_scale ||
+       sc.uncertainty.mass_scale != nominal.mass_scale)) {
+    throw_at(file, node_of(document, "uncertainty"), "uncertainty",
+             "applies to the physics model only (the kinematic model is the nominal robot); "
+             "use mode: physics");
+  }
   if (sc.controller.period > sc.duration) {
     throw_at(file, node_of(node_of(document, "controller"), "period"), "controller.period",
              "must not exceed duration");

@@ -350,6 +350,32 @@ const StructSchema<EncoderConfig>& encoders_schema() {
   return schema;
 }
 
+const StructSchema<UncertaintyConfig>& uncertainty_schema() {
+  using U = UncertaintyConfig;
+  const auto positive_pair = [](const YAML::Node& node, const std::string& path,
+                                const std::filesystem::path& file, U& u) {
+    const std::vector<double> v = as_number_list(file, node, path, 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!(v[i] > 0.0)) {
+        throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be > 0");
+      }
+      u.wheel_radius_scale[i] = v[i];
+    }
+  };
+  static const auto schema =
+      StructSchema<U>("uncertainty",
+                      "how the simulated robot differs from its URDF, which the controller and "
+                      "odometry keep (each factor true / nominal; physics mode)")
+          .custom({"wheel_radius_scale", "list of 2 numbers", "-", "[1, 1]", "> 0",
+                   "left and right drive wheels' true radius / nominal", "", 2},
+                  positive_pair)
+          .number("track_width_scale", &U::track_width_scale, Bound::kPositive, "-",
+                  "the drive joints' true lateral distance from the axle centre / nominal")
+          .number("mass_scale", &U::mass_scale, Bound::kPositive, "-",
+                  "every URDF link's true mass and inertia / nominal (a payload is not scaled)");
+  return schema;
+}
+
 const StructSchema<CommunicationConfig>& communication_schema() {
   using C = CommunicationConfig;
   static const auto schema =
@@ -476,6 +502,9 @@ const StructSchema<Scenario>& scenario_root_schema() {
                   "ground_truth in kinematic mode, odometry in physics mode")
           .section(section_key("encoders", "encoders", "wheel encoders"), &Scenario::encoders,
                    &encoders_schema)
+          .section(section_key("uncertainty", "uncertainty",
+                               "the simulated robot's deviation from its URDF"),
+                   &Scenario::uncertainty, &uncertainty_schema)
           .custom(section_key("communication", "communication",
                               "delay and loss of commands on their way to the drivers"),
                   [](const YAML::Node& node, const std::string& path,

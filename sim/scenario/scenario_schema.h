@@ -20,6 +20,7 @@ const StructSchema<RenderConfig>& render_schema();
 const StructSchema<MetricsConfig>& metrics_schema();
 const StructSchema<DriveJointNames>& drive_joints_schema();
 const StructSchema<CommunicationConfig>& communication_schema();
+const StructSchema<UncertaintyConfig>& uncertainty_schema();
 
 /// The keys of `trajectory` and `controller` besides the registered parameters.
 SectionDoc trajectory_section_doc();
