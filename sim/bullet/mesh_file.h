@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -18,6 +19,11 @@ struct MeshPoints {
   std::vector<Eigen::Vector3d> points;  // [file units; * URDF scale = m]
   int triangles{0};                     // faces with three corners
 };
+
+/// The largest mesh file a robot may name [bytes]: the URDF loader refuses a bigger one
+/// before assimp reads it (a path to a disk image or /proc/kcore must not take the run's
+/// memory).
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 
 /// Throws std::runtime_error with assimp's reason when the file cannot be read, or when
 /// it holds no triangles.

@@ -45,10 +45,12 @@ std::vector<fs::path> sub_folders(const fs::path& folder) {
 }  // namespace
 
 std::string package_name(const fs::path& folder) {
+  const fs::path manifest = folder / "package.xml";
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(manifest, ec);
+  if (ec || bytes > kMaxPackageXmlBytes) return "";  // tinyxml2 would read all of it
   tinyxml2::XMLDocument document;
-  if (document.LoadFile((folder / "package.xml").string().c_str()) != tinyxml2::XML_SUCCESS) {
-    return "";
-  }
+  if (document.LoadFile(manifest.string().c_str()) != tinyxml2::XML_SUCCESS) return "";
   const tinyxml2::XMLElement* package = document.RootElement();
   const tinyxml2::XMLElement* name = package ? package->FirstChildElement("name") : nullptr;
   if (name == nullptr || name->GetText() == nullptr) return "";
@@ -63,6 +65,16 @@ MeshLocator::MeshLocator(std::vector<fs::path> extra_roots, const fs::path& urdf
   for (fs::path& root : split_path_list(std::getenv("ROS_PACKAGE_PATH"))) {
     roots_.push_back(std::move(root));
   }
+  // A root named twice holds the same packages, found the first time.
+  std::vector<fs::path> distinct, seen;
+  for (fs::path& root : roots_) {
+    fs::path normal = root.lexically_normal();
+    if (!normal.has_filename() && normal.has_relative_path()) normal = normal.parent_path();
+    if (std::find(seen.begin(), seen.end(), normal) != seen.end()) continue;
+    seen.push_back(std::move(normal));
+    distinct.push_back(std::move(root));
+  }
+  roots_ = std::move(distinct);
   ament_prefixes_ = split_path_list(std::getenv("AMENT_PREFIX_PATH"));
 }
 
@@ -81,10 +93,13 @@ MeshLocator::Result MeshLocator::locate(const std::string& uri) {
     if (!package) {
       std::string searched;
       for (const fs::path& root : roots_) searched += (searched.empty() ? "" : ":") + root.string();
-      return {std::nullopt,
-              "no package '" + name + "' under the package roots (" +
-                  (searched.empty() ? "none: set ROS_PACKAGE_PATH or package_paths" : searched) +
-                  ")"};
+      return {
+          std::nullopt,
+          "no package '" + name + "' under the package roots (" +
+              (searched.empty() ? "none: set ROS_PACKAGE_PATH or package_paths" : searched) + ")" +
+              (crawl_cut_short_
+                   ? "; the search stopped after " + std::to_string(kMaxCrawlFolders) + " folders"
+                   : std::string())};
     }
     return {*package / rest.substr(slash + 1), ""};
   }
@@ -101,11 +116,15 @@ std::optional<fs::path> MeshLocator::find_package(const std::string& name) {
   if (const auto cached = packages_.find(name); cached != packages_.end()) return cached->second;
   if (!crawled_) {
     crawled_.emplace();
+    int visited = 0;  // in all roots together
     for (const fs::path& root : roots_) {
       // Depth-first, as rospack: a package folder ends the descent.
       std::vector<std::pair<fs::path, int>> pending{{root, 0}};
-      int visited = 0;
-      while (!pending.empty() && visited < kMaxCrawlFolders) {
+      while (!pending.empty()) {
+        if (visited >= kMaxCrawlFolders) {
+          crawl_cut_short_ = true;
+          break;
+        }
         auto [folder, depth] = pending.back();
         pending.pop_back();
         ++visited;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -19,8 +20,10 @@ namespace wmr {
 /// - `file:///abs/path`: that path;
 /// - anything else: a path, relative to the URDF's folder unless absolute.
 /// Other schemes (http://, model://) are not resolved.
-/// The crawl stops at kMaxCrawlDepth levels and kMaxCrawlFolders folders per root, so
-/// that a root of / cannot hang a run. Not thread-safe (caches packages found).
+/// A root named twice is searched once. The crawl stops at kMaxCrawlDepth levels and
+/// kMaxCrawlFolders folders in all the roots together, so that a root of / (or many
+/// roots) cannot hang a run; a package.xml over kMaxPackageXmlBytes is not read. Not
+/// thread-safe (caches packages found).
 class MeshLocator {
  public:
   static constexpr int kMaxCrawlDepth = 8;
@@ -48,7 +51,11 @@ class MeshLocator {
   std::vector<std::filesystem::path> ament_prefixes_;
   std::map<std::string, std::optional<std::filesystem::path>> packages_;
   std::optional<std::map<std::string, std::filesystem::path>> crawled_;  // name -> folder
+  bool crawl_cut_short_{false};  // kMaxCrawlFolders reached before every root was searched
 };
+
+/// The largest package.xml that package_name() reads [bytes].
+inline constexpr std::uintmax_t kMaxPackageXmlBytes = 1 << 20;
 
 /// The <name> of the package.xml in `folder`, or "" when it has none or it is unreadable.
 std::string package_name(const std::filesystem::path& folder);

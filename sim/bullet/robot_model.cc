@@ -104,7 +104,8 @@ void check_body_masses(const UrdfDocument& document, const urdf::ModelInterface&
   }
 }
 
-/// Reads every <mesh> the document names: resolved, a regular file, and readable by assimp.
+/// Reads every <mesh> the document names: resolved, a regular file of at most
+/// kMaxMeshFileBytes, and readable by assimp.
 std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoadOptions& options,
                                    const std::filesystem::path& urdf_file) {
   MeshLocator locator(options.package_paths, urdf_file);
@@ -121,6 +122,12 @@ std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoad
       throw InputError(where + "no such file: " + file.string());
     if (!std::filesystem::is_regular_file(file, ec)) {
       throw InputError(where + "not a regular file: " + file.string());
+    }
+    const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+    if (ec) throw InputError(where + "cannot read " + file.string() + ": " + ec.message());
+    if (bytes > kMaxMeshFileBytes) {
+      throw InputError(where + "larger than " + std::to_string(kMaxMeshFileBytes >> 20) +
+                       " MiB: " + file.string() + " (" + std::to_string(bytes) + " bytes)");
     }
     auto& points = read[file];
     if (!points) {

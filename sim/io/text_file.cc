@@ -18,6 +18,13 @@ std::string read_text_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(status)) {
     throw InputError(path.string() + ": is a directory, expected a file");
   }
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxTextFileBytes) {
+      throw InputError(path.string() + ": larger than " + std::to_string(kMaxTextFileBytes >> 20) +
+                       " MiB (" + std::to_string(bytes) + " bytes), expected a text file");
+    }
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path.string() + ": cannot be read (" + std::strerror(errno) + ")");

@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario_loader.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "controller/reference_limits_check.h"
 #include "sim/io/input_error.h"
@@ -14,6 +15,11 @@
 
 namespace wmr {
 namespace {
+
+// The most control instants at which the reference is checked against the command
+// limits: over a longer horizon every k-th one is, so that the check costs no more for a
+// longer run (which may have up to kMaxPhysicsSteps control periods).
+constexpr double kMaxReferenceChecks = 1e5;
 
 /// The node of a top-level key that the schema has already read.
 YAML::Node node_of(const YAML::Node& document, const char* key) {
@@ -60,10 +66,12 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
                    " s, before duration = " + readable_text(sc.duration) + " s");
     }
   }
+  const double horizon = std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters));
+  const double stride =
+      std::max(1.0, std::ceil(horizon / sc.controller.period / kMaxReferenceChecks));
   const auto peaks =
-      reference_peaks(*trajectory.make(sc.trajectory.start, sc.trajectory.parameters),
-                      std::min(sc.duration, trajectory.repeat_period(sc.trajectory.parameters)),
-                      sc.controller.period);
+      reference_peaks(*trajectory.make(sc.trajectory.start, sc.trajectory.parameters), horizon,
+                      stride * sc.controller.period);
   if (!reference_within_limits(peaks, sc.controller.limits)) {
     throw_at(file, node_of(document, "trajectory"), "trajectory",
              "the reference exceeds the command limits (peak speed " +

@@ -77,7 +77,9 @@ std::vector<Eigen::Vector2d> read_points(const std::filesystem::path& file, cons
         expected, std::to_string(node.size()) + (node.size() == 1 ? " point" : " points")});
   }
   std::vector<Eigen::Vector2d> points;
-  double polygon = 0.0;  // length of the polygon through the points [m]
+  // Length of the polygon through the points [m], summed as WaypointTrajectory sums its
+  // chord parameters, which must increase strictly from point to point.
+  double polygon = 0.0;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string entry_path = path + "[" + std::to_string(i) + "]";
     const std::vector<double> v = as_number_list(file, node[i], entry_path, 2);
@@ -85,9 +87,17 @@ std::vector<Eigen::Vector2d> read_points(const std::filesystem::path& file, cons
     if (i == 0) continue;
     if (points[i] == points[i - 1])
       throw_at(file, node[i], entry_path, "repeats the point before it");
+    const double before = polygon;
     polygon += std::hypot(v[0] - points[i - 1].x(), v[1] - points[i - 1].y());
     if (!std::isfinite(polygon)) {
       throw_at(file, node[i], entry_path, "is too far from the points before it to measure");
+    }
+    if (!(polygon > before)) {
+      // A step below the rounding of the length so far: the path would not advance.
+      throw_at(file, node[i], entry_path,
+               "is too close to the point before it to measure against the path's length up "
+               "to it (" +
+                   readable_text(before) + " m)");
     }
   }
   return points;

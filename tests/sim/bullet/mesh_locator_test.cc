@@ -248,6 +248,41 @@ TEST_F(MeshLocatorTest, AMissingPackageNamesItAndTheRootsSearched) {
   }
 }
 
+TEST_F(MeshLocatorTest, ARootNamedTwiceIsSearchedOnce) {
+  const ScopedEnv ros("ROS_PACKAGE_PATH", kWorkspace.string() + ":" + kWorkspace.string() + "/");
+  MeshLocator locator({kWorkspace, kWorkspace / ".", kOverlay, kWorkspace / "src" / ".."}, kUrdf);
+  ASSERT_EQ(locator.roots().size(), 2u);
+  EXPECT_EQ(locator.roots()[0], kWorkspace);
+  EXPECT_EQ(locator.roots()[1], kOverlay);
+  EXPECT_EQ(locator.locate("package://wmr_absent_description/meshes/base.stl").why_not,
+            "no package 'wmr_absent_description' under the package roots (" + kWorkspace.string() +
+                ":" + kOverlay.string() + ")");
+}
+
+TEST_F(MeshLocatorTest, TheCrawlStopsAfterItsFolderBudgetInAllRootsTogether) {
+  // Ten links back to their own folder: 10^8 folders within kMaxCrawlDepth, so the first
+  // root takes the whole budget and the second, which has the package, is not reached.
+  const fs::path loops = scratch() / "loops";
+  fs::create_directories(loops);
+  for (int i = 0; i < 10; ++i) fs::create_directory_symlink(".", loops / ("l" + std::to_string(i)));
+  MeshLocator locator({loops, kWorkspace}, kUrdf);
+  const MeshLocator::Result result = locator.locate("package://wmr_test_description/x.stl");
+  EXPECT_FALSE(result.file);
+  EXPECT_EQ(result.why_not, "no package 'wmr_test_description' under the package roots (" +
+                                loops.string() + ":" + kWorkspace.string() + "); the search " +
+                                "stopped after " + std::to_string(MeshLocator::kMaxCrawlFolders) +
+                                " folders");
+}
+
+TEST_F(MeshLocatorTest, AnOversizedPackageXmlIsNotRead) {
+  const fs::path root = scratch();
+  write_package(root / "big", "wmr_big_description");
+  fs::resize_file(root / "big" / "package.xml", kMaxPackageXmlBytes + 1);
+  EXPECT_EQ(package_name(root / "big"), "");
+  write_package(root / "small", "wmr_small_description");
+  EXPECT_EQ(package_name(root / "small"), "wmr_small_description");
+}
+
 TEST_F(MeshLocatorTest, APackageUriWithoutAPathIsRefused) {
   MeshLocator locator({kWorkspace}, kUrdf);
   EXPECT_EQ(locator.locate("package://wmr_test_description").why_not,

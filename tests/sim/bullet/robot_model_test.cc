@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "sim/io/input_error.h"
+#include "sim/io/text_file.h"
 
 namespace wmr {
 namespace {
@@ -147,6 +148,36 @@ TEST_F(BadRobot, MissingDriveJoint) {
             path.string() +
                 ": drive_joints.right: no joint named 'rear_wheel_joint' (got joints: "
                 "left_wheel_joint, right_wheel_joint)");
+}
+
+// A robot whose base link draws `mesh` (a <mesh filename>), on line 3.
+std::string robot_with_mesh(const std::string& mesh) {
+  return "<robot name=\"r\">\n"
+         "  <link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
+         "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
+         "    <visual><geometry><mesh filename=\"" +
+         mesh + "\"/></geometry></visual>\n  </link>\n</robot>\n";
+}
+
+TEST_F(BadRobot, MeshFileOverTheSizeCapIsRefusedBeforeItIsRead) {
+  // Sparse: no disk is used, and the loader must not read it.
+  const auto huge = std::filesystem::path(::testing::TempDir()) / "bad_robots" / "huge.stl";
+  std::filesystem::create_directories(huge.parent_path());
+  std::ofstream(huge).close();
+  std::filesystem::resize_file(huge, kMaxMeshFileBytes + 1);
+  const auto path = write("huge_mesh.urdf", robot_with_mesh("huge.stl"));
+  EXPECT_EQ(error_of(path), path.string() +
+                                ":3: link 'base': mesh 'huge.stl': larger than 256 MiB: " +
+                                huge.string() + " (268435457 bytes)");
+  std::filesystem::remove(huge);
+}
+
+TEST_F(BadRobot, UrdfOverTheTextSizeCapIsRefusedBeforeItIsRead) {
+  const auto path = write("huge.urdf", "");
+  std::filesystem::resize_file(path, kMaxTextFileBytes + 1);
+  EXPECT_EQ(error_of(path),
+            path.string() + ": larger than 256 MiB (268435457 bytes), expected a text file");
+  std::filesystem::remove(path);
 }
 
 }  // namespace

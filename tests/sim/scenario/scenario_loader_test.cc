@@ -179,6 +179,32 @@ TEST_F(ScenarioLoader, ReferenceBeyondTheCommandLimits) {
             "1.5) (got a map)");
 }
 
+TEST_F(ScenarioLoader, ReferenceOverAHugeHorizonIsCheckedAtBoundedCost) {
+  // 1e9 control periods of one figure eight: checked at every 10^4-th instant, not all.
+  auto lines = base_lines();
+  lines[3] = "duration: 1.0e6";
+  lines[10] = "  period: 0.001";
+  lines[6] = "trajectory: {type: figure_eight, half_width: 1.0e5, period: 1.0e6}";
+  EXPECT_NO_THROW(parse_scenario(text(lines), file_));
+  lines[6] = "trajectory: {type: figure_eight, half_width: 1.0e6, period: 1.0e6}";
+  const std::string message = error_of(text(lines));
+  EXPECT_EQ(message.rfind("s.yaml:7:13: trajectory: the reference exceeds the command limits "
+                          "(peak speed ",
+                          0),
+            0u)
+      << message;
+}
+
+TEST_F(ScenarioLoader, WaypointWhoseStepIsLostInThePathsLength) {
+  // 0.71 m after 1e16 m rounds away: the spline's chord parameters would stop increasing.
+  EXPECT_EQ(
+      error_of(with_line(7,
+                         "trajectory: {type: waypoints, points: [[0, 1.0e16], [0, 0.5], [0.5, 0]], "
+                         "speed: 1.0}")),
+      "s.yaml:7:63: trajectory.points[2]: is too close to the point before it to measure "
+      "against the path's length up to it (1e+16 m) (got [0.5, 0])");
+}
+
 TEST_F(ScenarioLoader, UnknownExpectMetric) {
   const std::string message = error_of(with_extra("expect: {rms_error: {max: 1.0}}"));
   EXPECT_EQ(message.substr(0, 60), "s.yaml:13:10: expect.rms_error: unknown metric, expected one");

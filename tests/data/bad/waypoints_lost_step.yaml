@@ -1,0 +1,12 @@
+name: bad
+robot: ../../../robots/paper_wmr/paper_wmr.urdf
+mode: kinematic
+duration: 2.0
+physics:
+  dt: 0.001
+trajectory: {type: waypoints, points: [[0, 1.0e16], [0, 0.5], [0.5, 0]], speed: 5.0}
+initial_pose: [0.0, -0.5, 0.0]
+controller:
+  type: improved_smc
+  period: 0.1
+  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
