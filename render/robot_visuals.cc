@@ -5,6 +5,7 @@
 
 #include "render/mesh_loader.h"
 #include "render/render_error.h"
+#include "sim/io/input_error.h"
 
 namespace wmr {
 namespace {
@@ -95,12 +96,15 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
         case urdf::Geometry::MESH: {
           const auto& mesh = static_cast<const urdf::Mesh&>(*visual->geometry);
           // Resolved and read at load (RobotModel::meshes); drawn from the same file.
-          const std::filesystem::path& file = model.mesh(link.name, mesh.filename).file;
+          const RobotMesh& resolved = model.mesh(link.name, mesh.filename, false);
+          const std::filesystem::path& file = resolved.file;
           try {
             surfaces =
                 load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)).surfaces;
           } catch (const RenderError& e) {
-            throw RenderError(model.source.string() + ": link " + link.name + ": " + e.what());
+            // The robot's files are bad input (exit 2), found when a run first draws them.
+            throw InputError(model.source.string() + ":" + std::to_string(resolved.line) +
+                             ": link '" + link.name + "': " + e.what());
           }
           break;
         }

@@ -35,8 +35,8 @@ struct VisualPart {
 /// marker strip in a contrasting colour, so that its rotation can be seen.
 class RobotVisuals {
  public:
-  /// Throws RenderError naming the URDF, the link and the file when a mesh or its
-  /// texture cannot be loaded.
+  /// Throws InputError (bad input, exit 2) naming the URDF, its line, the link and the
+  /// file when a mesh or its texture cannot be loaded.
   explicit RobotVisuals(const RobotModel& model);
 
   const std::vector<VisualPart>& parts() const { return parts_; }

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -129,6 +130,18 @@ std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoad
       throw InputError(where + "larger than " + std::to_string(kMaxMeshFileBytes >> 20) +
                        " MiB: " + file.string() + " (" + std::to_string(bytes) + " bytes)");
     }
+    if (!element.collision) {
+      // A visual mesh is parsed by the renderer only (assimp is slow on large OBJ files,
+      // and a headless run never draws it); here its bytes must be there to read.
+      std::ifstream in(file, std::ios::binary);
+      char first = 0;
+      if (!in || (bytes > 0 && !in.read(&first, 1))) {
+        throw InputError(where + "cannot read " + file.string());
+      }
+      if (bytes == 0) throw InputError(where + "empty file: " + file.string());
+      meshes.push_back({element.link, element.line, element.uri, file, false, nullptr});
+      continue;
+    }
     auto& points = read[file];
     if (!points) {
       try {
@@ -137,7 +150,7 @@ std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoad
         throw InputError(where + "cannot read " + file.string() + ": " + error.what());
       }
     }
-    meshes.push_back({element.link, element.line, element.uri, file, element.collision, points});
+    meshes.push_back({element.link, element.line, element.uri, file, true, points});
   }
   return meshes;
 }
@@ -162,7 +175,7 @@ double wheel_radius_of(const UrdfDocument& lines, const RobotModel& model, const
       const Eigen::Vector3d axis =
           Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z).normalized();
       double radius = 0.0;
-      for (const Eigen::Vector3d& p : model.mesh(wheel.name, mesh.filename).points->points) {
+      for (const Eigen::Vector3d& p : model.mesh(wheel.name, mesh.filename, true).points->points) {
         const Eigen::Vector3d q = pose * scale.cwiseProduct(p);
         radius = std::max(radius, (q - q.dot(axis) * axis).norm());
       }
@@ -245,7 +258,7 @@ std::optional<double> lowest_point(const RobotModel& model, const urdf::Link& li
     } else if (geometry.type == urdf::Geometry::MESH) {
       const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
       const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-      for (const Eigen::Vector3d& p : model.mesh(link.name, mesh.filename).points->points) {
+      for (const Eigen::Vector3d& p : model.mesh(link.name, mesh.filename, true).points->points) {
         take((pose * scale.cwiseProduct(p)).z());
       }
     }
@@ -283,9 +296,10 @@ struct DriveWheel {
 
 }  // namespace
 
-const RobotMesh& RobotModel::mesh(const std::string& link, const std::string& uri) const {
+const RobotMesh& RobotModel::mesh(const std::string& link, const std::string& uri,
+                                  bool collision) const {
   for (const RobotMesh& m : meshes) {
-    if (m.link == link && m.uri == uri) return m;
+    if (m.link == link && m.uri == uri && m.collision == collision) return m;
   }
   throw std::logic_error("mesh '" + uri + "' of link '" + link + "' was not read at load");
 }

@@ -34,7 +34,9 @@ struct RobotMesh {
   std::string uri;                           // as written
   std::filesystem::path file;                // what it resolved to
   bool collision{false};                     // a <collision> (else a <visual>)
-  std::shared_ptr<const MeshPoints> points;  // its points, read with assimp
+  std::shared_ptr<const MeshPoints> points;  // a collision mesh's points, read with assimp
+                                             // at load; null for a visual (the renderer
+                                             // parses it; at load its bytes are read)
 };
 
 /// A differential-drive or skid-steer robot read from a URDF: the numbers the kinematic
@@ -68,8 +70,9 @@ struct RobotModel {
   std::map<std::string, double> joint_velocity_limit;  // drive joint -> <limit velocity> [rad/s]
   std::shared_ptr<const urdf::ModelInterface> urdf;    // the whole parsed model
 
-  /// The resolved file of a <mesh filename> of `link`. REQUIRES: it is in `meshes`.
-  const RobotMesh& mesh(const std::string& link, const std::string& uri) const;
+  /// A <mesh filename> of `link`'s collisions or visuals, as resolved (and for a
+  /// collision, read). REQUIRES: it is in `meshes`.
+  const RobotMesh& mesh(const std::string& link, const std::string& uri, bool collision) const;
   /// Every drive joint, left side first.
   std::vector<std::string> all_drive_joints() const;
 };

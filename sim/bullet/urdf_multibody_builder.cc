@@ -235,7 +235,7 @@ std::unique_ptr<btCollisionShape> make_hull(const RobotModel& robot, const Colli
                                             const urdf::Mesh& mesh, double margin) {
   const Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
   btConvexHullShape full;
-  for (const Vector3d& p : robot.mesh(part.link, mesh.filename).points->points) {
+  for (const Vector3d& p : robot.mesh(part.link, mesh.filename, true).points->points) {
     full.addPoint(to_bullet(Vector3d(scale.cwiseProduct(p))), false);
   }
   full.recalcLocalAabb();

@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "render/render_error.h"
+#include "sim/io/input_error.h"
 #include "tests/render/render_test_files.h"
 
 namespace wmr {
@@ -72,11 +73,12 @@ TEST_F(RobotVisualsTest, MissingTextureNamesTheUrdfLinkMeshAndTexture) {
   try {
     const RobotVisuals visuals(model);
     FAIL() << "no error";
-  } catch (const RenderError& e) {
+  } catch (const InputError& e) {
     EXPECT_TRUE(std::regex_match(
-        e.what(), std::regex(".*/robot\\.urdf: link base_link: .*/meshes/orphan\\.dae: diffuse "
-                             "texture \"gone\\.png\": .*/meshes/gone\\.png: cannot open the "
-                             "texture image \\(No such file or directory\\)")))
+        e.what(),
+        std::regex(".*/robot\\.urdf:[0-9]+: link 'base_link': .*/meshes/orphan\\.dae: diffuse "
+                   "texture \"gone\\.png\": .*/meshes/gone\\.png: cannot open the "
+                   "texture image \\(No such file or directory\\)")))
         << e.what();
   }
 }

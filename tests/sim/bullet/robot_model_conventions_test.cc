@@ -174,18 +174,20 @@ TEST_F(RobotModelConventions, PackageMeshesAreResolvedAndReadInBinaryAndAsciiStl
     EXPECT_EQ(mesh.file, kPackage / "meshes" / file) << i;
     EXPECT_GT(mesh.line, previous_line) << i;
     previous_line = mesh.line;
-    ASSERT_TRUE(mesh.points) << i;
+    // Collision meshes are read into points at load; visuals are only checked readable.
+    EXPECT_EQ(mesh.points != nullptr, expected[i].collision) << i;
   }
   EXPECT_EQ(model.meshes[0].line,
             line_of(urdf("mesh_robot.urdf"), "<mesh filename=\"" + box_binary));
   // One file read once, shared by every link that uses it.
-  EXPECT_EQ(model.meshes[2].points, model.meshes[5].points);
+  EXPECT_EQ(model.meshes[3].points, model.meshes[5].points);
   // box_binary.stl and box_ascii.stl hold the same 200 x 120 x 60 mm box, 12 triangles.
   for (const std::string& uri : {box_binary, box_ascii}) {
-    const RobotMesh& mesh = model.mesh(uri == box_binary ? "base_link" : "sensor_link", uri);
-    EXPECT_EQ(mesh.points->triangles, 12) << uri;
-    Eigen::Vector3d low = mesh.points->points.front(), high = low;
-    for (const Eigen::Vector3d& p : mesh.points->points) {
+    const RobotMesh& mesh = model.mesh(uri == box_binary ? "base_link" : "sensor_link", uri, false);
+    const std::shared_ptr<const MeshPoints> points = read_mesh_points(mesh.file);
+    EXPECT_EQ(points->triangles, 12) << uri;
+    Eigen::Vector3d low = points->points.front(), high = low;
+    for (const Eigen::Vector3d& p : points->points) {
       low = low.cwiseMin(p);
       high = high.cwiseMax(p);
     }
