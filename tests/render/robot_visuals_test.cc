@@ -86,7 +86,8 @@ TEST_F(RobotVisualsTest, MissingTextureNamesTheUrdfLinkMeshAndTexture) {
 TEST_F(RobotVisualsTest, RestBoundsOfThePaperRobotSpanItsChassisAndWheels) {
   const RobotModel model = load_robot_model(
       std::filesystem::path(WMRSIM_SOURCE_DIR) / "robots" / "paper_wmr" / "paper_wmr.urdf", {});
-  const Eigen::AlignedBox3d& box = RobotVisuals(model).rest_bounds();
+  const RobotVisuals visuals(model);
+  const Eigen::AlignedBox3d& box = visuals.rest_bounds();
   // Chassis shell 0.70 m long centred 0.12 m ahead of the axle; the wheel markers,
   // proud of the tyres, reach y = +-(0.252 + 0.0215); the top (heading arrow) is
   // 0.2205 + 0.002 m above the axle, which is 0.085 m up; the ground at z = 0.
