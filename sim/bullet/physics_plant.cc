@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -100,7 +99,6 @@ struct PhysicsPlant::Impl {
   double voltage_cmd_r{0.0};
   double torque_cmd_l{0.0};  // [N m] per wheel
   double torque_cmd_r{0.0};
-  double track_width{0.0};   // between the sides' mean pivots [m]
   double previous_yaw{0.0};  // wrapped [rad]
   // The world pose of the simulation's frame, which turns with the robot (see
   // align_with_heading); everything reported is mapped through it.
@@ -138,19 +136,6 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
                       m.gear_ratio * m.torque_constant * m.current_limit + m.coulomb_friction,
                       m.viscous_friction, 0.0});
   }
-  btVector3 left_sum(0, 0, 0), right_sum(0, 0, 0);
-  int left_count = 0, right_count = 0;
-  for (const DrivenWheel& wheel : wheels) {
-    const btVector3 pivot = robot->joint_pivot_in_base(wheel.link.link);
-    if (wheel.link.left) {
-      left_sum += pivot;
-      ++left_count;
-    } else {
-      right_sum += pivot;
-      ++right_count;
-    }
-  }
-  track_width = left_sum.y() / left_count - right_sum.y() / right_count;
   settle(config.initial_pose);
   set_initial_velocity(config.initial_velocity);
   robot->update_transforms();
