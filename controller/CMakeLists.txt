@@ -12,6 +12,7 @@ add_library(wmr_controller
   line_trajectory.cc
   odometry.cc
   path_parameters.cc
+  rate_limiter.cc
   reference_limits_check.cc
   reference_trajectory.cc
   sampled_trajectory.cc

@@ -2,6 +2,7 @@
 # drivers and the physics plant. No YAML.
 add_library(wmr_bullet
   dc_motor.cc
+  disturbance_schedule.cc
   ground_world.cc
   motor_sizing.cc
   mesh_file.cc
@@ -9,6 +10,7 @@ add_library(wmr_bullet
   physics_plant.cc
   robot_model.cc
   robot_model_cache.cc
+  terrain_surface.cc
   urdf_document.cc
   urdf_multibody_builder.cc
   wheel_speed_driver.cc)

@@ -28,12 +28,16 @@ DcMotor::DcMotor(const MotorConfig& config) : config_(config) {
   require(config.current_limit > 0.0, "current_limit", "> 0", config.current_limit);
   require(config.viscous_friction >= 0.0, "viscous_friction", ">= 0", config.viscous_friction);
   require(config.coulomb_friction >= 0.0, "coulomb_friction", ">= 0", config.coulomb_friction);
+  require(config.dead_band >= 0.0, "dead_band", ">= 0", config.dead_band);
 }
 
 double DcMotor::step(double commanded_voltage, double wheel_speed, double dt) {
   const MotorConfig& c = config_;
   voltage_ = std::clamp(commanded_voltage, -c.supply_voltage, c.supply_voltage);
-  const bool voltage_clamped = voltage_ != commanded_voltage;
+  // Inside the dead band the bridge gives nothing, and a small change of command neither.
+  const bool in_dead_band = std::abs(voltage_) < c.dead_band;
+  if (in_dead_band) voltage_ = 0.0;
+  const bool voltage_clamped = voltage_ != commanded_voltage || in_dead_band;
   const double motor_speed = c.gear_ratio * wheel_speed;  // [rad/s]
   const double steady_current = (voltage_ - c.back_emf_constant * motor_speed) / c.resistance;
   // decay: the share of the old current left after dt (0 for L = 0); the new current

@@ -12,6 +12,7 @@ namespace wmr {
 ///
 ///   L di/dt = V - R i - k_e w_m        (armature; L = 0: i = (V - k_e w_m) / R)
 ///   |V| <= V_supply,  |i| <= I_max     (driver supply and current limit)
+///   V = 0 while |V_cmd| < V_db         (the driver's dead band, 0 by default)
 ///   tau_w = N k_t i - b w_w - tau_c sat(w_w / w_s)     (torque at the wheel)
 ///
 /// b is viscous and tau_c Coulomb friction, both referred to the wheel. The Coulomb term
@@ -38,7 +39,8 @@ class DcMotor {
   explicit DcMotor(const MotorConfig& config);
 
   /// Advances the armature by dt [s] > 0 with the commanded voltage [V] (clamped to the
-  /// supply) at the present wheel speed [rad/s]; returns the torque on the wheel [N m].
+  /// supply, 0 inside the dead band) at the present wheel speed [rad/s]; returns the
+  /// torque on the wheel [N m].
   double step(double commanded_voltage, double wheel_speed, double dt);
 
   double voltage() const { return voltage_; }

@@ -3,18 +3,35 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace wmr {
 namespace {
 
-constexpr double kGravity = 9.81;  // [m/s^2]
+constexpr double kGravity = 9.81;          // [m/s^2]
+constexpr double kMaxSlope = 1.2;          // [rad]: ~69 degrees, beyond any wheeled robot's grip
+constexpr double kPlaneBelowField = 1e-3;  // [m]: so the plane never touches the field itself
+
+/// A static body of the ground: the plane or slope, the heightfield, an obstacle.
+struct GroundBody {
+  std::unique_ptr<btCollisionShape> shape;
+  std::unique_ptr<btRigidBody> body;
+  btTransform world_pose;          // where it lies in the world
+  bool turns_with_frame{true};     // false for the level plane z = 0, the same in any turned frame
+  std::optional<double> friction;  // its own coefficient; unset: the patch map's
+};
 
 /// The multibody world with one hook: ground contact friction set per point just
 /// before the constraint solver reads it (solveConstraints runs after collision
@@ -26,7 +43,7 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
                      const PhysicsConfig* physics)
       : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config), physics_(physics) {}
 
-  void set_ground(const btCollisionObject* ground) { ground_ = ground; }
+  void set_ground(const std::vector<GroundBody>* ground) { ground_ = ground; }
   void set_world_from_sim(const btTransform& world_from_sim) { world_from_sim_ = world_from_sim; }
 
   void solveConstraints(btContactSolverInfo& solver_info) override {
@@ -34,24 +51,34 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
     const int manifold_count = dispatcher->getNumManifolds();
     for (int m = 0; m < manifold_count; ++m) {
       btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-      const bool ground_is_a = manifold->getBody0() == ground_;
-      const bool ground_is_b = manifold->getBody1() == ground_;
-      if (!ground_is_a && !ground_is_b) continue;
+      const GroundBody* ground_a = ground_body(manifold->getBody0());
+      const GroundBody* ground_b = ground_body(manifold->getBody1());
+      if ((ground_a == nullptr) == (ground_b == nullptr)) continue;  // not robot-versus-ground
+      const bool ground_is_a = ground_a != nullptr;
+      const GroundBody& ground = ground_is_a ? *ground_a : *ground_b;
       const btCollisionObject* other = ground_is_a ? manifold->getBody1() : manifold->getBody0();
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
         btManifoldPoint& point = manifold->getContactPoint(p);
         const btVector3 on_ground = world_from_sim_ * (ground_is_a ? point.getPositionWorldOnA()
                                                                    : point.getPositionWorldOnB());
         point.m_combinedFriction =
-            other->getFriction() * ground_friction_at(*physics_, on_ground.x(), on_ground.y());
+            other->getFriction() *
+            ground.friction.value_or(ground_friction_at(*physics_, on_ground.x(), on_ground.y()));
       }
     }
     btMultiBodyDynamicsWorld::solveConstraints(solver_info);
   }
 
  private:
+  const GroundBody* ground_body(const btCollisionObject* object) const {
+    for (const GroundBody& ground : *ground_) {
+      if (ground.body.get() == object) return &ground;
+    }
+    return nullptr;
+  }
+
   const PhysicsConfig* physics_;
-  const btCollisionObject* ground_{nullptr};
+  const std::vector<GroundBody>* ground_{nullptr};
   btTransform world_from_sim_{btTransform::getIdentity()};
 };
 
@@ -76,7 +103,87 @@ void validate(const PhysicsConfig& physics) {
       }
     }
   }
+  const TerrainConfig& terrain = physics.terrain;
+  if (message.str().empty() && terrain.type == TerrainConfig::Type::kSlope &&
+      !(terrain.angle >= 0.0 && terrain.angle <= kMaxSlope)) {
+    message << "terrain.angle: must be in [0, " << kMaxSlope << "] (got " << terrain.angle << ")";
+  }
+  if (message.str().empty() && terrain.type == TerrainConfig::Type::kHeightfield &&
+      (!terrain.grid || terrain.grid->columns < 2 || terrain.grid->rows < 2 ||
+       terrain.grid->height.size() != terrain.grid->columns * terrain.grid->rows ||
+       !(terrain.size[0] > 0.0) || !(terrain.size[1] > 0.0))) {
+    message << "terrain: a heightfield needs at least 2 x 2 heights and a size > 0";
+  }
+  for (std::size_t i = 0; message.str().empty() && i < physics.obstacles.size(); ++i) {
+    const ObstacleConfig& box = physics.obstacles[i];
+    if (!(box.size[0] > 0.0 && box.size[1] > 0.0 && box.size[2] > 0.0)) {
+      message << "obstacles[" << i << "].size: every edge must be > 0";
+    } else if (box.friction && !(*box.friction >= 0.0)) {
+      message << "obstacles[" << i << "].friction: must be >= 0 (got " << *box.friction << ")";
+    }
+  }
   if (!message.str().empty()) throw std::invalid_argument(message.str());
+}
+
+btTransform from_rpy(const std::array<double, 3>& rpy, const std::array<double, 3>& position) {
+  btQuaternion rotation;
+  rotation.setEulerZYX(rpy[2], rpy[1], rpy[0]);  // URDF: R = Rz(yaw) Ry(pitch) Rx(roll)
+  return btTransform(rotation, btVector3(position[0], position[1], position[2]));
+}
+
+/// The ground's bodies: the terrain, then the obstacles in the order given.
+std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<double>* heights) {
+  std::vector<GroundBody> ground;
+  const TerrainConfig& terrain = physics.terrain;
+  switch (terrain.type) {
+    case TerrainConfig::Type::kFlat:
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
+                        btTransform::getIdentity(), false, std::nullopt});
+      break;
+    case TerrainConfig::Type::kSlope: {
+      // The plane z = 0 tilted about the horizontal axis across the uphill heading.
+      const btVector3 across(-std::sin(terrain.uphill), std::cos(terrain.uphill), 0.0);
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
+                        btTransform(btQuaternion(across, -terrain.angle)), true, std::nullopt});
+      break;
+    }
+    case TerrainConfig::Type::kHeightfield: {
+      const HeightGrid& grid = *terrain.grid;
+      heights->assign(grid.height.begin(), grid.height.end());
+      const auto [low, high] = std::minmax_element(heights->begin(), heights->end());
+      const double min_height = *low, max_height = std::max(*high, *low + 1e-6);
+      auto shape = std::make_unique<btHeightfieldTerrainShape>(
+          static_cast<int>(grid.columns), static_cast<int>(grid.rows), heights->data(), min_height,
+          max_height, 2, false);
+      shape->setLocalScaling(btVector3(terrain.size[0] / static_cast<double>(grid.columns - 1),
+                                       terrain.size[1] / static_cast<double>(grid.rows - 1), 1.0));
+      // Bullet centres the shape on its bounding box: the middle of the height range.
+      const btVector3 centre(terrain.centre[0], terrain.centre[1], 0.5 * (min_height + max_height));
+      ground.push_back({std::move(shape), nullptr, btTransform(btQuaternion::getIdentity(), centre),
+                        true, std::nullopt});
+      // Beyond the heightfield's edges the ground goes on as a plane just below its zero.
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
+                        btTransform(btQuaternion::getIdentity(),
+                                    btVector3(0, 0, std::min(0.0, min_height) - kPlaneBelowField)),
+                        false, std::nullopt});
+      break;
+    }
+  }
+  for (const ObstacleConfig& box : physics.obstacles) {
+    ground.push_back(
+        {std::make_unique<btBoxShape>(btVector3(box.size[0], box.size[1], box.size[2]) * 0.5),
+         nullptr, from_rpy(box.rpy, box.position), true, box.friction});
+  }
+  for (GroundBody& g : ground) {
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, g.shape.get());
+    info.m_friction = 1.0;  // the patch map (or the body's own friction) supplies the ground's
+    info.m_restitution = 0.0;
+    info.m_rollingFriction = 0.0;
+    info.m_spinningFriction = 0.0;
+    info.m_startWorldTransform = g.world_pose;
+    g.body = std::make_unique<btRigidBody>(info);
+  }
+  return ground;
 }
 
 }  // namespace
@@ -97,15 +204,16 @@ struct GroundWorld::Bullet {
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
+  std::vector<double> heights;  // the heightfield's samples, which Bullet reads in place
+  std::vector<GroundBody> ground;
   std::unique_ptr<PatchFrictionWorld> world;
-  btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
-  std::unique_ptr<btRigidBody> ground;
 };
 
 GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   validate(physics_);
   bullet_ = std::make_unique<Bullet>();
   Bullet& b = *bullet_;
+  b.ground = make_ground(physics_, &b.heights);
   b.world = std::make_unique<PatchFrictionWorld>(&b.dispatcher, &b.broadphase, &b.solver,
                                                  &b.collision_config, &physics_);
   b.world->setGravity(btVector3(0, 0, -kGravity));
@@ -120,19 +228,13 @@ GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   info.m_leastSquaresResidualThreshold = 1e-10;
   b.world->getDispatchInfo().m_deterministicOverlappingPairs = true;
 
-  btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, nullptr, &b.ground_shape);
-  ground_info.m_friction = 1.0;  // the patch map supplies the ground's coefficient
-  ground_info.m_restitution = 0.0;
-  ground_info.m_rollingFriction = 0.0;
-  ground_info.m_spinningFriction = 0.0;
-  b.ground = std::make_unique<btRigidBody>(ground_info);
-  b.world->addRigidBody(b.ground.get());
-  b.world->set_ground(b.ground.get());
+  for (GroundBody& g : b.ground) b.world->addRigidBody(g.body.get());
+  b.world->set_ground(&b.ground);
 }
 
 GroundWorld::~GroundWorld() {
-  if (bullet_ && bullet_->world && bullet_->ground) {
-    bullet_->world->removeRigidBody(bullet_->ground.get());
+  if (bullet_ && bullet_->world) {
+    for (GroundBody& g : bullet_->ground) bullet_->world->removeRigidBody(g.body.get());
   }
 }
 
@@ -140,10 +242,16 @@ btMultiBodyDynamicsWorld& GroundWorld::world() { return *bullet_->world; }
 
 void GroundWorld::set_world_from_sim(const btTransform& world_from_sim) {
   bullet_->world->set_world_from_sim(world_from_sim);
+  const btTransform sim_from_world = world_from_sim.inverse();
+  for (GroundBody& g : bullet_->ground) {
+    if (!g.turns_with_frame) continue;
+    g.body->setWorldTransform(sim_from_world * g.world_pose);
+    bullet_->world->updateSingleAabb(g.body.get());
+  }
 }
 
 const btMultiBodyDynamicsWorld& GroundWorld::world() const { return *bullet_->world; }
-const btCollisionObject& GroundWorld::ground() const { return *bullet_->ground; }
+const btCollisionObject& GroundWorld::ground() const { return *bullet_->ground.front().body; }
 
 void GroundWorld::step() { bullet_->world->stepSimulation(physics_.dt, 0, physics_.dt); }
 

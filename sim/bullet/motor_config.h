@@ -35,6 +35,7 @@ struct MotorConfig {
   double driver_rate{1000.0};      // PI driver update rate [Hz], > 0
   double driver_kp{5.0};           // proportional gain [V / (rad/s) of wheel speed], >= 0
   double driver_ki{50.0};          // integral gain [V / rad of wheel angle], >= 0
+  double dead_band{0.0};           // |V| below it gives 0 V at the armature [V], >= 0
 };
 
 }  // namespace wmr

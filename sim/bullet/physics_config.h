@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/bullet/terrain_config.h"
+
 namespace wmr {
 
 /// An axis-aligned rectangle of the ground with its own friction coefficient.
@@ -22,6 +24,8 @@ struct PhysicsConfig {
   std::vector<FrictionPatch> friction_patches;  // later entries win where they overlap
   std::map<std::string, double> link_friction;  // robot-side coefficient per link [-], >= 0;
                                                 // overrides the URDF's, others 1.0
+  TerrainConfig terrain;                        // the ground's shape (flat: the plane z = 0)
+  std::vector<ObstacleConfig> obstacles;        // static boxes on the ground
 };
 
 }  // namespace wmr

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "controller/angle.h"
+#include "sim/bullet/disturbance_schedule.h"
+#include "sim/bullet/terrain_surface.h"
 #include "sim/bullet/wheel_speed_driver.h"
 #include "sim/io/input_error.h"
 
@@ -56,6 +58,23 @@ constexpr double kSettleSpeed = 1e-4;   // [m/s]
 constexpr double kSettleRate = 1e-3;    // [rad/s]
 constexpr long kSettleQuietSteps = 20;  // [-]
 constexpr double kMaxSettleTime = 1.0;  // [s]
+// On a heightfield the robot starts this far above the highest terrain under it [m].
+constexpr double kHeightfieldClearance = 2e-3;
+
+/// The Bullet body (-1: the base) that holds URDF link `name`: fixed joints are merged
+/// into their parent's body. Throws InputError for a link the robot does not have.
+int body_of_link(const RobotModel& robot, const UrdfMultibody& built, const std::string& name) {
+  urdf::LinkConstSharedPtr link = robot.urdf->getLink(name);
+  if (!link) {
+    throw InputError("disturbances: link " + name + " is not in " + robot.source.string());
+  }
+  for (;;) {
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint) return -1;
+    if (const std::optional<int> body = built.link_of_joint(joint->name)) return *body;
+    link = robot.urdf->getLink(joint->parent_link_name);
+  }
+}
 
 }  // namespace
 
@@ -78,11 +97,15 @@ struct PhysicsPlant::Impl {
   btTransform root_pose_for(const Pose2& axle_pose) const;
   void settle(const Pose2& pose);
   void align_with_heading();
+  btTransform axle_frame_on_terrain(const Pose2& pose) const;
+  void apply_disturbances();
   void set_initial_velocity(const BodyVelocity& velocity);
   double forward_speed(const DrivenWheel& wheel) const;
   /// The motor's torque on `wheel` this step at wheel speed `speed` (the driver updated
-  /// first when due), advancing its motor and driver; *slope = d torque / d speed.
-  double drive_torque(DrivenWheel& wheel, double speed, bool driver_update, double* slope) const;
+  /// first when due, its integral on the `sampled` speed), advancing its motor and driver;
+  /// *slope = d torque / d speed.
+  double drive_torque(DrivenWheel& wheel, double speed, double sampled, bool driver_update,
+                      double* slope) const;
 
   // Declared before `robot`: the world outlives the bodies in it.
   GroundWorld world;
@@ -91,7 +114,9 @@ struct PhysicsPlant::Impl {
   btVector3 axle_centre;              // in the root link frame [m]
   std::unique_ptr<UrdfMultibody> robot;
   std::vector<DrivenWheel> wheels;
-  long driver_steps{1};  // physics steps per driver update
+  DisturbanceSchedule disturbances;
+  std::vector<int> disturbed_bodies;  // per disturbance: its Bullet body (-1: the base)
+  long driver_steps{1};               // physics steps per driver update
   long step_count{0};
   Actuation actuation{Actuation::kWheelSpeed};
   WheelSpeeds setpoints;      // [rad/s]
@@ -112,7 +137,8 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
       true_radius{config.robot.wheel_radius * config.uncertainty.wheel_radius_scale[0],
                   config.robot.wheel_radius * config.uncertainty.wheel_radius_scale[1]},
       axle_centre(config.robot.axle_centre.x(), config.robot.axle_centre.y(),
-                  config.robot.axle_centre.z()) {
+                  config.robot.axle_centre.z()),
+      disturbances(config.disturbances, config.physics.dt, config.seed) {
   if (!(wheel_radius > 0.0)) {
     throw InputError(config.robot.source.string() + ": wheel radius must be > 0 (got " +
                      std::to_string(wheel_radius) + ")");
@@ -136,6 +162,9 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
                       m.gear_ratio * m.torque_constant * m.current_limit + m.coulomb_friction,
                       m.viscous_friction, 0.0});
   }
+  for (const DisturbanceConfig& d : config.disturbances) {
+    disturbed_bodies.push_back(d.link.empty() ? -1 : body_of_link(config.robot, *robot, d.link));
+  }
   settle(config.initial_pose);
   set_initial_velocity(config.initial_velocity);
   robot->update_transforms();
@@ -146,15 +175,50 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
   state.pose.theta = config.initial_pose.theta;
 }
 
+btTransform PhysicsPlant::Impl::axle_frame_on_terrain(const Pose2& pose) const {
+  const TerrainConfig& terrain = world.physics().terrain;
+  if (terrain.type == TerrainConfig::Type::kFlat) {
+    return btTransform(btQuaternion(btVector3(0, 0, 1), pose.theta), btVector3(pose.x, pose.y, 0));
+  }
+  // z along the normal n; x the tangent whose projection on the ground points along theta:
+  // (cos th, sin th, s) with n . x = 0.
+  const std::array<double, 3> n = terrain_normal(terrain, pose.x, pose.y);
+  const btVector3 up(n[0], n[1], n[2]);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const btVector3 forward = btVector3(c, s, -(n[0] * c + n[1] * s) / n[2]).normalized();
+  const btVector3 left = up.cross(forward);
+  const btMatrix3x3 basis(forward.x(), left.x(), up.x(), forward.y(), left.y(), up.y(), forward.z(),
+                          left.z(), up.z());
+  double z = terrain_height(terrain, pose.x, pose.y);
+  if (terrain.type == TerrainConfig::Type::kHeightfield) {
+    // Clear the highest terrain within the robot's reach: its farthest joint pivot from the
+    // axle centre plus a wheel radius, sampled on a 17 x 17 grid.
+    double reach = 0.0;
+    for (int link = 0; link < robot->body().getNumLinks(); ++link) {
+      const btVector3 d = robot->joint_pivot_in_base(link) - axle_centre;
+      reach = std::max(reach, std::hypot(d.x(), d.y()));
+    }
+    reach += wheel_radius;
+    double highest = z;
+    for (int i = -8; i <= 8; ++i) {
+      for (int j = -8; j <= 8; ++j) {
+        highest = std::max(
+            highest, terrain_height(terrain, pose.x + reach * i / 8.0, pose.y + reach * j / 8.0));
+      }
+    }
+    return btTransform(basis, btVector3(pose.x, pose.y, z) +
+                                  up * ((highest - z) / up.z() + kHeightfieldClearance));
+  }
+  return btTransform(basis, btVector3(pose.x, pose.y, z));
+}
+
 btTransform PhysicsPlant::Impl::root_pose_for(const Pose2& axle_pose) const {
   // world <- axle frame (on the ground, heading theta) <- root link (axle centre at -c).
-  const btTransform axle(btQuaternion(btVector3(0, 0, 1), axle_pose.theta),
-                         btVector3(axle_pose.x, axle_pose.y, 0.0));
-  return axle * btTransform(btQuaternion::getIdentity(), -axle_centre);
+  return axle_frame_on_terrain(axle_pose) * btTransform(btQuaternion::getIdentity(), -axle_centre);
 }
 
 void PhysicsPlant::Impl::settle(const Pose2& pose) {
-  // Placed level with the drive wheels touching z = 0, the robot rests on its contacts
+  // Placed with the drive wheels touching the terrain, the robot rests on its contacts
   // (a light chassis rocks onto its caster, soft contacts sink) with the wheels held,
   // and is then moved back to the initial pose in x, y and heading, keeping the height,
   // roll and pitch it settled at.
@@ -176,10 +240,14 @@ void PhysicsPlant::Impl::settle(const Pose2& pose) {
   const btVector3 forward = root.getBasis().getColumn(0);
   const double yaw = std::atan2(forward.y(), forward.x());
   const btVector3 axle = root * axle_centre;
-  // Turn about the axle centre by (theta - yaw), then move it onto (x, y).
+  // Turn about the axle centre by (theta - yaw), then move it onto (x, y), keeping its
+  // height above the terrain.
+  const TerrainConfig& terrain = world.physics().terrain;
+  const double height = axle.z() + (terrain_height(terrain, pose.x, pose.y) -
+                                    terrain_height(terrain, axle.x(), axle.y()));
   const btTransform turn(btQuaternion(btVector3(0, 0, 1), pose.theta - yaw), btVector3(0, 0, 0));
   btTransform moved = turn * btTransform(root.getBasis(), root.getOrigin() - axle);
-  moved.setOrigin(moved.getOrigin() + btVector3(pose.x, pose.y, axle.z()));
+  moved.setOrigin(moved.getOrigin() + btVector3(pose.x, pose.y, height));
   body.setBaseWorldTransform(moved * robot->base_inertial_frame());
   body.setBaseVel(btVector3(0, 0, 0));
   body.setBaseOmega(btVector3(0, 0, 0));
@@ -251,15 +319,16 @@ double PhysicsPlant::Impl::forward_speed(const DrivenWheel& wheel) const {
   return wheel.link.sign * robot->body().getJointVel(wheel.link.link);
 }
 
-double PhysicsPlant::Impl::drive_torque(DrivenWheel& wheel, double speed, bool driver_update,
-                                        double* slope) const {
+double PhysicsPlant::Impl::drive_torque(DrivenWheel& wheel, double speed, double sampled,
+                                        bool driver_update, double* slope) const {
   const double dt = world.physics().dt;
   double speed_gain = 0.0;  // dV/dw of this step's driver update [V s/rad]
   double torque = 0.0;
   if (actuation == Actuation::kWheelSpeed) {
     if (driver_update) {
       const auto [low, high] = wheel.motor.usable_voltage(speed);
-      wheel.driver.update(wheel.link.left ? setpoints.left : setpoints.right, speed, low, high);
+      wheel.driver.update(wheel.link.left ? setpoints.left : setpoints.right, speed, sampled, low,
+                          high);
       speed_gain = wheel.driver.speed_gain();
     }
     torque = wheel.motor.step(wheel.driver.voltage(), speed, dt);
@@ -290,13 +359,15 @@ void PhysicsPlant::Impl::apply_actuation() {
       // moves less, so this never overshoots). g(tau) = tau - f(w_k + tau dt / J) is
       // increasing (f' <= 0), so the root is unique: safeguarded Newton from the explicit
       // torque, inside a bracket that |f| <= M bounds. The motor and driver then advance
-      // once, at that speed. On the paper robot -f' dt / J ~ 1e-4: the root is the
-      // explicit torque to 1e-4 relative.
+      // once, at that speed; the driver's integral accumulates the sampled speed w_k's
+      // error, so that a wheel under a steady load (a slope, a push) still settles on its
+      // set-point rather than tau dt / J below it. On the paper robot -f' dt / J ~ 1e-4: the root
+      // is the explicit torque to 1e-4 relative.
       const double c = dt / wheel.inertia;  // [rad/s per N m]
       const auto g = [&](double tau, double* derivative) {
         DrivenWheel trial = wheel;  // the motor and driver are small values: try on a copy
         double slope = 0.0;
-        const double value = tau - drive_torque(trial, w + c * tau, driver_update, &slope);
+        const double value = tau - drive_torque(trial, w + c * tau, w, driver_update, &slope);
         if (derivative != nullptr) *derivative = 1.0 - slope * c;
         return value;
       };
@@ -312,11 +383,43 @@ void PhysicsPlant::Impl::apply_actuation() {
         if (!(next > low && next < high)) next = 0.5 * (low + high);  // keep to the bracket
         tau = next;
       }
-      torque = drive_torque(wheel, w + c * tau, driver_update, nullptr);
+      torque = drive_torque(wheel, w + c * tau, w, driver_update, nullptr);
     }
     wheel.applied_torque = torque;
     body.addJointTorque(wheel.link.link, wheel.link.sign * torque);
   }
+}
+
+void PhysicsPlant::Impl::apply_disturbances() {
+  disturbances.update(step_count);
+  btMultiBody& body = robot->body();
+  const btMatrix3x3 sim_from_world = world_from_sim.getBasis().transpose();
+  btVector3 force_sum(0, 0, 0), torque_sum(0, 0, 0);  // in the world frame
+  for (std::size_t i = 0; i < disturbed_bodies.size(); ++i) {
+    const DisturbanceConfig& d = disturbances.disturbances()[i];
+    const std::array<double, 3>& v = disturbances.value(i);
+    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) continue;
+    const int target = disturbed_bodies[i];
+    btVector3 in_sim(v[0], v[1], v[2]);
+    if (d.frame == DisturbanceConfig::Frame::kBody) {
+      // The base link's axes; a link's body's principal axes (its URDF axes when its
+      // inertia tensor is diagonal, urdf_multibody_builder.h).
+      in_sim = (target < 0 ? robot->base_link_world_transform().getBasis()
+                           : body.getLink(target).m_cachedWorldTransform.getBasis()) *
+               in_sim;
+    } else {
+      in_sim = sim_from_world * in_sim;
+    }
+    const bool is_torque = d.type == DisturbanceConfig::Type::kTorque;
+    if (target < 0) {
+      is_torque ? body.addBaseTorque(in_sim) : body.addBaseForce(in_sim);
+    } else {
+      is_torque ? body.addLinkTorque(target, in_sim) : body.addLinkForce(target, in_sim);
+    }
+    (is_torque ? torque_sum : force_sum) += world_from_sim.getBasis() * in_sim;
+  }
+  state.disturbance_force = {force_sum.x(), force_sum.y(), force_sum.z()};
+  state.disturbance_torque = {torque_sum.x(), torque_sum.y(), torque_sum.z()};
 }
 
 void PhysicsPlant::Impl::update_state() {
@@ -334,6 +437,9 @@ void PhysicsPlant::Impl::update_state() {
   state.pose.theta += wrap_angle(yaw - previous_yaw);
   previous_yaw = yaw;
   state.tilt = std::acos(std::clamp(z_axis.z(), -1.0, 1.0));
+  state.z = axle.z();
+  state.pitch = std::asin(std::clamp(-x_axis.z(), -1.0, 1.0));
+  state.roll = std::atan2(y_axis.z(), z_axis.z());
 
   const btMatrix3x3& to_world = world_from_sim.getBasis();
   const btVector3 omega = to_world * body.getBaseOmega();
@@ -444,6 +550,7 @@ void PhysicsPlant::set_joint_torques(double left, double right) {
 
 void PhysicsPlant::step() {
   impl_->apply_actuation();
+  impl_->apply_disturbances();
   impl_->world.step();
   impl_->robot->sync_extra_colliders();
   impl_->align_with_heading();

@@ -1,10 +1,13 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "controller/pose.h"
 #include "sim/bullet/dc_motor.h"
+#include "sim/bullet/disturbance_config.h"
 #include "sim/bullet/ground_world.h"
 #include "sim/bullet/robot_model.h"
 #include "sim/bullet/urdf_multibody_builder.h"
@@ -14,13 +17,15 @@ namespace wmr {
 
 /// What a PhysicsPlant is built from.
 struct PhysicsPlantConfig {
-  RobotModel robot;                      // the parsed URDF, drive joints and wheel radius
-  PhysicsConfig physics;                 // dt, ground friction and patches
-  MotorConfig motors;                    // every drive wheel's motor and driver
-  std::optional<PayloadConfig> payload;  // extra mass on the chassis
-  Pose2 initial_pose;                    // axle centre on the ground at t = 0 [m, m, rad]
-  BodyVelocity initial_velocity;         // at t = 0 [m/s, rad/s]
-  UncertaintyConfig uncertainty{};       // the simulated robot's deviation from the URDF
+  RobotModel robot;                               // the parsed URDF, drive joints and wheel radius
+  PhysicsConfig physics;                          // dt, ground friction and patches
+  MotorConfig motors;                             // every drive wheel's motor and driver
+  std::optional<PayloadConfig> payload;           // extra mass on the chassis
+  Pose2 initial_pose;                             // axle centre on the ground at t = 0 [m, m, rad]
+  BodyVelocity initial_velocity;                  // at t = 0 [m/s, rad/s]
+  UncertaintyConfig uncertainty{};                // the simulated robot's deviation from the URDF
+  std::vector<DisturbanceConfig> disturbances{};  // external wrenches over time
+  std::uint64_t seed{0};                          // seeds the random forces
 };
 
 /// The robot in Bullet: a btMultiBody from the URDF on a ground plane with friction
@@ -46,16 +51,26 @@ struct PhysicsPlantConfig {
 /// All three take the "forward positive" wheel convention of WheelSpeeds; the URDF axis
 /// sign is handled here.
 ///
-/// Pose: of the axle centre (RobotModel::axle_centre) with the root link's heading.
-/// Initial state: config.initial_pose is the axle centre on the ground plane; the
-/// base is placed level so that the drive wheels touch z = 0, then settles onto its
+/// Disturbances (DisturbanceSchedule): before each step every active one adds its force
+/// or torque, mapped from its frame (the world's, or the body's axes) into the simulation's,
+/// at the centre of mass of the body that holds its link (the base by default; a link
+/// joined by fixed joints belongs to its parent's body). The state reports their sum in
+/// the world frame.
+///
+/// Pose: of the axle centre (RobotModel::axle_centre) with the root link's heading, i.e.
+/// its projection on the ground plane; z, roll and pitch (REP-103: R = Rz Ry Rx, a nose-up
+/// pitch is negative) are reported besides.
+/// Initial state: config.initial_pose is the axle centre on the ground (the terrain's
+/// height at x, y); the base is placed with its z axis along the terrain's normal there and
+/// its heading's projection along theta, so that the drive wheels touch the terrain (on a
+/// heightfield, raised to clear the highest point under the robot), then settles onto its
 /// contacts with the wheels held (up to 1 s of physics before t = 0, until the base is
-/// still), and is moved back to the initial x, y and heading. Every joint is at 0 except a
-/// swivel (a joint of the base about its z axis, e.g. a caster), which is turned to
-/// trail along the initial velocity of its pivot. config.initial_velocity (v, w) sets
-/// the base velocity and the drive-wheel speeds (v -/+ w b/2) / r for rolling without
-/// slip; other joints start at rest (the caster wheel spins up from friction within a
-/// few steps; its inertia is 1e-4 of the robot's).
+/// still), and is moved back to the initial x, y and heading along the terrain. Every joint is at 0
+/// except a swivel (a joint of the base about its z axis, e.g. a caster), which is turned to trail
+/// along the initial velocity of its pivot. config.initial_velocity (v, w) sets the base velocity
+/// and the drive-wheel speeds (v -/+ w b/2) / r for rolling without slip; other joints start at
+/// rest (the caster wheel spins up from friction within a few steps; its inertia is 1e-4 of the
+/// robot's).
 ///
 /// Deterministic: a fresh Bullet world per plant, fixed insertion order.
 /// Not thread-safe; distinct plants may run on distinct threads.

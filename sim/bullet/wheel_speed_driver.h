@@ -35,12 +35,20 @@ class WheelSpeedDriver {
   /// The same with the usable window [voltage_low, voltage_high] (REQUIRES low <= high),
   /// itself clipped to the supply.
   double update(double setpoint, double measured, double voltage_low, double voltage_high);
+  /// The same with the proportional term on `measured` and the integral on the error of
+  /// `integrated` instead: an implicit coupling evaluates the proportional term at the
+  /// wheel's predicted end-of-step speed (for stability) while the integral must
+  /// accumulate what the encoder sampled, or a steady load torque tau would leave the wheel
+  /// off its set-point by the prediction's own tau dt / J.
+  double update(double setpoint, double measured, double integrated, double voltage_low,
+                double voltage_high);
 
   double voltage() const { return voltage_; }
   double period() const { return period_; }
   /// d V / d w (measured) of the last update [V s/rad], <= 0 (0 before the first one):
-  /// -(k_p + k_i T) when the integral advanced, -k_p when anti-windup held it, 0 when the
-  /// output was clamped to the window. For an implicit coupling of driver, motor and wheel.
+  /// -(k_p + k_i T) when the integral advanced on `measured`, -k_p when anti-windup held
+  /// it or it advanced on a separate `integrated` speed, 0 when the output was clamped to
+  /// the window. For an implicit coupling of driver, motor and wheel.
   double speed_gain() const { return speed_gain_; }
 
  private:

@@ -49,7 +49,16 @@ const std::array<const char*, kLogColumns>& log_column_names() {
                                                           "motor_current_r",
                                                           "motor_voltage_l",
                                                           "motor_voltage_r",
-                                                          "tilt"};
+                                                          "tilt",
+                                                          "z",
+                                                          "roll",
+                                                          "pitch",
+                                                          "disturbance_fx",
+                                                          "disturbance_fy",
+                                                          "disturbance_fz",
+                                                          "disturbance_tx",
+                                                          "disturbance_ty",
+                                                          "disturbance_tz"};
   return names;
 }
 
@@ -106,7 +115,16 @@ std::array<double, kLogColumns> log_row(const StepRecord& r) {
           s.motor_current_r,
           s.motor_voltage_l,
           s.motor_voltage_r,
-          s.tilt};
+          s.tilt,
+          s.z,
+          s.roll,
+          s.pitch,
+          s.disturbance_force[0],
+          s.disturbance_force[1],
+          s.disturbance_force[2],
+          s.disturbance_torque[0],
+          s.disturbance_torque[1],
+          s.disturbance_torque[2]};
 }
 
 }  // namespace wmr

@@ -10,7 +10,7 @@ namespace wmr {
 
 /// The columns of a run's log (README "What a run writes"), one value each per record:
 /// SI units, radians, headings wrapped to (-pi, pi].
-inline constexpr std::size_t kLogColumns = 43;
+inline constexpr std::size_t kLogColumns = 52;
 
 /// The column names, in order.
 const std::array<const char*, kLogColumns>& log_column_names();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+
 #include "controller/differential_drive.h"
 #include "controller/pose.h"
 
@@ -29,8 +31,13 @@ struct PlantState {
   double motor_current_r{0.0};
   double motor_voltage_l{0.0};  // armature voltages [V]
   double motor_voltage_r{0.0};
-  double tilt{0.0};      // angle between body z and world z [rad]
-  bool contact_l{true};  // drive wheel touching the ground
+  double tilt{0.0};   // angle between body z and world z [rad]
+  double z{0.0};      // height of the axle centre's ground point [m] (pose is its projection)
+  double roll{0.0};   // of the root link, REP-103 (R = Rz(yaw) Ry(pitch) Rx(roll)) [rad]
+  double pitch{0.0};  // nose up < 0 [rad]
+  std::array<double, 3> disturbance_force{0.0, 0.0, 0.0};   // applied this step, world [N]
+  std::array<double, 3> disturbance_torque{0.0, 0.0, 0.0};  // applied this step, world [N m]
+  bool contact_l{true};                                     // drive wheel touching the ground
   bool contact_r{true};
 };
 

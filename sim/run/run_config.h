@@ -5,6 +5,7 @@
 
 #include "controller/command_limits.h"
 #include "controller/pose.h"
+#include "controller/rate_limiter.h"
 #include "sim/run/command_channel.h"
 #include "sim/run/encoder_model.h"
 #include "sim/run/metrics.h"
@@ -21,6 +22,7 @@ struct RunConfig {
   double duration{0.0};                     // simulated time [s], >= dt
   double control_period{0.1};               // h [s], a positive multiple of dt (paper: 0.1)
   CommandLimits limits;                     // paper section 3: 1.5 m/s, 1.5 rad/s
+  CommandRateLimits rate_limits;            // acceleration and jerk; none by default
   std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
   double wheel_radius{0.0};                 // nominal drive-wheel radius r [m], > 0
   double track_width{0.0};                  // nominal distance b between the wheels [m], > 0

@@ -58,6 +58,8 @@ Simulation::Simulation(const RunConfig& config, std::unique_ptr<Plant> plant,
       odometry_(make_encoder(config.encoders, config.seed * 2 + 1, plant_->state().wheel_angle_l),
                 make_encoder(config.encoders, config.seed * 2 + 2, plant_->state().wheel_angle_r),
                 drive_, config.initial_pose, plant_->state()),
+      rate_limiter_(config.rate_limits, config.control_period,
+                    BodyVelocity{plant_->state().v, plant_->state().w}),
       channel_(config.communication, config.dt, channel_seed(config.seed)),
       divergence_(config.dt),
       total_steps_(total_steps(config)),
@@ -81,7 +83,10 @@ Simulation::Observation Simulation::observe() {
 void Simulation::command(const ControllerOutput& control) {
   if (!observed_) throw std::logic_error("command() answers an observe()d control tick");
   record_.control = control;
-  const BodyVelocity limited = saturate(record_.control.command, config_.limits);
+  // Velocity limits, then acceleration and jerk (which keep within them from a command that
+  // was), as ros2's speed_limiter orders them; no rate limits: unchanged.
+  const BodyVelocity limited = saturate(
+      rate_limiter_.limit(saturate(record_.control.command, config_.limits)), config_.limits);
   record_.setpoints = drive_.limited_wheel_speeds(limited, wheel_speed_limit_);
   record_.command = drive_.body_velocity(record_.setpoints);
   record_.saturated = std::abs(record_.command.v - record_.control.command.v) > 1e-12 ||

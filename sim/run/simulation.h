@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller/differential_drive.h"
+#include "controller/rate_limiter.h"
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
 #include "sim/plant/plant.h"
@@ -105,6 +106,7 @@ class Simulation {
   DifferentialDrive drive_;
   double wheel_speed_limit_;  // [rad/s]
   OdometryEstimator odometry_;
+  RateLimiter rate_limiter_;
   CommandChannel channel_;
   DivergenceMonitor divergence_;
   long total_steps_;

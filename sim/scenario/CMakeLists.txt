@@ -1,10 +1,12 @@
 # Scenario and sweep files: the declared schema, the YAML reader, the loaders and the
 # registries of controllers and reference paths, and the loader of controller plugins.
-# The only user of yaml-cpp.
+# The only user of yaml-cpp. Heightfield images are decoded with stb_image (Debian
+# libstb-dev, header-only, on the default include path).
 add_library(wmr_scenario
   builtin_controllers.cc
   builtin_trajectories.cc
   controller_plugin_library.cc
+  height_map_file.cc
   scenario.cc
   scenario_loader.cc
   sample_file.cc

@@ -11,6 +11,7 @@ RunConfig run_config(const Scenario& scenario) {
   config.duration = scenario.duration;
   config.control_period = scenario.controller.period;
   config.limits = scenario.controller.limits;
+  config.rate_limits = scenario.controller.rate_limits;
   config.wheel_speed_limit = scenario.controller.wheel_speed_limit;
   config.wheel_radius = scenario.robot.wheel_radius;
   config.track_width = model_track_width(scenario);

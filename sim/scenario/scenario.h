@@ -11,9 +11,11 @@
 #include "controller/command_limits.h"
 #include "controller/parameter_values.h"
 #include "controller/path_parameters.h"
+#include "controller/rate_limiter.h"
 #include "controller/pose.h"
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
+#include "sim/bullet/disturbance_config.h"
 #include "sim/bullet/motor_config.h"
 #include "sim/bullet/payload_config.h"
 #include "sim/bullet/physics_config.h"
@@ -63,6 +65,7 @@ struct ControllerConfig {
   ParameterValues gains;  // the entry's declared gains, defaults filled in; empty for a plugin
   std::optional<PluginControllerConfig> plugin;  // set exactly when type is "plugin"
   CommandLimits limits;                          // paper section 3: 1.5 m/s, 1.5 rad/s
+  CommandRateLimits rate_limits;                 // acceleration and jerk; none by default
   std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
 };
 
@@ -91,6 +94,7 @@ struct Scenario {
   std::optional<MotorConfig> motors;  // unset: sized from the robot at plant construction
   std::optional<PayloadConfig> payload;
   UncertaintyConfig uncertainty;
+  std::vector<DisturbanceConfig> disturbances;  // physics mode
   TrajectoryConfig trajectory;
   Pose2 initial_pose;             // robot pose at t = 0 [m, m, rad]
   BodyVelocity initial_velocity;  // robot body velocity at t = 0 [m/s, rad/s]

@@ -49,6 +49,15 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
              "applies to the physics model only (the kinematic model is the nominal robot); "
              "use mode: physics");
   }
+  if (sc.mode == PlantMode::kKinematic) {
+    for (const char* key : {"terrain", "obstacles", "disturbances"}) {
+      if (document[key]) {
+        throw_at(file, node_of(document, key), key,
+                 "applies to the physics model only (the kinematic model has no ground or "
+                 "forces); use mode: physics");
+      }
+    }
+  }
   if (sc.controller.period > sc.duration) {
     throw_at(file, node_of(node_of(document, "controller"), "period"), "controller.period",
              "must not exceed duration");
@@ -115,6 +124,13 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
     if (sc.robot.urdf->getLink(link)) continue;
     const YAML::Node node = document["physics"]["link_friction"][link];
     throw_at(file, node, "physics.link_friction." + link,
+             "no link named '" + link + "' in " + sc.robot_file.string());
+  }
+  for (std::size_t i = 0; i < sc.disturbances.size(); ++i) {
+    const std::string& link = sc.disturbances[i].link;
+    if (link.empty() || sc.robot.urdf->getLink(link)) continue;
+    throw_at(file, document["disturbances"][i]["link"],
+             "disturbances[" + std::to_string(i) + "].link",
              "no link named '" + link + "' in " + sc.robot_file.string());
   }
   return sc;

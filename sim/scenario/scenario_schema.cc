@@ -7,6 +7,7 @@
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/scenario/controller_registry.h"
+#include "sim/scenario/height_map_file.h"
 #include "sim/scenario/trajectory_registry.h"
 
 namespace wmr {
@@ -226,7 +227,198 @@ std::vector<MetricExpectation> read_expect(const YAML::Node& node, const std::st
   return out;
 }
 
+/// Each entry of a list of sections, read by `schema` into a new T.
+template <class T>
+std::vector<T> read_section_list(const YAML::Node& node, const std::string& path,
+                                 const std::filesystem::path& file, const StructSchema<T>& schema) {
+  if (!node.IsSequence()) throw_at(file, node, path, "expected a list");
+  std::vector<T> out;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    T entry{};
+    schema.read(node[i], path + "[" + std::to_string(i) + "]", file, entry);
+    out.push_back(entry);
+  }
+  return out;
+}
+
+/// `terrain`: the keys its type needs, and nothing else; a heightfield's image is read.
+void read_terrain(const YAML::Node& node, const std::string& path,
+                  const std::filesystem::path& file, TerrainConfig& terrain) {
+  terrain_schema().read(node, path, file, terrain);
+  using Type = TerrainConfig::Type;
+  const std::vector<std::pair<const char*, Type>> keys{{"angle", Type::kSlope},
+                                                       {"uphill", Type::kSlope},
+                                                       {"file", Type::kHeightfield},
+                                                       {"size", Type::kHeightfield},
+                                                       {"max_height", Type::kHeightfield},
+                                                       {"centre", Type::kHeightfield}};
+  const char* type_name = terrain.type == Type::kSlope         ? "slope"
+                          : terrain.type == Type::kHeightfield ? "heightfield"
+                                                               : "flat";
+  for (const auto& [key, type] : keys) {
+    if (node[key] && terrain.type != type) {
+      throw_at(file, node[key], path + "." + key,
+               std::string("not a key of a ") + type_name + " terrain");
+    }
+  }
+  const auto require = [&](const char* key) {
+    if (!node[key]) {
+      throw_at(file, node, path + "." + key,
+               std::string("missing: a ") + type_name + " terrain needs it");
+    }
+  };
+  if (terrain.type == Type::kSlope) {
+    require("angle");
+    if (terrain.angle > 1.2) throw_at(file, node["angle"], path + ".angle", "must be <= 1.2");
+  }
+  if (terrain.type != Type::kHeightfield) return;
+  for (const char* key : {"file", "size", "max_height"}) require(key);
+  const YAML::Node file_node = node["file"];
+  terrain.file = file.parent_path() / as_string(file, file_node, path + ".file");
+  try {
+    terrain.grid =
+        std::make_shared<const HeightGrid>(read_height_map(terrain.file, terrain.max_height));
+  } catch (const InputError& e) {
+    throw_at(file, file_node, path + ".file", e.what());
+  } catch (const std::runtime_error& e) {
+    throw_at(file, file_node, path + ".file", terrain.file.string() + ": " + e.what());
+  }
+}
+
+/// A disturbance's value key matches its type: force, torque, or stddev.
+void read_disturbances(const YAML::Node& node, const std::string& path,
+                       const std::filesystem::path& file, Scenario& s) {
+  s.disturbances = read_section_list(node, path, file, disturbance_schema());
+  using Type = DisturbanceConfig::Type;
+  for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
+    const YAML::Node entry = node[i];
+    const std::string at = path + "[" + std::to_string(i) + "]";
+    const DisturbanceConfig& d = s.disturbances[i];
+    const char* needed = d.type == Type::kForce    ? "force"
+                         : d.type == Type::kTorque ? "torque"
+                                                   : "stddev";
+    for (const char* key : {"force", "torque", "stddev", "correlation_time"}) {
+      const bool belongs =
+          std::string_view(key) == needed ||
+          (d.type == Type::kRandomForce && std::string_view(key) == "correlation_time");
+      if (entry[key] && !belongs) {
+        throw_at(file, entry[key], at + "." + key,
+                 "not a key of type " + entry["type"].Scalar() + " (it takes " + needed + ")");
+      }
+    }
+    if (!entry[needed]) {
+      throw_at(file, entry, at + "." + needed,
+               "missing: type " + entry["type"].Scalar() + " needs it");
+    }
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      if (d.stddev[axis] < 0.0) {
+        throw_at(file, entry["stddev"][axis], at + ".stddev[" + std::to_string(axis) + "]",
+                 "must be >= 0");
+      }
+    }
+  }
+}
+
 }  // namespace
+
+const StructSchema<TerrainConfig>& terrain_schema() {
+  using T = TerrainConfig;
+  static const auto schema =
+      StructSchema<T>("terrain",
+                      "the ground's shape (physics mode): flat, a slope, or a heightfield image; "
+                      "friction stays physics.ground_friction and its patches")
+          .choice("type", &T::type, {"flat", "slope", "heightfield"},
+                  "the level plane z = 0, a tilted plane, or a grey-level height image")
+          .number("angle", &T::angle, Bound::kNonNegative, "rad",
+                  "slope: its inclination, at most 1.2 (required for a slope)")
+          .number("uphill", &T::uphill, Bound::kAny, "rad",
+                  "slope: the heading the ground rises towards (0: +x)")
+          .custom({"file", "string", "", "required for a heightfield", "",
+                   "heightfield: a PNG whose grey level is height (black 0, white max_height; "
+                   "top row north, i.e. largest y), relative to the scenario file"},
+                  [](const YAML::Node&, const std::string&, const std::filesystem::path&, T&) {})
+          .custom({"size", "list of 2 numbers", "m", "required for a heightfield", "> 0",
+                   "heightfield: its extent along x and y", "", 2},
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, T& t) {
+                    const std::vector<double> v = as_number_list(file, node, path, 2);
+                    for (std::size_t i = 0; i < 2; ++i) {
+                      if (!(v[i] > 0.0)) {
+                        throw_at(file, node[i], path + "[" + std::to_string(i) + "]",
+                                 "must be > 0");
+                      }
+                      t.size[i] = v[i];
+                    }
+                  })
+          .number("max_height", &T::max_height, Bound::kPositive, "m",
+                  "heightfield: the height of white (required for a heightfield)")
+          .numbers<2>("centre", &T::centre, "m", "heightfield: the world point under its middle");
+  return schema;
+}
+
+const StructSchema<ObstacleConfig>& obstacle_schema() {
+  using O = ObstacleConfig;
+  static const auto schema =
+      StructSchema<O>("obstacles[]",
+                      "a static box on the ground: a step, a bump, or a ramp when pitched "
+                      "(physics mode)")
+          .custom(
+              {"size", "list of 3 numbers", "m", "required", "> 0",
+               "edge lengths along the box's own x, y, z", "", 3},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 O& o) {
+                const std::vector<double> v = as_number_list(file, node, path, 3);
+                for (std::size_t i = 0; i < 3; ++i) {
+                  if (!(v[i] > 0.0)) {
+                    throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be > 0");
+                  }
+                  o.size[i] = v[i];
+                }
+              },
+              true)
+          .numbers<3>("position", &O::position, "m", "the box's centre in the world", true)
+          .numbers<3>("rpy", &O::rpy, "rad", "roll, pitch, yaw of the box (URDF order)")
+          .optional_number("friction", &O::friction, Bound::kNonNegative, "-",
+                           "its Coulomb coefficient; none: the ground's (patches included)");
+  return schema;
+}
+
+const StructSchema<DisturbanceConfig>& disturbance_schema() {
+  using D = DisturbanceConfig;
+  static const auto schema =
+      StructSchema<D>("disturbances[]",
+                      "an external wrench on the robot (physics mode), logged as "
+                      "disturbance_fx..disturbance_tz in the world frame")
+          .custom(
+              {"type", "choice", "", "", "one of force, torque, random_force",
+               "a constant force, a constant torque, or seeded gusts (an Ornstein-Uhlenbeck "
+               "process per axis)"},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 D& d) {
+                d.type = static_cast<D::Type>(
+                    as_choice(file, node, path, {"force", "torque", "random_force"}));
+              },
+              true)
+          .number("start", &D::start, Bound::kNonNegative, "s", "when it begins")
+          .number("duration", &D::duration, Bound::kPositive, "s",
+                  "how long it lasts (inf: to the end)")
+          .numbers<3>("force", &D::value, "N", "type force: the force, at the centre of mass")
+          .numbers<3>("torque", &D::value, "N m", "type torque: the torque")
+          .numbers<3>("stddev", &D::stddev, "N",
+                      "type random_force: each axis's standard deviation, >= 0")
+          .number("correlation_time", &D::correlation_time, Bound::kPositive, "s",
+                  "type random_force: how long a gust lasts")
+          .choice("frame", &D::frame, {"world", "body"},
+                  "the axes of force, torque and stddev: the world's, or the body's (turning "
+                  "with it)")
+          .custom(
+              {"link", "string", "", "the base", "a link of the URDF",
+               "the link it acts on, at the centre of mass of the body holding it (fixed "
+               "joints merge a link into its parent's body)"},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 D& d) { d.link = as_string(file, node, path); });
+  return schema;
+}
 
 const StructSchema<FrictionPatch>& friction_patch_schema() {
   static const auto schema =
@@ -304,7 +496,10 @@ const StructSchema<MotorConfig>& motors_schema() {
           .number("driver_kp", &M::driver_kp, Bound::kNonNegative, "V/(rad/s)",
                   "driver proportional gain on the wheel-speed error")
           .number("driver_ki", &M::driver_ki, Bound::kNonNegative, "V/rad",
-                  "driver integral gain on the wheel-angle error");
+                  "driver integral gain on the wheel-angle error")
+          .number("dead_band", &M::dead_band, Bound::kNonNegative, "V",
+                  "armature voltages below this in magnitude give none (an H-bridge's least "
+                  "duty); larger ones pass as they are");
   return schema;
 }
 
@@ -332,7 +527,21 @@ const StructSchema<ControllerConfig>& controller_limits_schema() {
               "rad/s", "limit on |w| (paper section 3: 1.5)")
           .optional_number("wheel", &ControllerConfig::wheel_speed_limit, Bound::kPositive, "rad/s",
                            "limit on each wheel's speed set-point, scaling both to keep the "
-                           "curvature");
+                           "curvature")
+          .number(
+              "v_acceleration",
+              [](ControllerConfig& c) -> double& { return c.rate_limits.v_acceleration; },
+              Bound::kPositive, "m/s^2", "limit on the change of v per period / period")
+          .number(
+              "w_acceleration",
+              [](ControllerConfig& c) -> double& { return c.rate_limits.w_acceleration; },
+              Bound::kPositive, "rad/s^2", "limit on the change of w per period / period")
+          .number(
+              "v_jerk", [](ControllerConfig& c) -> double& { return c.rate_limits.v_jerk; },
+              Bound::kPositive, "m/s^3", "limit on the change of v's acceleration per period")
+          .number(
+              "w_jerk", [](ControllerConfig& c) -> double& { return c.rate_limits.w_jerk; },
+              Bound::kPositive, "rad/s^3", "limit on the change of w's acceleration per period");
   return schema;
 }
 
@@ -505,6 +714,19 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .section(section_key("uncertainty", "uncertainty",
                                "the simulated robot's deviation from its URDF"),
                    &Scenario::uncertainty, &uncertainty_schema)
+          .custom(
+              section_key("terrain", "terrain", "the ground's shape", "map", "flat"),
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 Scenario& s) { read_terrain(node, path, file, s.physics.terrain); })
+          .custom(section_key("obstacles", "obstacles[]", "static boxes on the ground",
+                              "list of maps", "none"),
+                  [](const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+                    s.physics.obstacles = read_section_list(node, path, file, obstacle_schema());
+                  })
+          .custom(section_key("disturbances", "disturbances[]",
+                              "forces and torques on the robot over time", "list of maps", "none"),
+                  read_disturbances)
           .custom(section_key("communication", "communication",
                               "delay and loss of commands on their way to the drivers"),
                   [](const YAML::Node& node, const std::string& path,

@@ -21,6 +21,9 @@ const StructSchema<MetricsConfig>& metrics_schema();
 const StructSchema<DriveJointNames>& drive_joints_schema();
 const StructSchema<CommunicationConfig>& communication_schema();
 const StructSchema<UncertaintyConfig>& uncertainty_schema();
+const StructSchema<TerrainConfig>& terrain_schema();
+const StructSchema<ObstacleConfig>& obstacle_schema();
+const StructSchema<DisturbanceConfig>& disturbance_schema();
 
 /// The keys of `trajectory` and `controller` besides the registered parameters.
 SectionDoc trajectory_section_doc();

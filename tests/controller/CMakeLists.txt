@@ -8,3 +8,4 @@ wmr_add_test(kanayama_controller_test kanayama_controller_test.cc wmr::controlle
 wmr_add_test(cubic_spline_test cubic_spline_test.cc wmr::controller)
 wmr_add_test(sampled_trajectory_test sampled_trajectory_test.cc wmr::controller)
 wmr_add_test(waypoint_trajectory_test waypoint_trajectory_test.cc wmr::controller)
+wmr_add_test(rate_limiter_test rate_limiter_test.cc wmr::controller)

@@ -13,3 +13,7 @@ wmr_add_test(robot_model_conventions_test robot_model_conventions_test.cc wmr::b
 wmr_add_test(robot_model_test robot_model_test.cc wmr::bullet)
 wmr_add_test(urdf_multibody_builder_test urdf_multibody_builder_test.cc wmr::bullet)
 wmr_add_test(wheel_speed_driver_test wheel_speed_driver_test.cc wmr::bullet)
+# Sized motors (plant_factory's motors_for), as in the small robot test.
+wmr_add_test(physics_plant_disturbance_test physics_plant_disturbance_test.cc wmr::execution)
+wmr_add_test(physics_plant_terrain_test physics_plant_terrain_test.cc wmr::execution)
+wmr_add_test(terrain_surface_test terrain_surface_test.cc wmr::bullet)

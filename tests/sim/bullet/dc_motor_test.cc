@@ -61,6 +61,25 @@ TEST(PhysicsDcMotorTest, CurrentRisesWithTheElectricalTimeConstantAndIsLimited) 
   EXPECT_DOUBLE_EQ(limited.current(), config.current_limit);
 }
 
+TEST(PhysicsDcMotorTest, DeadBandGivesNoVoltageBelowItAndPassesLargerOnes) {
+  // dead_band 1.5 V: a command of 1.4 V gives 0 V, no current and, at rest, no torque (the
+  // Coulomb term is 0 at w = 0); 2 V passes whole: i = 2 / R = 4 A, tau = N k_t i = 4 N m,
+  // exactly as without a dead band; -1.4 V is as dead as +1.4 V.
+  MotorConfig config;
+  config.dead_band = 1.5;
+  DcMotor motor(config);
+  EXPECT_EQ(motor.step(1.4, 0.0, 0.001), 0.0);
+  EXPECT_EQ(motor.voltage(), 0.0);
+  EXPECT_EQ(motor.current(), 0.0);
+  EXPECT_EQ(motor.torque_voltage_slope(), 0.0);
+  EXPECT_EQ(motor.step(-1.4, 0.0, 0.001), 0.0);
+  DcMotor plain{MotorConfig{}};
+  EXPECT_EQ(motor.step(2.0, 0.0, 0.001), plain.step(2.0, 0.0, 0.001));
+  EXPECT_NEAR(motor.current(), 2.0 / config.resistance, 1e-12);
+  EXPECT_NEAR(motor.step(2.0, 0.0, 0.001),
+              config.gear_ratio * config.torque_constant * 2.0 / config.resistance, 1e-12);
+}
+
 TEST(PhysicsDcMotorTest, RejectsInvalidParametersNamingTheField) {
   MotorConfig config;
   config.resistance = -1.0;

@@ -81,11 +81,14 @@ TEST_F(LogWriterRun, HeaderIsTheDeclaredOne) {
   ASSERT_FALSE(control_lines_.empty());
   EXPECT_EQ(physics_lines_[0], log_header());
   EXPECT_EQ(control_lines_[0], log_header());
-  // 43 columns, starting with time and the pose and ending with the tilt.
+  // 52 columns, starting with time and the pose and ending with the attitude and the
+  // disturbance wrench.
   const std::vector<std::string> columns = fields_of(log_header());
-  EXPECT_EQ(columns.size(), 43u);
+  EXPECT_EQ(columns.size(), 52u);
   EXPECT_EQ(columns.front(), "t");
-  EXPECT_EQ(columns.back(), "tilt");
+  EXPECT_EQ(columns[42], "tilt");
+  EXPECT_EQ(columns[43], "z");
+  EXPECT_EQ(columns.back(), "disturbance_tz");
 }
 
 TEST_F(LogWriterRun, EveryRowHasAFieldPerColumn) {

@@ -102,9 +102,10 @@ TEST_F(ScenarioLoader, UnknownKey) {
             "s.yaml:6:3: physics.dt: missing required key (got physics without it)");
   EXPECT_EQ(error_of(with_extra("colour: red")),
             "s.yaml:13:1: colour: unknown key, expected one of communication, controller, "
-            "drive_joints, duration, encoders, expect, feedback, initial_pose, initial_velocity, "
-            "log, metrics, mode, motors, name, package_paths, payload, physics, render, robot, "
-            "seed, track_width, trajectory, uncertainty "
+            "disturbances, drive_joints, duration, encoders, expect, feedback, initial_pose, "
+            "initial_velocity, log, metrics, mode, motors, name, obstacles, package_paths, "
+            "payload, physics, render, robot, "
+            "seed, terrain, track_width, trajectory, uncertainty "
             "(got colour)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: line, speed: 1.0, angular_speed: 1.0}")),
             "s.yaml:7:38: trajectory.angular_speed: unknown key, expected one of speed, start, "
