@@ -17,6 +17,6 @@ controller:
   limits: {v: 1.5, w: 1.5}
 expect:
   rms_position_error_m: {max: 0.17}     # measured 0.122
-  final_position_error_m: {max: 0.03}   # measured 0.007
+  final_position_error_m: {max: 0.03}   # measured 0.004
   settling_time_s: {max: 6.5}           # measured 4.3
   control_total_variation: {max: 35.0}  # measured 22.1

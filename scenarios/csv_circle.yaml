@@ -18,6 +18,6 @@ controller:
 feedback: odometry
 expect:
   rms_position_error_m: {max: 0.22}        # measured 0.158 (paper_circle: 0.158)
-  final_position_error_m: {max: 0.004}     # measured 0.0027
-  odometry_drift_m: {max: 0.002}           # measured 0.0016
+  final_position_error_m: {max: 0.004}     # measured 0.0006
+  odometry_drift_m: {max: 0.002}           # measured 0.0009
   max_lateral_velocity_mps: {max: 0.0045}  # measured 0.0023

@@ -19,5 +19,5 @@ controller:
 communication: {delay: 0.1, drop_probability: 0.1}
 expect:
   rms_position_error_m: {max: 0.23}     # measured 0.183 (no delay or loss: 0.158)
-  final_position_error_m: {max: 0.01}   # measured 0.0042
+  final_position_error_m: {max: 0.01}   # measured 0.0046
   max_position_error_m: {max: 0.8}      # measured 0.671 (the delay swings it out first)

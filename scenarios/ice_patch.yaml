@@ -21,5 +21,5 @@ controller:
   period: 0.1
   gains: {c: 1.5, k: 1.5, eps1: 1.5, eps2: 1.5, h1: 1.5, h2: 1.5}
 expect:
-  final_position_error_m: {max: 0.3}   # measured 0.134, nearly all odometry drift
+  final_position_error_m: {max: 0.3}   # measured 0.258, nearly all odometry drift
   max_slip_ratio: {min: 0.2}           # measured 0.63 on the ice

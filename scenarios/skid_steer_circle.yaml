@@ -26,6 +26,6 @@ controller:
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
   limits: {v: 1.0, w: 1.5}
 expect:
-  rms_position_error_m: {max: 0.14}        # measured 0.108 (0.2 m initial offset included)
-  final_position_error_m: {max: 0.1}       # measured 0.060
-  odometry_drift_m: {max: 0.07}            # measured 0.042: skidding wheels mislead odometry
+  rms_position_error_m: {max: 0.14}        # measured 0.092 (0.2 m initial offset included)
+  final_position_error_m: {max: 0.1}       # measured 0.037
+  odometry_drift_m: {max: 0.07}            # measured 0.045: skidding wheels mislead odometry

@@ -17,7 +17,6 @@ Exit status: 0 done, 2 bad input (missing file, column or non-numeric value).
 """
 
 import argparse
-import csv
 import math
 import os
 import sys
@@ -28,32 +27,18 @@ matplotlib.use("Agg")
 import matplotlib.colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-GOOD_STATUSES = {"ok", "threshold_missed"}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweep_csv import GOOD_STATUSES, load_rows, save_figure  # noqa: E402
+import sweep_csv  # noqa: E402
 
-
-def fail(message):
-    print(f"plot_sweep.py: error: {message}", file=sys.stderr)
-    sys.exit(2)
-
+TOOL = "plot_sweep.py"
 
 def as_number(text, what):
-    try:
-        return float(text)
-    except ValueError:
-        fail(f"{what}: expected a number (got {text!r})")
+    return sweep_csv.as_number(TOOL, text, what)
 
 
 def load(path, x_key, y_key, metric):
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    if not rows:
-        fail(f"{path}: no runs")
-    for key in (x_key, y_key, metric, "status"):
-        if key not in rows[0]:
-            fail(f"{path}: no column {key} (columns: {', '.join(rows[0].keys())})")
+    rows = load_rows(TOOL, path, (x_key, y_key, metric))
     cells = {}
     for row in rows:
         x = as_number(row[x_key], f"{path}: run {row['index']}: {x_key}")
@@ -121,15 +106,7 @@ def main():
 
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.results)), "plots",
                                    f"{args.metric}.png")
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    temp = os.path.join(os.path.dirname(os.path.abspath(out)),
-                        f".{os.path.basename(out)}.{os.getpid()}.tmp")
-    try:
-        fig.savefig(temp, format="png")
-        os.replace(temp, out)
-    finally:
-        if os.path.exists(temp):
-            os.remove(temp)
+    save_figure(fig, out)
     print(f"plot_sweep.py: wrote {out}")
 
 
