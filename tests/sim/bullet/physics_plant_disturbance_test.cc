@@ -85,6 +85,32 @@ TEST(PhysicsPlantDisturbance, LateralPushAboveFrictionChangesLateralSpeedByTheEx
   EXPECT_NEAR(s.disturbance_force[1], force, 1e-9 * force);  // logged in the world frame
 }
 
+TEST(PhysicsPlantDisturbance, OnFrictionlessGroundForceAndTorqueAreAllThatActs) {
+  // mu = 0: the ground carries no horizontal force, so a force F along world x for T gives
+  // the robot's momentum F T: speed F T / m (2 %: the force acts at the base's centre of
+  // mass, not the whole robot's, which turns it a little). A torque +z of the same
+  // duration turns it counter-clockwise, and nothing else moves it.
+  DisturbanceConfig push;
+  push.duration = 0.1;
+  push.value = {3.0, 0.0, 0.0};
+  PhysicsPlant pushed(mini_config(0.0, {push}));
+  pushed.set_joint_torques(0.0, 0.0);
+  physics_test::run_for(pushed, 0.1);
+  const double expected = 3.0 * 0.1 / total_mass(pushed);
+  EXPECT_NEAR(std::hypot(pushed.state().v, pushed.state().v_lat), expected, 0.02 * expected);
+
+  DisturbanceConfig twist;
+  twist.type = DisturbanceConfig::Type::kTorque;
+  twist.duration = 0.1;
+  twist.value = {0.0, 0.0, 0.05};
+  PhysicsPlant twisted(mini_config(0.0, {twist}));
+  twisted.set_joint_torques(0.0, 0.0);
+  physics_test::run_for(twisted, 0.1);
+  EXPECT_GT(twisted.state().w, 0.1);
+  EXPECT_NEAR(twisted.state().disturbance_torque[2], 0.05, 1e-12);
+  EXPECT_LT(std::hypot(twisted.state().pose.x, twisted.state().pose.y), 0.01);
+}
+
 TEST(PhysicsPlantDisturbance, BodyFrameForceTurnsWithTheRobot) {
   // Facing world +y, a body-frame force along the robot's x pushes it along world +y: the
   // logged world force is F (cos theta, sin theta) of its heading (to 1e-8: the heading at
