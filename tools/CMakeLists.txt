@@ -10,6 +10,21 @@ add_library(wmr_tools
   merge_command.cc
   reference_command.cc
   plot_script.cc
+  report/check_record.cc
+  report/check_report.cc
+  report/check_report_html.cc
+  report/check_report_markdown.cc
+  report/compare_report_html.cc
+  report/comparison_text.cc
+  report/csv_fields.cc
+  report/heat_map_svg.cc
+  report/html_page.cc
+  report/html_text.cc
+  report/log_trajectory.cc
+  report/metric_comparison.cc
+  report/metric_direction.cc
+  report/path_svg.cc
+  report/sweep_report_html.cc
   run_command.cc
   run_report.cc
   shard_selection.cc
@@ -20,7 +35,7 @@ add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr_tools
   PUBLIC wmr::sim wmr::render CLI11::CLI11
-  PRIVATE PkgConfig::TINYXML2 wmrsim_warnings)
+  PRIVATE PkgConfig::TINYXML2 nlohmann_json::nlohmann_json wmrsim_warnings)
 # The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
 set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
   "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py\"")

@@ -17,6 +17,7 @@
 #include "tools/exit_codes.h"
 #include "tools/mode_option.h"
 #include "tools/plot_script.h"
+#include "tools/report/compare_report_html.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
 
@@ -72,18 +73,26 @@ std::vector<std::string> parse_controllers(const std::string& list, const Scenar
   return types;
 }
 
-std::string markdown_document(const Scenario& scenario, const std::vector<ComparisonRow>& rows,
-                              bool with_plots) {
+// What was compared: scenario file, mode, feedback, period and whose gains. `code`
+// wraps names in backticks (Markdown) or not (HTML, which escapes the text).
+std::string comparison_intro(const Scenario& scenario, const char* code) {
   char period[32];
   std::snprintf(period, sizeof period, "%g", scenario.controller.period);
+  return std::string("Scenario ") + code + scenario.source.string() + code + ", " +
+         to_string(scenario.mode) + " mode, " + to_string(scenario.feedback) +
+         " feedback, control period " + period + " s. Gains: the scenario's for " +
+         controller_name(scenario.controller) +
+         (scenario.controller.plugin ? std::string(" (plugin ") + code +
+                                           scenario.controller.plugin->library.string() + code + ")"
+                                     : std::string()) +
+         ", " + code + "wmrsim compare" + code +
+         " defaults for the others (tools/compare_command.h).";
+}
+
+std::string markdown_document(const Scenario& scenario, const std::vector<ComparisonRow>& rows,
+                              bool with_plots) {
   std::string md = "# Controller comparison: " + scenario.name + "\n\n";
-  md += "Scenario `" + scenario.source.string() + "`, " + to_string(scenario.mode) + " mode, " +
-        to_string(scenario.feedback) + " feedback, control period " + period +
-        " s. Gains: the scenario's for " + controller_name(scenario.controller) +
-        (scenario.controller.plugin
-             ? " (plugin `" + scenario.controller.plugin->library.string() + "`)"
-             : std::string()) +
-        ", `wmrsim compare` defaults for the others (tools/compare_command.h).\n\n";
+  md += comparison_intro(scenario, "`") + "\n\n";
   md += comparison_markdown(rows);
   if (with_plots) {
     md +=
@@ -148,9 +157,12 @@ int compare(const CompareOptions& options) {
     }
     write_file_atomically(out / "comparison.csv", comparison_csv(rows));
     write_file_atomically(out / "comparison.md", markdown_document(base, rows, plotted));
-    std::printf("wmrsim compare: %s, %zu controllers: wrote %s and %s\n", base.name.c_str(),
+    write_file_atomically(
+        out / "index.html",
+        compare_report_html(base.name, comparison_intro(base, ""), rows, runs, out, plotted));
+    std::printf("wmrsim compare: %s, %zu controllers: wrote %s, %s and %s\n", base.name.c_str(),
                 rows.size(), (out / "comparison.md").string().c_str(),
-                (out / "comparison.csv").string().c_str());
+                (out / "comparison.csv").string().c_str(), (out / "index.html").string().c_str());
     return code;
   });
 }

@@ -75,11 +75,26 @@ std::string junit_xml(const JunitReport& report) {
     push_text_attribute(printer, "classname", c.classname);
     push_text_attribute(printer, "file", c.file);
     printer.PushAttribute("time", seconds(c.time).c_str());
+    if (!c.properties.empty()) {
+      printer.OpenElement("properties");
+      for (const auto& [name, value] : c.properties) {
+        printer.OpenElement("property");
+        push_text_attribute(printer, "name", name);
+        push_text_attribute(printer, "value", value);
+        printer.CloseElement();
+      }
+      printer.CloseElement();
+    }
     if (c.outcome != JunitTestCase::Outcome::kPassed) {
       printer.OpenElement(c.outcome == JunitTestCase::Outcome::kFailure ? "failure" : "error");
       push_text_attribute(printer, "message", c.message);
       push_text_attribute(printer, "type", c.type);
       printer.PushText(xml_safe(c.details).c_str());
+      printer.CloseElement();
+    }
+    if (!c.system_out.empty()) {
+      printer.OpenElement("system-out");
+      printer.PushText(xml_safe(c.system_out).c_str());
       printer.CloseElement();
     }
     printer.CloseElement();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wmr {
@@ -16,6 +17,10 @@ struct JunitTestCase {
   std::string type;     // failure/error type, e.g. "threshold_missed", "bad_input"
   std::string message;  // one line: what failed (metric, value, limit) or the error
   std::string details;  // the element's text: every check, one per line
+  // <properties><property name value/>...</properties>, e.g. each metric against the
+  // baseline; none: no element.
+  std::vector<std::pair<std::string, std::string>> properties;
+  std::string system_out;  // <system-out> text, e.g. the baseline table; empty: none
 };
 
 /// A whole `wmrsim check`: one <testsuite> inside <testsuites>.
@@ -26,7 +31,8 @@ struct JunitReport {
 
 /// The report as JUnit XML (the schema Jenkins, GitLab and GitHub reporters read):
 /// <testsuites tests failures errors time><testsuite ...><testcase name classname
-/// file time>[<failure|error message type>details</...>]</testcase>...; counts and
+/// file time>[<properties><property name value/>...</properties>][<failure|error message
+/// type>details</...>][<system-out>text</system-out>]</testcase>...; counts and
 /// times are totals over the test cases. Text and attributes are escaped; characters
 /// XML 1.0 cannot carry (control characters other than tab, newline, return) are
 /// replaced by '?'.

@@ -23,6 +23,7 @@
 #include "sim/scenario/sweep_results.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
+#include "tools/report/sweep_report_html.h"
 #include "tools/shard_selection.h"
 #include "tools/stop_on_signal.h"
 #include "tools/sweep_progress.h"
@@ -227,6 +228,11 @@ int sweep(const SweepOptions& options) {
                                 : "results-shard-" + std::to_string(shard.index) + "-of-" +
                                       std::to_string(shard.count) + ".csv");
     write_results_table(table, manifest.header, mine);
+    // A shard's page would show a fraction of the grid; merge's table is the whole one.
+    if (shard.count == 1) {
+      write_file_atomically(out / "index.html",
+                            sweep_report_html(sweep.name, manifest.header, mine));
+    }
     if (!options.quiet) {
       std::printf("wmrsim: sweep %s: %zu runs, wrote %s\n", label.c_str(), mine.size(),
                   table.string().c_str());

@@ -1,0 +1,131 @@
+#include "tools/report/check_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace wmr {
+
+void compare_with_baseline(CheckReport& report, std::vector<CheckedScenario> baseline,
+                           const BaselineSettings& settings) {
+  report.baseline = settings;
+  std::vector<bool> matched(baseline.size(), false);
+  for (ScenarioReport& scenario : report.scenarios) {
+    for (std::size_t i = 0; i < baseline.size(); ++i) {
+      if (matched[i] || baseline[i].folder != scenario.run.folder) continue;
+      matched[i] = true;
+      scenario.baseline = baseline[i];
+      if (scenario.ran && !baseline[i].metrics.empty()) {
+        scenario.changes =
+            compare_metrics(baseline[i].metrics, scenario.run.metrics, settings.same_within);
+      }
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < baseline.size(); ++i) {
+    if (!matched[i]) report.missing.push_back(std::move(baseline[i]));
+  }
+}
+
+std::vector<MetricChange> regressions(const CheckReport& report, const ScenarioReport& scenario) {
+  std::vector<MetricChange> found;
+  if (!report.baseline || !report.baseline->fail_beyond) return found;
+  for (const MetricChange& c : scenario.changes) {
+    if (is_regression(c, *report.baseline->fail_beyond)) found.push_back(c);
+  }
+  return found;
+}
+
+VerdictCounts count_verdicts(const CheckReport& report) {
+  VerdictCounts counts;
+  for (const ScenarioReport& s : report.scenarios) {
+    if (!s.baseline) ++counts.new_scenarios;
+    for (const MetricChange& c : s.changes) {
+      counts.worse += c.verdict == MetricVerdict::kWorse ? 1 : 0;
+      counts.better += c.verdict == MetricVerdict::kBetter ? 1 : 0;
+      counts.same += c.verdict == MetricVerdict::kSame ? 1 : 0;
+      counts.changed += c.verdict == MetricVerdict::kChanged ? 1 : 0;
+    }
+    counts.regressions += static_cast<int>(regressions(report, s).size());
+  }
+  return counts;
+}
+
+std::string check_totals(const CheckReport& report) {
+  int passed = 0, missed = 0, regressed = 0, diverged = 0, errors = 0;
+  for (const ScenarioReport& s : report.scenarios) {
+    const std::string& status = s.run.status;
+    if (status == "ok") {
+      (regressions(report, s).empty() ? passed : regressed) += 1;
+    } else if (status == "threshold_missed") {
+      ++missed;
+    } else if (status == "diverged") {
+      ++diverged;
+    } else {
+      ++errors;
+    }
+  }
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%zu scenarios: %d passed, %d missed a threshold, %d regressed, %d diverged, "
+                "%d errors",
+                report.scenarios.size(), passed, missed, regressed, diverged, errors);
+  return text;
+}
+
+std::string baseline_summary(const CheckReport& report) {
+  if (!report.baseline) return "";
+  const VerdictCounts n = count_verdicts(report);
+  char text[200];
+  std::snprintf(text, sizeof text, "%d worse", n.worse);
+  std::string summary = text;
+  if (report.baseline->fail_beyond) {
+    std::snprintf(text, sizeof text, " (%d beyond %g %%)", n.regressions,
+                  100.0 * *report.baseline->fail_beyond);
+    summary += text;
+  }
+  std::snprintf(text, sizeof text, ", %d better, %d same (within %g %%), %d effort changed",
+                n.better, n.same, 100.0 * report.baseline->same_within, n.changed);
+  summary += text;
+  std::string fresh, gone;
+  for (const ScenarioReport& s : report.scenarios) {
+    if (!s.baseline) fresh += (fresh.empty() ? "" : ", ") + s.run.name;
+  }
+  for (const CheckedScenario& s : report.missing) gone += (gone.empty() ? "" : ", ") + s.name;
+  summary += "; new: " + (fresh.empty() ? std::string("none") : fresh);
+  summary += "; missing: " + (gone.empty() ? std::string("none") : gone);
+  return summary;
+}
+
+const std::vector<KeyMetric>& key_metrics() {
+  static const std::vector<KeyMetric> metrics{
+      {"rms_position_error_m", "RMS position error [m]"},
+      {"max_position_error_m", "max position error [m]"},
+      {"final_position_error_m", "final position error [m]"},
+      {"rms_heading_error_rad", "RMS heading error [rad]"},
+      {"settling_time_s", "settling time [s]"},
+  };
+  return metrics;
+}
+
+const MetricChange* find_change(const ScenarioReport& scenario, const std::string& metric) {
+  for (const MetricChange& c : scenario.changes) {
+    if (c.metric == metric) return &c;
+  }
+  return nullptr;
+}
+
+std::optional<double> find_metric(const MetricTable& table, const std::string& metric) {
+  for (const auto& [name, value] : table) {
+    if (name == metric) return value;
+  }
+  return std::nullopt;
+}
+
+std::string report_number(const std::optional<double>& value) {
+  if (!value) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", *value);
+  return text;
+}
+
+}  // namespace wmr

@@ -1,0 +1,83 @@
+#include "tools/report/path_svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "tools/report/html_text.h"
+
+namespace wmr {
+namespace {
+
+std::string fixed(double value, const char* format = "%.1f") {
+  char text[32];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+}  // namespace
+
+std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  double y_min = x_min, y_max = -x_min;
+  for (const PathSeries& s : series) {
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      x_min = std::min(x_min, s.x[i]);
+      x_max = std::max(x_max, s.x[i]);
+      y_min = std::min(y_min, s.y[i]);
+      y_max = std::max(y_max, s.y[i]);
+    }
+  }
+  if (!(x_min <= x_max)) x_min = x_max = y_min = y_max = 0.0;
+  // Equal scales: the larger span sets metres per pixel; a point-like path gets 1 m.
+  const double span = std::max({x_max - x_min, y_max - y_min, 1e-3});
+  const double width = thumbnail ? 120.0 : 640.0, height = thumbnail ? 80.0 : 420.0;
+  const double margin = thumbnail ? 6.0 : 34.0;
+  const double scale = std::min((width - 2 * margin) / std::max(x_max - x_min, span * 1e-3),
+                                (height - 2 * margin) / std::max(y_max - y_min, span * 1e-3));
+  const double x_mid = 0.5 * (x_min + x_max), y_mid = 0.5 * (y_min + y_max);
+  const auto px = [&](double x) { return width / 2 + (x - x_mid) * scale; };
+  const auto py = [&](double y) { return height / 2 - (y - y_mid) * scale; };
+
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
+                    fixed(width, "%.0f") + " " + fixed(height, "%.0f") + "\"" +
+                    (thumbnail ? " class=\"thumb\"" : "") + " role=\"img\">";
+  svg += "<rect x=\"0.5\" y=\"0.5\" width=\"" + fixed(width - 1) + "\" height=\"" +
+         fixed(height - 1) + "\" fill=\"#fff\" stroke=\"#d5dbe1\"/>";
+  for (const PathSeries& s : series) {
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (n == 0) continue;
+    svg += "<polyline fill=\"none\" stroke=\"" + html_escape(s.color) + "\" stroke-width=\"" +
+           (thumbnail ? "1.2" : "1.8") + "\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") +
+           " points=\"";
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0) svg += ' ';
+      svg += fixed(px(s.x[i]));
+      svg += ',';
+      svg += fixed(py(s.y[i]));
+    }
+    svg += "\"><title>" + html_escape(s.label) + "</title></polyline>";
+  }
+  if (!thumbnail) {
+    const std::string text_style = "font-size=\"12\" fill=\"#5b6570\" font-family=\"sans-serif\"";
+    svg += "<text x=\"" + fixed(margin) + "\" y=\"" + fixed(height - 10) + "\" " + text_style +
+           ">x " + fixed(x_min, "%.2f") + " … " + fixed(x_max, "%.2f") + " m</text>";
+    svg += "<text x=\"" + fixed(width - margin) + "\" y=\"" + fixed(height - 10) + "\" " +
+           text_style + " text-anchor=\"end\">y " + fixed(y_min, "%.2f") + " … " +
+           fixed(y_max, "%.2f") + " m (equal scales)</text>";
+    double legend_x = margin;
+    for (const PathSeries& s : series) {
+      if (std::min(s.x.size(), s.y.size()) == 0) continue;
+      svg += "<line x1=\"" + fixed(legend_x) + "\" y1=\"16\" x2=\"" + fixed(legend_x + 22) +
+             "\" y2=\"16\" stroke=\"" + html_escape(s.color) + "\" stroke-width=\"2.5\"" +
+             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>";
+      svg += "<text x=\"" + fixed(legend_x + 27) + "\" y=\"20\" " + text_style + ">" +
+             html_escape(s.label) + "</text>";
+      legend_x += 40.0 + 7.0 * static_cast<double>(s.label.size());
+    }
+  }
+  return svg + "</svg>";
+}
+
+}  // namespace wmr
