@@ -19,3 +19,12 @@ wmr_add_test(controller_plugin_command_test controller_plugin_command_test.cc wm
   tinyxml2::tinyxml2)
 add_dependencies(controller_plugin_command_test wmrsim)
 wmr_use_test_plugins(controller_plugin_command_test)
+# Baseline comparison and HTML reports (tools/report/).
+wmr_add_test(metric_comparison_test metric_comparison_test.cc wmr::tools)
+wmr_add_test(html_text_test html_text_test.cc wmr::tools)
+wmr_add_test(check_baseline_test check_baseline_test.cc wmr::tools tinyxml2::tinyxml2
+  nlohmann_json::nlohmann_json)
+add_dependencies(check_baseline_test wmrsim)
+wmr_add_test(report_browser_test report_browser_test.cc wmr::tools)
+target_include_directories(report_browser_test SYSTEM PRIVATE ${STB_IMAGE_INCLUDE_DIR})
+add_dependencies(report_browser_test wmrsim)
