@@ -16,6 +16,7 @@
 #include "tools/junit_report.h"
 #include "tools/mode_option.h"
 #include "tools/plot_script.h"
+#include "tools/recorded_run.h"
 #include "tools/report/check_record.h"
 #include "tools/report/check_report.h"
 #include "tools/report/check_report_html.h"
@@ -36,6 +37,8 @@ struct CheckOptions {
   std::string out{"out/check"};
   std::optional<PlantMode> mode;  // unset: each scenario's
   bool plots{false};
+  bool frames{false};  // frames/*.png per run (render/)
+  bool video{false};   // video.mp4 per run (render/)
   bool allow_huge{false};
   std::string baseline;                      // empty: no comparison
   std::optional<double> fail_on_regression;  // [%]; unset: regressions are reported only
@@ -101,7 +104,8 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
     const fs::path out = output_folder(options.out, scenario.name, used_names);
     scenario_report.run.folder = out.filename().string();
-    const RunOutcome outcome = execute_run(scenario, out, {}, stop);
+    const RunOutcome outcome =
+        execute_recorded_run(scenario, out, FrameOutputs{options.frames, options.video}, stop);
     code = exit_code_for(outcome.result.status);
     scenario_report.ran = true;
     scenario_report.run.status = to_string(outcome.result.status);
@@ -379,6 +383,10 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   add_mode_option(*cmd, options->mode, "Override every scenario's mode");
   cmd->add_flag("--plots", options->plots, "Also write plots/*.png for each run");
+  cmd->add_flag("--frames", options->frames,
+                "Also write frames/000000.png ... for each run (index.html shows the last)");
+  cmd->add_flag("--video", options->video,
+                "Also write video.mp4 for each run (its report.html plays it inline)");
   cmd->add_flag("--allow-huge", options->allow_huge,
                 "Run scenarios of more than 1e9 physics steps");
   cmd->add_option("--baseline", options->baseline,

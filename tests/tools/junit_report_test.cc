@@ -14,14 +14,36 @@ using Outcome = JunitTestCase::Outcome;
 
 JunitReport three_cases() {
   JunitReport report;
-  report.test_cases.push_back(
-      {"circle", "wmrsim.kinematic", "scenarios/circle.yaml", 0.25, Outcome::kPassed, "", "", ""});
-  report.test_cases.push_back({"line <fast> & \"hot\"", "wmrsim.physics", "line.yaml", 0.5,
-                               Outcome::kFailure, "threshold_missed",
+  report.test_cases.push_back({"circle",
+                               "wmrsim.kinematic",
+                               "scenarios/circle.yaml",
+                               0.25,
+                               Outcome::kPassed,
+                               "",
+                               "",
+                               "",
+                               {{"rms_position_error_m", "now 0.1, baseline 0.08, +25 %, worse"}},
+                               "against the baseline b/circle:\nrms_position_error_m ...\n"});
+  report.test_cases.push_back({"line <fast> & \"hot\"",
+                               "wmrsim.physics",
+                               "line.yaml",
+                               0.5,
+                               Outcome::kFailure,
+                               "threshold_missed",
                                "rms_position_error_m = 0.2 > max 0.1",
-                               "rms_position_error_m: value 0.2, limit <= 0.1: FAIL\n"});
-  report.test_cases.push_back({"bad", "wmrsim", "bad.yaml", 0.0, Outcome::kError, "bad_input",
-                               "bad.yaml:3:7: physics.dt: must be > 0 (got -1)\x01", ""});
+                               "rms_position_error_m: value 0.2, limit <= 0.1: FAIL\n",
+                               {},
+                               ""});
+  report.test_cases.push_back({"bad",
+                               "wmrsim",
+                               "bad.yaml",
+                               0.0,
+                               Outcome::kError,
+                               "bad_input",
+                               "bad.yaml:3:7: physics.dt: must be > 0 (got -1)\x01",
+                               "",
+                               {},
+                               ""});
   return report;
 }
 
@@ -52,7 +74,15 @@ TEST(JunitReport, FailureAndErrorCarryMessageTypeAndEscapedText) {
   EXPECT_STREQ(pass->Attribute("name"), "circle");
   EXPECT_STREQ(pass->Attribute("classname"), "wmrsim.kinematic");
   EXPECT_DOUBLE_EQ(pass->DoubleAttribute("time"), 0.25);
-  EXPECT_EQ(pass->FirstChildElement(), nullptr);
+  // A passed case has no failure; its baseline comparison is properties and system-out.
+  EXPECT_EQ(pass->FirstChildElement("failure"), nullptr);
+  const tinyxml2::XMLElement* property =
+      pass->FirstChildElement("properties")->FirstChildElement("property");
+  EXPECT_STREQ(property->Attribute("name"), "rms_position_error_m");
+  EXPECT_STREQ(property->Attribute("value"), "now 0.1, baseline 0.08, +25 %, worse");
+  EXPECT_EQ(property->NextSiblingElement(), nullptr);
+  EXPECT_STREQ(pass->FirstChildElement("system-out")->GetText(),
+               "against the baseline b/circle:\nrms_position_error_m ...\n");
 
   const tinyxml2::XMLElement* fail = pass->NextSiblingElement("testcase");
   EXPECT_STREQ(fail->Attribute("name"), "line <fast> & \"hot\"");
@@ -61,6 +91,8 @@ TEST(JunitReport, FailureAndErrorCarryMessageTypeAndEscapedText) {
   EXPECT_STREQ(failure->Attribute("type"), "threshold_missed");
   EXPECT_STREQ(failure->Attribute("message"), "rms_position_error_m = 0.2 > max 0.1");
   EXPECT_STREQ(failure->GetText(), "rms_position_error_m: value 0.2, limit <= 0.1: FAIL\n");
+  EXPECT_EQ(fail->FirstChildElement("properties"), nullptr);  // none given: no element
+  EXPECT_EQ(fail->FirstChildElement("system-out"), nullptr);
 
   const tinyxml2::XMLElement* error = fail->NextSiblingElement("testcase")->FirstChildElement();
   ASSERT_NE(error, nullptr);

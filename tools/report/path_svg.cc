@@ -32,8 +32,13 @@ std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
   if (!(x_min <= x_max)) x_min = x_max = y_min = y_max = 0.0;
   // Equal scales: the larger span sets metres per pixel; a point-like path gets 1 m.
   const double span = std::max({x_max - x_min, y_max - y_min, 1e-3});
-  const double width = thumbnail ? 120.0 : 640.0, height = thumbnail ? 80.0 : 420.0;
+  const double width = thumbnail ? 120.0 : 640.0;
   const double margin = thumbnail ? 6.0 : 34.0;
+  // A full-size picture takes the paths' aspect (within limits), so that a straight line
+  // does not sit in a tall empty frame.
+  const double aspect = std::max(y_max - y_min, span * 1e-3) / std::max(x_max - x_min, span * 1e-3);
+  const double height =
+      thumbnail ? 80.0 : std::clamp((width - 2 * margin) * aspect + 2 * margin, 200.0, 520.0);
   const double scale = std::min((width - 2 * margin) / std::max(x_max - x_min, span * 1e-3),
                                 (height - 2 * margin) / std::max(y_max - y_min, span * 1e-3));
   const double x_mid = 0.5 * (x_min + x_max), y_mid = 0.5 * (y_min + y_max);

@@ -1,0 +1,21 @@
+#include "tools/recorded_run.h"
+
+#include <memory>
+#include <vector>
+
+namespace wmr {
+
+RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
+                                FrameOutputs outputs, const std::atomic<bool>* stop) {
+  std::unique_ptr<FrameRecorder> recorder;
+  std::vector<RunObserver*> observers;
+  if (outputs.frames || outputs.video) {
+    recorder = std::make_unique<FrameRecorder>(scenario, out, outputs);
+    observers.push_back(recorder.get());
+  }
+  RunOutcome outcome = execute_run(scenario, out, observers, stop);
+  if (recorder) recorder->finish();
+  return outcome;
+}
+
+}  // namespace wmr
