@@ -25,6 +25,7 @@ add_library(wmr_tools
   report/metric_comparison.cc
   report/metric_direction.cc
   report/path_svg.cc
+  report/svg_number.cc
   report/sweep_report_html.cc
   run_command.cc
   run_report.cc

@@ -6,16 +6,13 @@
 #include "sim/io/number_text.h"
 
 namespace wmr {
-namespace {
 
-double metric_value(const Metrics& metrics, std::string_view name) {
+double comparison_value(const Metrics& metrics, std::string_view metric) {
   for (const auto& [n, value] : metric_values(metrics)) {
-    if (n == name) return value;
+    if (n == metric) return value;
   }
-  return 0.0;  // unreachable: comparison_columns() names metrics only
+  return 0.0;  // unreachable for the metrics of comparison_columns()
 }
-
-}  // namespace
 
 const std::vector<ComparisonColumn>& comparison_columns() {
   static const std::vector<ComparisonColumn> columns{
@@ -38,7 +35,7 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
     csv += row.controller + "," + row.status;
     for (const ComparisonColumn& c : comparison_columns()) {
       csv += ',';  // not "," + text: GCC 12 -Wrestrict false positive
-      csv += shortest_text(metric_value(row.metrics, c.metric));
+      csv += shortest_text(comparison_value(row.metrics, c.metric));
     }
     csv += '\n';
   }
@@ -57,7 +54,7 @@ std::string comparison_markdown(const std::vector<ComparisonRow>& rows) {
     md += "| " + row.controller + " | " + row.status + " |";
     for (const ComparisonColumn& c : comparison_columns()) {
       char text[32];
-      std::snprintf(text, sizeof text, " %.4g |", metric_value(row.metrics, c.metric));
+      std::snprintf(text, sizeof text, " %.4g |", comparison_value(row.metrics, c.metric));
       md += text;
     }
     md += '\n';

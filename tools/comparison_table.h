@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/run/metrics.h"
@@ -21,6 +22,9 @@ struct ComparisonColumn {
   const char* heading;
 };
 const std::vector<ComparisonColumn>& comparison_columns();
+
+/// The value of `metric` (a name of comparison_columns()) in `metrics`.
+double comparison_value(const Metrics& metrics, std::string_view metric);
 
 /// CSV: header "controller,status,<metric>..." then one row per controller in the
 /// order given; numbers in shortest round-trip form.

@@ -4,23 +4,12 @@
 #include <cstdio>
 #include <optional>
 
-#include "sim/io/number_text.h"
 #include "tools/report/html_page.h"
 #include "tools/report/html_text.h"
 #include "tools/report/log_trajectory.h"
 #include "tools/report/path_svg.h"
 
 namespace wmr {
-namespace {
-
-double metric_of(const Metrics& metrics, std::string_view name) {
-  for (const auto& [n, value] : metric_values(metrics)) {
-    if (n == name) return value;
-  }
-  return 0.0;  // unreachable: comparison_columns() names metrics only
-}
-
-}  // namespace
 
 std::string compare_report_html(
     const std::string& scenario_name, const std::string& intro,
@@ -44,7 +33,7 @@ std::string compare_report_html(
             (row.status == "ok" ? "ok" : "fail") + "\">" + html_escape(row.status) + "</td>";
     for (const ComparisonColumn& c : comparison_columns()) {
       char text[32];
-      std::snprintf(text, sizeof text, "%.4g", metric_of(row.metrics, c.metric));
+      std::snprintf(text, sizeof text, "%.4g", comparison_value(row.metrics, c.metric));
       body += "<td class=\"num\">" + std::string(text) + "</td>";
     }
     body += "</tr>\n";

@@ -7,15 +7,10 @@
 #include <limits>
 
 #include "tools/report/html_text.h"
+#include "tools/report/svg_number.h"
 
 namespace wmr {
 namespace {
-
-std::string number(double value, const char* format = "%.1f") {
-  char text[32];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 // Viridis at five stops, interpolated linearly: perceptually even and readable in grey.
 std::string viridis(double t) {
@@ -55,19 +50,20 @@ std::string heat_map_svg(const std::string& x_title, const std::vector<std::stri
   const double height = top + grid_h + bottom;
   const std::string text_style = " font-family=\"sans-serif\" font-size=\"12\"";
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
-                    number(width, "%.0f") + " " + number(height, "%.0f") +
-                    "\" role=\"img\" style=\"max-width:" + number(width * 1.4, "%.0f") + "px\">";
+                    svg_number(width, "%.0f") + " " + svg_number(height, "%.0f") +
+                    "\" role=\"img\" style=\"max-width:" + svg_number(width * 1.4, "%.0f") +
+                    "px\">";
   svg +=
       "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
       "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#eee\"/>"
       "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#999\" stroke-width=\"2\"/></pattern>"
       "</defs>";
-  svg += "<text x=\"" + number(left) + "\" y=\"18\"" + text_style + " font-weight=\"bold\">" +
+  svg += "<text x=\"" + svg_number(left) + "\" y=\"18\"" + text_style + " font-weight=\"bold\">" +
          html_escape(value_title) + "</text>";
   for (std::size_t r = 0; r < y_values.size(); ++r) {
     // Row 0 (the smallest y) at the bottom, as on a plot.
     const double y = top + grid_h - cell_h * static_cast<double>(r + 1);
-    svg += "<text x=\"" + number(left - 6) + "\" y=\"" + number(y + cell_h / 2 + 4) + "\"" +
+    svg += "<text x=\"" + svg_number(left - 6) + "\" y=\"" + svg_number(y + cell_h / 2 + 4) + "\"" +
            text_style + " text-anchor=\"end\">" + html_escape(y_values[r]) + "</text>";
     for (std::size_t c = 0; c < x_values.size(); ++c) {
       const HeatMapCell& cell = cells[r][c];
@@ -75,28 +71,30 @@ std::string heat_map_svg(const std::string& x_title, const std::vector<std::stri
       const bool has_value = std::isfinite(cell.value);
       const double t = high > low ? (cell.value - low) / (high - low) : 0.5;
       const std::string fill = !cell.note.empty() || !has_value ? "url(#hatch)" : viridis(t);
-      svg += "<rect x=\"" + number(x) + "\" y=\"" + number(y) + "\" width=\"" + number(cell_w) +
-             "\" height=\"" + number(cell_h) + "\" fill=\"" + fill + "\" stroke=\"#fff\"><title>" +
-             html_escape(x_values[c]) + ", " + html_escape(y_values[r]) + ": " +
-             (has_value ? number(cell.value, "%.6g") : std::string("no value")) +
+      svg += "<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" +
+             svg_number(cell_w) + "\" height=\"" + svg_number(cell_h) + "\" fill=\"" + fill +
+             "\" stroke=\"#fff\"><title>" + html_escape(x_values[c]) + ", " +
+             html_escape(y_values[r]) + ": " +
+             (has_value ? svg_number(cell.value, "%.6g") : std::string("no value")) +
              (cell.note.empty() ? "" : " (" + html_escape(cell.note) + ")") + "</title></rect>";
-      const std::string label = has_value ? number(cell.value, "%.3g") : cell.note;
+      const std::string label = has_value ? svg_number(cell.value, "%.3g") : cell.note;
       const bool dark = has_value && cell.note.empty() && t < 0.6;
-      svg += "<text x=\"" + number(x + cell_w / 2) + "\" y=\"" + number(y + cell_h / 2 + 4) + "\"" +
-             text_style + " font-size=\"11\" text-anchor=\"middle\" fill=\"" +
-             (dark ? "#fff" : "#111") + "\">" + html_escape(label) + "</text>";
+      svg += "<text x=\"" + svg_number(x + cell_w / 2) + "\" y=\"" +
+             svg_number(y + cell_h / 2 + 4) + "\"" + text_style +
+             " font-size=\"11\" text-anchor=\"middle\" fill=\"" + (dark ? "#fff" : "#111") + "\">" +
+             html_escape(label) + "</text>";
     }
   }
   for (std::size_t c = 0; c < x_values.size(); ++c) {
-    svg += "<text x=\"" + number(left + cell_w * (static_cast<double>(c) + 0.5)) + "\" y=\"" +
-           number(top + grid_h + 16) + "\"" + text_style + " text-anchor=\"middle\">" +
+    svg += "<text x=\"" + svg_number(left + cell_w * (static_cast<double>(c) + 0.5)) + "\" y=\"" +
+           svg_number(top + grid_h + 16) + "\"" + text_style + " text-anchor=\"middle\">" +
            html_escape(x_values[c]) + "</text>";
   }
-  svg += "<text x=\"" + number(left + grid_w / 2) + "\" y=\"" + number(top + grid_h + 40) + "\"" +
-         text_style + " text-anchor=\"middle\">" + html_escape(x_title) + "</text>";
-  svg += "<text x=\"14\" y=\"" + number(top + grid_h / 2) + "\"" + text_style +
-         " text-anchor=\"middle\" transform=\"rotate(-90 14 " + number(top + grid_h / 2) + ")\">" +
-         html_escape(y_title) + "</text>";
+  svg += "<text x=\"" + svg_number(left + grid_w / 2) + "\" y=\"" + svg_number(top + grid_h + 40) +
+         "\"" + text_style + " text-anchor=\"middle\">" + html_escape(x_title) + "</text>";
+  svg += "<text x=\"14\" y=\"" + svg_number(top + grid_h / 2) + "\"" + text_style +
+         " text-anchor=\"middle\" transform=\"rotate(-90 14 " + svg_number(top + grid_h / 2) +
+         ")\">" + html_escape(y_title) + "</text>";
   return svg + "</svg>";
 }
 

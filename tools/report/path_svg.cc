@@ -6,18 +6,9 @@
 #include <limits>
 
 #include "tools/report/html_text.h"
+#include "tools/report/svg_number.h"
 
 namespace wmr {
-namespace {
-
-std::string fixed(double value, const char* format = "%.1f") {
-  char text[32];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
-}  // namespace
-
 std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = -x_min;
@@ -46,10 +37,10 @@ std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
   const auto py = [&](double y) { return height / 2 - (y - y_mid) * scale; };
 
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
-                    fixed(width, "%.0f") + " " + fixed(height, "%.0f") + "\"" +
+                    svg_number(width, "%.0f") + " " + svg_number(height, "%.0f") + "\"" +
                     (thumbnail ? " class=\"thumb\"" : "") + " role=\"img\">";
-  svg += "<rect x=\"0.5\" y=\"0.5\" width=\"" + fixed(width - 1) + "\" height=\"" +
-         fixed(height - 1) + "\" fill=\"#fff\" stroke=\"#d5dbe1\"/>";
+  svg += "<rect x=\"0.5\" y=\"0.5\" width=\"" + svg_number(width - 1) + "\" height=\"" +
+         svg_number(height - 1) + "\" fill=\"#fff\" stroke=\"#d5dbe1\"/>";
   for (const PathSeries& s : series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (n == 0) continue;
@@ -58,26 +49,27 @@ std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
            " points=\"";
     for (std::size_t i = 0; i < n; ++i) {
       if (i > 0) svg += ' ';
-      svg += fixed(px(s.x[i]));
+      svg += svg_number(px(s.x[i]));
       svg += ',';
-      svg += fixed(py(s.y[i]));
+      svg += svg_number(py(s.y[i]));
     }
     svg += "\"><title>" + html_escape(s.label) + "</title></polyline>";
   }
   if (!thumbnail) {
     const std::string text_style = "font-size=\"12\" fill=\"#5b6570\" font-family=\"sans-serif\"";
-    svg += "<text x=\"" + fixed(margin) + "\" y=\"" + fixed(height - 10) + "\" " + text_style +
-           ">x " + fixed(x_min, "%.2f") + " … " + fixed(x_max, "%.2f") + " m</text>";
-    svg += "<text x=\"" + fixed(width - margin) + "\" y=\"" + fixed(height - 10) + "\" " +
-           text_style + " text-anchor=\"end\">y " + fixed(y_min, "%.2f") + " … " +
-           fixed(y_max, "%.2f") + " m (equal scales)</text>";
+    svg += "<text x=\"" + svg_number(margin) + "\" y=\"" + svg_number(height - 10) + "\" " +
+           text_style + ">x " + svg_number(x_min, "%.2f") + " … " + svg_number(x_max, "%.2f") +
+           " m</text>";
+    svg += "<text x=\"" + svg_number(width - margin) + "\" y=\"" + svg_number(height - 10) + "\" " +
+           text_style + " text-anchor=\"end\">y " + svg_number(y_min, "%.2f") + " … " +
+           svg_number(y_max, "%.2f") + " m (equal scales)</text>";
     double legend_x = margin;
     for (const PathSeries& s : series) {
       if (std::min(s.x.size(), s.y.size()) == 0) continue;
-      svg += "<line x1=\"" + fixed(legend_x) + "\" y1=\"16\" x2=\"" + fixed(legend_x + 22) +
-             "\" y2=\"16\" stroke=\"" + html_escape(s.color) + "\" stroke-width=\"2.5\"" +
-             (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>";
-      svg += "<text x=\"" + fixed(legend_x + 27) + "\" y=\"20\" " + text_style + ">" +
+      svg += "<line x1=\"" + svg_number(legend_x) + "\" y1=\"16\" x2=\"" +
+             svg_number(legend_x + 22) + "\" y2=\"16\" stroke=\"" + html_escape(s.color) +
+             "\" stroke-width=\"2.5\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>";
+      svg += "<text x=\"" + svg_number(legend_x + 27) + "\" y=\"20\" " + text_style + ">" +
              html_escape(s.label) + "</text>";
       legend_x += 40.0 + 7.0 * static_cast<double>(s.label.size());
     }
