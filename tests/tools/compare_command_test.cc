@@ -49,6 +49,20 @@ TEST_F(CompareCommand, OneRowPerControllerAndOverlaidPlots) {
     EXPECT_NE(md.find(std::string("](plots/") + plot + ")"), std::string::npos) << md;
   }
   EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "c/kanayama/log.csv"));
+  // index.html: the same rows in order, one drawn path per controller over the
+  // reference, and the plots (tests/tools/report_browser_test.cc opens such pages).
+  const std::string html = slurp(dir_ / "c/index.html");
+  const std::size_t kanayama = html.find(">kanayama</a>");
+  const std::size_t improved = html.find(">improved_smc</a>");
+  EXPECT_TRUE(kanayama != std::string::npos && improved != std::string::npos && kanayama < improved)
+      << html;
+  std::size_t paths = 0;
+  for (std::size_t at = html.find("<polyline"); at != std::string::npos;
+       at = html.find("<polyline", at + 1)) {
+    ++paths;
+  }
+  EXPECT_EQ(paths, 4u);  // the reference and three controllers
+  EXPECT_NE(html.find("src=\"plots/compare_trajectory.png\""), std::string::npos);
 }
 
 TEST_F(CompareCommand, UnknownControllerIsBadInputAndWritesNothing) {

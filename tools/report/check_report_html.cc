@@ -247,9 +247,12 @@ std::string scenario_report_html(const CheckReport& report, const ScenarioReport
   }
   if (!plots.empty()) body += "<h2>Plots</h2>\n<div class=\"plots\">\n" + plots + "</div>\n";
   if (fs::is_regular_file(dir / "video.mp4", ec)) {
-    body +=
-        "<h2>Video</h2>\n<video controls muted playsinline preload=\"metadata\" "
-        "src=\"video.mp4\"></video>\n<p><a href=\"video.mp4\">video.mp4</a></p>\n";
+    // The last frame as the poster: the page shows the run before the video loads.
+    const std::optional<std::string> frame = last_frame(root, s.run.folder);
+    const std::string poster =
+        frame ? " poster=\"" + html_href(frame->substr(s.run.folder.size() + 1)) + "\"" : "";
+    body += "<h2>Video</h2>\n<video controls muted playsinline preload=\"metadata\"" + poster +
+            " src=\"video.mp4\"></video>\n<p><a href=\"video.mp4\">video.mp4</a></p>\n";
   }
   body +=
       "<h2>Files</h2>\n<p><a href=\"summary.json\">summary.json</a> · <a href=\"log.csv\">"
