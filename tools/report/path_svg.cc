@@ -56,7 +56,7 @@ std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
     svg += "\"><title>" + html_escape(s.label) + "</title></polyline>";
   }
   if (!thumbnail) {
-    const std::string text_style = "font-size=\"12\" fill=\"#5b6570\" font-family=\"sans-serif\"";
+    const std::string text_style = "font-size=\"15\" fill=\"#5b6570\" font-family=\"sans-serif\"";
     svg += "<text x=\"" + svg_number(margin) + "\" y=\"" + svg_number(height - 10) + "\" " +
            text_style + ">x " + svg_number(x_min, "%.2f") + " … " + svg_number(x_max, "%.2f") +
            " m</text>";
@@ -71,7 +71,7 @@ std::string path_svg(const std::vector<PathSeries>& series, bool thumbnail) {
              "\" stroke-width=\"2.5\"" + (s.dashed ? " stroke-dasharray=\"6 4\"" : "") + "/>";
       svg += "<text x=\"" + svg_number(legend_x + 27) + "\" y=\"20\" " + text_style + ">" +
              html_escape(s.label) + "</text>";
-      legend_x += 40.0 + 7.0 * static_cast<double>(s.label.size());
+      legend_x += 44.0 + 8.5 * static_cast<double>(s.label.size());
     }
   }
   return svg + "</svg>";
