@@ -206,17 +206,8 @@ int apply_baseline_to_junit(const CheckReport& report, JunitReport& junit) {
       test_case.system_out = "against the baseline " + report.baseline->folder + "/" +
                              s.baseline->folder + ":\n" + comparison_text(report, s, false, "");
     }
-    const std::vector<MetricChange> found = regressions(report, s);
-    if (found.empty()) continue;
-    std::string message;
-    for (const MetricChange& c : found) {
-      message += (message.empty() ? "" : "; ") + c.metric + " = " + report_number(c.current) +
-                 ", baseline " + report_number(c.baseline) + " (" + change_text(c) + ")";
-    }
-    char beyond[64];
-    std::snprintf(beyond, sizeof beyond,
-                  "regression beyond %g %%: ", 100.0 * *report.baseline->fail_beyond);
-    message = beyond + message;
+    const std::string message = regression_text(report, s);
+    if (message.empty()) continue;
     if (test_case.outcome == Outcome::kPassed) {
       test_case.outcome = Outcome::kFailure;
       test_case.type = "regression";

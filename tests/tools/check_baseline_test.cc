@@ -94,6 +94,7 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
   // index.html: regression badge, escaped names, links to every scenario's page.
   const std::string index = slurp(dir_ / "now/index.html");
   EXPECT_NE(index.find("badge regression"), std::string::npos);
+  EXPECT_NE(index.find("regression beyond 5 %: rms_position_error_m = "), std::string::npos);
   EXPECT_NE(index.find("odd&lt;&amp;&quot;&#39;"), std::string::npos);
   EXPECT_EQ(index.find("odd<"), std::string::npos);
   EXPECT_NE(index.find("href=\"odd%3C%26%22%27/report.html\""), std::string::npos);

@@ -35,6 +35,19 @@ std::vector<MetricChange> regressions(const CheckReport& report, const ScenarioR
   return found;
 }
 
+std::string regression_text(const CheckReport& report, const ScenarioReport& scenario) {
+  std::string text;
+  for (const MetricChange& c : regressions(report, scenario)) {
+    text += (text.empty() ? "" : "; ") + c.metric + " = " + report_number(c.current) +
+            ", baseline " + report_number(c.baseline) + " (" + change_text(c) + ")";
+  }
+  if (text.empty()) return text;
+  char beyond[64];
+  std::snprintf(beyond, sizeof beyond,
+                "regression beyond %g %%: ", 100.0 * *report.baseline->fail_beyond);
+  return beyond + text;
+}
+
 VerdictCounts count_verdicts(const CheckReport& report) {
   VerdictCounts counts;
   for (const ScenarioReport& s : report.scenarios) {

@@ -47,6 +47,10 @@ void compare_with_baseline(CheckReport& report, std::vector<CheckedScenario> bas
 /// (none when it is unset).
 std::vector<MetricChange> regressions(const CheckReport& report, const ScenarioReport& scenario);
 
+/// "regression beyond 5 %: rms_position_error_m = 0.2, baseline 0.1 (+100 %); ..." naming
+/// each regression of `scenario`; empty when it has none.
+std::string regression_text(const CheckReport& report, const ScenarioReport& scenario);
+
 /// Counts of the metric verdicts over every scenario.
 struct VerdictCounts {
   int worse{0}, better{0}, same{0}, changed{0}, regressions{0};

@@ -89,6 +89,13 @@ std::string thumbnail(const ScenarioReport& s, const fs::path& root) {
   return link + path_svg(trajectory_series(s, root), true) + "</a>";
 }
 
+// What failed: the check's message, then the regressions against the baseline.
+std::string details(const CheckReport& report, const ScenarioReport& s) {
+  const std::string regressed = regression_text(report, s);
+  if (s.message.empty() || regressed.empty()) return s.message + regressed;
+  return s.message + "; " + regressed;
+}
+
 std::string change_cell(const ScenarioReport& s, const std::string& metric, bool compared) {
   if (!compared) return "";
   const MetricChange* c = find_change(s, metric);
@@ -141,7 +148,7 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
               std::to_string(worse) + (regressed ? " ▲" : "") + "</td><td class=\"num" +
               (better > 0 ? " better" : "") + "\">" + std::to_string(better) + "</td>";
     }
-    body += "<td class=\"wrap\">" + html_escape(s.message) + "</td></tr>\n";
+    body += "<td class=\"wrap\">" + html_escape(details(report, s)) + "</td></tr>\n";
   }
   body += "</tbody></table></div>\n";
   if (compared && report.baseline->fail_beyond) {
@@ -166,8 +173,8 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
 std::string scenario_report_html(const CheckReport& report, const ScenarioReport& s,
                                  const fs::path& root) {
   const fs::path dir = root / s.run.folder;
-  std::string body = "<p>" + status_badge(s.run.status, !regressions(report, s).empty()) +
-                     (s.message.empty() ? "" : " " + html_escape(s.message)) + "</p>\n";
+  std::string body = "<p>" + status_badge(s.run.status, !regressions(report, s).empty()) + " " +
+                     html_escape(details(report, s)) + "</p>\n";
   body += "<dl class=\"facts\"><dt>scenario file</dt><dd><code>" + html_escape(s.run.file) +
           "</code></dd>";
   for (const auto& [name, value] : s.facts) {
