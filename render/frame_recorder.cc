@@ -8,6 +8,7 @@
 #include "render/png_writer.h"
 #include "render/video_encoder.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/output_folder.h"
 
 namespace wmr {
 namespace {
@@ -18,15 +19,6 @@ std::string frame_name(long index) {
   char name[32];
   std::snprintf(name, sizeof name, "%06ld.png", index);
   return name;
-}
-
-void create_folder(const std::filesystem::path& folder) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec || !std::filesystem::is_directory(folder)) {
-    throw OutputError(folder.string() + ": cannot create the output folder" +
-                      (ec ? " (" + ec.message() + ")" : std::string()));
-  }
 }
 
 // Frames of an earlier, longer run would otherwise sit after this run's last frame.
@@ -162,9 +154,9 @@ void FrameRecorder::worker_loop() {
 void FrameRecorder::write_frame(const Job& job) {
   Outputs& files = *files_;
   if (!files.started) {
-    create_folder(out_);
+    create_output_folder(out_);
     if (outputs_.frames) {
-      create_folder(out_ / "frames");
+      create_output_folder(out_ / "frames");
       remove_numbered_frames(out_ / "frames");
     }
     if (outputs_.video) {

@@ -11,6 +11,7 @@ add_library(wmr_tools
   reference_command.cc
   plot_script.cc
   run_command.cc
+  run_folder.cc
   run_report.cc
   shard_selection.cc
   stop_on_signal.cc

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
@@ -15,6 +16,7 @@
 #include "tools/junit_report.h"
 #include "tools/mode_option.h"
 #include "tools/plot_script.h"
+#include "tools/run_folder.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
 
@@ -37,12 +39,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// One output folder per scenario name; a second scenario of the same name gets
-// "<name>_2" so that neither overwrites the other.
-fs::path output_folder(const fs::path& root, const std::string& name,
-                       std::map<std::string, int>& used) {
-  const int n = ++used[name];
-  return root / (n == 1 ? name : name + "_" + std::to_string(n));
+// One output folder per scenario: its name, or for a name already given out the first
+// free "<name>_N" (N = 2, 3, ...), never a folder that another scenario (say one named
+// "x_2") already has.
+fs::path output_folder(const fs::path& root, const std::string& name, std::set<std::string>& used) {
+  std::string folder = name;
+  for (int n = 2; !used.insert(folder).second; ++n) folder = name + "_" + std::to_string(n);
+  return root / folder;
 }
 
 std::string check_lines(const std::vector<ExpectationResult>& checks) {
@@ -58,7 +61,7 @@ std::string check_lines(const std::vector<ExpectationResult>& checks) {
 
 // Runs one scenario into `cases` and returns its exit code.
 int check_one(const fs::path& file, const CheckOptions& options, const std::atomic<bool>* stop,
-              std::map<std::string, int>& used_names, JunitTestCase& test_case) {
+              std::set<std::string>& used_names, JunitTestCase& test_case) {
   const auto started = std::chrono::steady_clock::now();
   test_case.file = file.string();
   test_case.name = file.stem().string();
@@ -72,6 +75,7 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     test_case.name = scenario.name;
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
     const fs::path out = output_folder(options.out, scenario.name, used_names);
+    const RunFolder folder(out);
     const RunOutcome outcome = execute_run(scenario, out, {}, stop);
     code = exit_code_for(outcome.result.status);
     test_case.details = check_lines(outcome.checks);
@@ -117,9 +121,9 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     code = kExitBadInput;
   } catch (const OutputError& e) {
     test_case.outcome = Outcome::kError;
-    test_case.type = "bad_input";
+    test_case.type = "output_error";
     test_case.message = e.what();
-    code = kExitBadInput;
+    code = kExitOutputFailed;
   } catch (const ControllerError& e) {
     test_case.outcome = Outcome::kError;
     test_case.type = "controller_error";
@@ -163,7 +167,7 @@ int check(const CheckOptions& options) {
 
   JunitReport report;
   int code = kExitOk;
-  std::map<std::string, int> used_names;
+  std::set<std::string> used_names;
   {
     StopOnSignal stop;
     for (const fs::path& file : files) {
@@ -175,7 +179,8 @@ int check(const CheckOptions& options) {
           test_case.outcome == Outcome::kPassed ? file.string() : test_case.message;
       std::printf("  %-8s %-28s %7.2f s  %s\n", verdict_word(test_case), test_case.name.c_str(),
                   test_case.time, detail.c_str());
-      if (test_case.type == "bad_input" || test_case.type == "internal_error") {
+      if (test_case.type == "bad_input" || test_case.type == "internal_error" ||
+          test_case.type == "output_error") {
         std::fprintf(stderr, "wmrsim: error: %s\n", test_case.message.c_str());
       }
       std::fflush(stdout);
@@ -198,7 +203,7 @@ int check(const CheckOptions& options) {
       write_file_atomically(options.junit, junit_xml(report));
     } catch (const OutputError& e) {
       std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-      code = worse_exit_code(code, kExitBadInput);
+      code = worse_exit_code(code, kExitOutputFailed);
     }
   }
   return code;
@@ -244,7 +249,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   add_mode_option(*cmd, options->mode, "Override every scenario's mode");
   cmd->add_flag("--plots", options->plots, "Also write plots/*.png for each run");
   cmd->add_flag("--allow-huge", options->allow_huge,
-                "Run scenarios of more than 1e9 physics steps");
+                "Run scenarios of more than 1e9 physics steps or frames, or logs over 8 GiB");
   cmd->final_callback([options, &exit_code] { exit_code = check(*options); });
 }
 

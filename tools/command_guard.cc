@@ -18,7 +18,7 @@ int guarded_exit_code(const std::function<int()>& body) {
     return kExitBadInput;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    return kExitBadInput;
+    return kExitOutputFailed;
   } catch (const ControllerError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
     return kExitInternalError;

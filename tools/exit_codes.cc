@@ -28,10 +28,12 @@ int severity(int code) {
       return 2;
     case kExitBadInput:
       return 3;
+    case kExitOutputFailed:
+      return 4;
     case kExitInterrupted:
-      return 5;
+      return 6;
     default:
-      return 4;  // kExitInternalError and anything unexpected
+      return 5;  // kExitInternalError and anything unexpected
   }
 }
 

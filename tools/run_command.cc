@@ -15,6 +15,7 @@
 #include "tools/exit_codes.h"
 #include "tools/mode_option.h"
 #include "tools/plot_script.h"
+#include "tools/run_folder.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
 
@@ -72,6 +73,7 @@ int run(const RunOptions& options) {
     const std::filesystem::path out = options.out.empty()
                                           ? std::filesystem::path("out") / scenario.name
                                           : std::filesystem::path(options.out);
+    const RunFolder folder(out);
     RunOutcome outcome;
     {
       StopOnSignal stop;
@@ -114,7 +116,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>)");
   add_mode_option(*cmd, options->mode, "Override the scenario's mode");
   cmd->add_flag("--allow-huge", options->allow_huge,
-                "Run a scenario of more than 1e9 physics steps");
+                "Run a scenario of more than 1e9 physics steps or frames, or a log over 8 GiB");
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
   cmd->add_flag("--frames", options->frames,
                 "Also write frames/000000.png ... at render.fps of simulated time");

@@ -13,13 +13,17 @@ extern "C" void request_stop(int /*signal*/) { g_stop_requested.store(true); }
 
 StopOnSignal::StopOnSignal() {
   g_stop_requested.store(false);
-  previous_int_ = std::signal(SIGINT, request_stop);
-  previous_term_ = std::signal(SIGTERM, request_stop);
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: a blocked open() or read() returns EINTR
+  sigaction(SIGINT, &action, &previous_int_);
+  sigaction(SIGTERM, &action, &previous_term_);
 }
 
 StopOnSignal::~StopOnSignal() {
-  std::signal(SIGINT, previous_int_);
-  std::signal(SIGTERM, previous_term_);
+  sigaction(SIGINT, &previous_int_, nullptr);
+  sigaction(SIGTERM, &previous_term_, nullptr);
 }
 
 const std::atomic<bool>* StopOnSignal::flag() const { return &g_stop_requested; }

@@ -1,11 +1,14 @@
 #pragma once
 
 #include <atomic>
+#include <csignal>
 
 namespace wmr {
 
 /// Routes SIGINT and SIGTERM to a flag the run loop polls, for the lifetime of this
 /// object, so that an interrupted run still writes its log so far. One at a time.
+/// Installed with sigaction without SA_RESTART, so that a system call blocked on a
+/// FIFO or a slow device returns (EINTR) instead of keeping the process alive.
 class StopOnSignal {
  public:
   StopOnSignal();
@@ -17,8 +20,8 @@ class StopOnSignal {
   const std::atomic<bool>* flag() const;
 
  private:
-  void (*previous_int_)(int);
-  void (*previous_term_)(int);
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 }  // namespace wmr

@@ -1,12 +1,14 @@
 #include "sim/execution/run_execution.h"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <optional>
 
 #include "sim/execution/plant_factory.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/log_writer.h"
+#include "sim/io/output_folder.h"
 #include "sim/run/metrics_observer.h"
 
 namespace wmr {
@@ -37,12 +39,10 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   const std::unique_ptr<Simulation> simulation = make_simulation(scenario, std::move(controller));
   const bool writes = !out.empty();
   if (writes) {
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec || !std::filesystem::is_directory(out)) {
-      throw OutputError(out.string() + ": cannot create the output folder" +
-                        (ec ? " (" + ec.message() + ")" : std::string()));
-    }
+    create_output_folder(out);
+    const double log_bytes = estimated_log_bytes(log_rows(
+        scenario.duration, scenario.physics.dt, scenario.controller.period, scenario.log.rate));
+    require_free_space(out, static_cast<std::uintmax_t>(log_bytes), "log.csv");
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -55,6 +55,16 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   RunOutcome outcome;
   outcome.result = simulation->run(observers, stop);
   outcome.metrics = metrics.finish();
+  // A metric that overflowed (a huge dt or reference) cannot be trusted: never ok.
+  if (outcome.result.status == RunStatus::kOk) {
+    for (const auto& [name, value] : metric_values(outcome.metrics)) {
+      if (std::isfinite(value)) continue;
+      outcome.result.status = RunStatus::kDiverged;
+      outcome.result.reason = "metric " + std::string(name) + " is not finite (" +
+                              (std::isnan(value) ? "NaN" : "overflow") + ")";
+      break;
+    }
+  }
   outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);
   if (outcome.result.status == RunStatus::kOk && !all_passed(outcome.checks)) {
     outcome.result.status = RunStatus::kThresholdMissed;

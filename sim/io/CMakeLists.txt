@@ -2,7 +2,9 @@
 # errors (no dependencies) ...
 add_library(wmr_io
   atomic_file.cc
+  file_descriptor_buffer.cc
   number_text.cc
+  output_folder.cc
   text_file.cc
   utf8.cc)
 add_library(wmr::io ALIAS wmr_io)

@@ -5,6 +5,12 @@
 
 namespace wmr {
 
+double log_rows(double duration, double dt, double period, LogRate rate) {
+  return duration / (rate == LogRate::kPhysics ? dt : period) + 2.0;
+}
+
+double estimated_log_bytes(double rows) { return rows * static_cast<double>(kLogColumns) * 16.0; }
+
 LogWriter::LogWriter(const std::filesystem::path& path, LogRate rate) : file_(path), rate_(rate) {
   file_.stream() << log_header() << '\n';
 }
@@ -19,6 +25,7 @@ void LogWriter::on_step(const StepRecord& r) {
     first = false;
   }
   out.put('\n');
+  file_.check();
 }
 
 }  // namespace wmr

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <utility>
 
 #include "sim/io/input_error.h"
 #include "sim/run/expectations.h"
@@ -127,6 +129,26 @@ TEST_F(CheckCommand, FolderWithoutScenariosIsBadInputAndWritesNothing) {
   EXPECT_EQ(r.err, "wmrsim: error: empty: no *.yaml scenario in this folder\n");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "junit.xml"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "o"));
+}
+
+TEST_F(CheckCommand, ScenarioNamesNeverShareAnOutputFolder) {
+  // Two scenarios named x and one named x_2: the second x once went to x_2, and the
+  // scenario named x_2 then wrote over it.
+  for (const auto& [file, name] : {std::pair{"a.yaml", "x"}, {"b.yaml", "x"}, {"c.yaml", "x_2"}}) {
+    const auto path = circle_scenario(file, 1.0, "{rms_position_error_m: {max: 1.0}}");
+    std::string text = wmr::testing::slurp(path);
+    text.replace(0, text.find('\n'), std::string("name: ") + name);
+    std::ofstream(path) << text;
+  }
+  const auto r = wmrsim("check a.yaml b.yaml c.yaml --out o");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::set<std::string> folders;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_ / "o")) {
+    folders.insert(entry.path().filename().string());
+  }
+  EXPECT_EQ(folders, (std::set<std::string>{"x", "x_2", "x_2_2"}));
+  EXPECT_NE(wmr::testing::slurp(dir_ / "o/x_2_2/summary.json").find("\"scenario\": \"x_2\""),
+            std::string::npos);
 }
 
 TEST(ExpandScenarioInputs, KeepsFilesInOrderAndSortsFolders) {

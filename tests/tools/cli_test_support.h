@@ -49,11 +49,18 @@ inline std::pair<std::uint32_t, std::uint32_t> png_size(const fs::path& path) {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           (std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    // A fresh folder of its own (mkdtemp): a fixed name could be shared with another
+    // checkout's run of the same test.
+    std::string pattern =
+        (fs::path(::testing::TempDir()) /
+         (std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + "_" +
+          ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_XXXXXX"))
+            .string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
   }
   CommandResult wmrsim(const std::string& args) {
     const std::string command = "cd " + dir_.string() + " && " + std::string(WMRSIM_BINARY) + " " +

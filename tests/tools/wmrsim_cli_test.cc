@@ -30,10 +30,16 @@ using Result = wmr::testing::CommandResult;
 class WmrsimCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    std::string pattern =
+        (fs::path(::testing::TempDir()) /
+         ("cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+          "_XXXXXX"))
+            .string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
   }
   Result wmrsim(const std::string& args) {
     const std::string command = std::string(WMRSIM_BINARY) + " " + args + " > " +
@@ -124,12 +130,32 @@ TEST_F(WmrsimCli, UnknownOptionIsBadInput) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+TEST_F(WmrsimCli, ARerunRemovesTheEarlierRunsOutputsFirst) {
+  // A rerun's report.md once linked plots and a video an earlier run had left, and a
+  // rerun that failed left its new log beside the old summary.
+  const fs::path out = dir_ / "rerun";
+  fs::create_directories(out / "plots");
+  std::ofstream(out / "plots/trajectory.png") << "old";
+  std::ofstream(out / "video.mp4") << "old";
+  std::ofstream(out / "summary.json") << "{\"old\": true}\n";
+  std::ofstream(out / "notes.txt") << "mine";
+  const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle.yaml").string() +
+                          " --mode kinematic --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string report = slurp(out / "report.md");
+  EXPECT_EQ(report.find("plots/trajectory.png"), std::string::npos) << report;
+  EXPECT_EQ(report.find("video.mp4"), std::string::npos) << report;
+  EXPECT_FALSE(fs::exists(out / "plots/trajectory.png"));
+  EXPECT_FALSE(fs::exists(out / "video.mp4"));
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine");  // not a run's file: left alone
+}
+
 TEST_F(WmrsimCli, UnwritableOutputFolder) {
   // A regular file where the output folder should go.
   std::ofstream(dir_ / "occupied") << "x";
   const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle.yaml").string() +
                           " --mode kinematic --out " + (dir_ / "occupied").string());
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.exit_code, 5);  // an output failure, not bad input
   EXPECT_EQ(r.err.rfind("wmrsim: error: " + (dir_ / "occupied").string() +
                             ": cannot create the output folder",
                         0),
@@ -175,7 +201,7 @@ TEST_F(WmrsimCli, SigtermWritesTheLogSoFarAndExits130) {
   for (const int signal : {SIGTERM, SIGINT}) {
     fs::remove_all(out);
     const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
-                                      out / ".log.csv.tmp", std::chrono::milliseconds(300), signal);
+                                      out / ".wmrsim.lock", std::chrono::milliseconds(300), signal);
     ASSERT_TRUE(WIFEXITED(status)) << "signal " << signal;
     EXPECT_EQ(WEXITSTATUS(status), 130);
     const std::string summary = slurp(out / "summary.json");
@@ -192,11 +218,15 @@ TEST_F(WmrsimCli, KillNineLeavesNoPartialFileUnderAFinalName) {
   const fs::path scenario = write_scenario("long.yaml", text);
   const fs::path out = dir_ / "killed";
   const int status = run_and_signal({"run", scenario.string(), "--out", out.string()},
-                                    out / ".log.csv.tmp", std::chrono::milliseconds(200), SIGKILL);
+                                    out / ".wmrsim.lock", std::chrono::milliseconds(200), SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_FALSE(fs::exists(out / "log.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  EXPECT_TRUE(fs::exists(out / ".log.csv.tmp"));  // the unfinished log, under its temp name
+  // The unfinished log had no name (O_TMPFILE): nothing is left but the lock file, which
+  // locks nothing once its holder is gone.
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename(), ".wmrsim.lock") << entry.path();
+  }
 }
 
 }  // namespace
