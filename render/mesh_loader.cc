@@ -74,7 +74,7 @@ LoadedMesh load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& s
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_GenNormals |
                                            aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
-    throw RenderError(file.string() + ": cannot read the mesh (" + importer.GetErrorString() + ")");
+    throw RenderError(file.string() + ": cannot read the mesh (not a mesh assimp can read)");
   }
   LoadedMesh loaded;
   std::map<std::string, DiffuseTexture> textures;

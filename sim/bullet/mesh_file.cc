@@ -21,7 +21,9 @@ std::shared_ptr<const MeshPoints> read_mesh_points(const std::filesystem::path& 
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices |
                                            aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
-    throw std::runtime_error(importer.GetErrorString());
+    // Not the importer's own message: it can quote the file's first bytes, and the
+    // file may be anything a URDF names.
+    throw std::runtime_error("not a mesh assimp can read");
   }
   auto out = std::make_shared<MeshPoints>();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

@@ -25,8 +25,8 @@ struct MeshPoints {
 /// memory).
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 
-/// Throws std::runtime_error with assimp's reason when the file cannot be read, or when
-/// it holds no triangles.
+/// Throws std::runtime_error when assimp cannot read the file (never with assimp's own
+/// message, which may quote the file's content), or when it holds no triangles.
 std::shared_ptr<const MeshPoints> read_mesh_points(const std::filesystem::path& file);
 
 /// Sets the assimp importer options that read_mesh_points uses (the Collada up-axis

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <sstream>
 
@@ -76,6 +77,43 @@ MeshLocator::MeshLocator(std::vector<fs::path> extra_roots, const fs::path& urdf
   }
   roots_ = std::move(distinct);
   ament_prefixes_ = split_path_list(std::getenv("AMENT_PREFIX_PATH"));
+
+  const auto allow = [this](const fs::path& folder) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(folder.empty() ? fs::path(".") : folder, ec);
+    if (!ec) allowed_folders_.push_back(canonical);
+  };
+  allow(urdf_folder_);
+  std::error_code ec;
+  fs::path up = fs::canonical(urdf_folder_.empty() ? fs::path(".") : urdf_folder_, ec);
+  for (int level = 0; !ec && level < kMaxCrawlDepth && up.has_relative_path(); ++level) {
+    if (is_file(up / "package.xml")) {
+      allow(up);
+      break;
+    }
+    up = up.parent_path();
+  }
+  for (const fs::path& root : roots_) allow(root);
+  for (const fs::path& prefix : ament_prefixes_) allow(prefix / "share");
+}
+
+std::optional<std::string> MeshLocator::refusal(const fs::path& file) const {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".stl" && extension != ".dae" && extension != ".obj" && extension != ".ply") {
+    return "not a mesh file (expected .stl, .dae, .obj or .ply): " + file.string();
+  }
+  std::error_code ec;
+  const fs::path canonical = fs::canonical(file, ec);
+  if (ec) return std::nullopt;  // missing: the caller says so
+  for (const fs::path& folder : allowed_folders_) {
+    const auto [end, rest] =
+        std::mismatch(folder.begin(), folder.end(), canonical.begin(), canonical.end());
+    if (end == folder.end()) return std::nullopt;
+  }
+  return "outside the robot's folder, its package and the package roots: " + file.string() +
+         " (meshes must live there; see README \"Your robot\")";
 }
 
 MeshLocator::Result MeshLocator::locate(const std::string& uri) {

@@ -40,6 +40,14 @@ class MeshLocator {
   };
   Result locate(const std::string& uri);
 
+  /// Why `file` (what locate() gave) may not be read as a mesh, or nothing when it may:
+  /// its extension must be a mesh format (.stl, .dae, .obj, .ply, any case), and the file,
+  /// its symbolic links followed, must lie inside the URDF's folder, the package that
+  /// holds the URDF (the nearest folder above it with a package.xml), a package root
+  /// (the extra roots, $ROS_PACKAGE_PATH) or an ament prefix's share/ folder. A URDF
+  /// must not make a run read (and report on) arbitrary files of the machine.
+  std::optional<std::string> refusal(const std::filesystem::path& file) const;
+
   /// The roots searched for packages, in order (for messages).
   const std::vector<std::filesystem::path>& roots() const { return roots_; }
 
@@ -47,6 +55,7 @@ class MeshLocator {
   std::optional<std::filesystem::path> find_package(const std::string& name);
 
   std::filesystem::path urdf_folder_;
+  std::vector<std::filesystem::path> allowed_folders_;  // canonical; see refusal()
   std::vector<std::filesystem::path> roots_;
   std::vector<std::filesystem::path> ament_prefixes_;
   std::map<std::string, std::optional<std::filesystem::path>> packages_;

@@ -105,6 +105,54 @@ void check_body_masses(const UrdfDocument& document, const urdf::ModelInterface&
   }
 }
 
+/// URDF joint tags the simulation does not model are refused rather than ignored:
+/// floating and planar joints, <mimic>, non-zero <dynamics> damping or friction, and
+/// position limits (a <limit lower upper> range) on a moving joint, none of which the
+/// multibody enforces. <limit effort velocity> is used on drive joints (motor sizing)
+/// and means nothing on a passive joint, which has no motor.
+void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& model) {
+  for (const auto& [name, joint] : model.joints_) {
+    const std::string where = document.at("joint", name) + "joint '" + name + "': ";
+    if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR) {
+      throw InputError(where +
+                       "floating and planar joints are not simulated (use fixed, "
+                       "continuous, revolute or prismatic)");
+    }
+    if (joint->mimic) {
+      throw InputError(where +
+                       "<mimic> is not simulated (each moving joint turns freely or "
+                       "is driven)");
+    }
+    if (joint->dynamics && (joint->dynamics->damping != 0.0 || joint->dynamics->friction != 0.0)) {
+      throw InputError(where + "<dynamics damping friction> is not simulated (got damping " +
+                       readable_text(joint->dynamics->damping) + ", friction " +
+                       readable_text(joint->dynamics->friction) +
+                       "); the motors model the drive train's losses");
+    }
+    const bool limited =
+        joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC;
+    if (limited && joint->limits && joint->limits->lower < joint->limits->upper) {
+      throw InputError(where + "<limit lower upper> is not simulated (got " +
+                       readable_text(joint->limits->lower) + " to " +
+                       readable_text(joint->limits->upper) +
+                       "); declare the joint continuous, or fixed");
+    }
+  }
+}
+
+/// A drive wheel must hang from the chassis: every joint between it and the root fixed.
+void check_wheel_hangs_from_chassis(const UrdfDocument& document, const urdf::Joint& drive,
+                                    const urdf::ModelInterface& model) {
+  for (urdf::LinkConstSharedPtr link = model.getLink(drive.parent_link_name);
+       link && link->parent_joint; link = link->getParent()) {
+    if (link->parent_joint->type == urdf::Joint::FIXED) continue;
+    throw InputError(document.at("joint", drive.name) + "joint '" + drive.name +
+                     "': a drive wheel must hang from the chassis (its parent link '" +
+                     drive.parent_link_name + "' is moved by joint '" + link->parent_joint->name +
+                     "')");
+  }
+}
+
 /// Reads every <mesh> the document names: resolved, a regular file of at most
 /// kMaxMeshFileBytes, and readable by assimp.
 std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoadOptions& options,
@@ -118,6 +166,9 @@ std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoad
     const MeshLocator::Result located = locator.locate(element.uri);
     if (!located.file) throw InputError(where + located.why_not);
     const std::filesystem::path file = located.file->lexically_normal();
+    if (const std::optional<std::string> refused = locator.refusal(file)) {
+      throw InputError(where + *refused);
+    }
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
       throw InputError(where + "no such file: " + file.string());
@@ -335,6 +386,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
 
   for (const auto& [name, link] : parsed->links_) check_inertial(document, *link);
   check_body_masses(document, *parsed);
+  check_joint_tags(document, *parsed);
 
   RobotModel model;
   model.name = parsed->getName();
@@ -362,6 +414,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
                          "' is already a drive joint (in drive_joints." + it->second + ")");
       }
       const urdf::Joint& joint = drive_joint(urdf_file, document, *parsed, name, side);
+      check_wheel_hangs_from_chassis(document, joint, *parsed);
       const urdf::Link& wheel = *parsed->getLink(joint.child_link_name);
       const Eigen::Isometry3d pose = link_in_root(wheel);
       const Eigen::Vector3d axis =

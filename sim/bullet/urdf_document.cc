@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -33,6 +34,48 @@ std::string joint_link(const std::string& where, const tinyxml2::XMLElement& joi
   return element->Attribute("link");
 }
 
+/// What a numeric attribute must hold: `count` numbers, finite, and with `positive`
+/// each > 0 (a size) or with `non_zero` each != 0 (a scale).
+struct NumberRule {
+  const char* element;
+  const char* attribute;
+  int count;
+  bool positive;
+  bool non_zero;
+};
+
+// The numbers urdfdom reads (it takes "abc" as 0 and "nan" as NaN without a word).
+constexpr NumberRule kNumberRules[] = {
+    {"origin", "xyz", 3, false, false},        {"origin", "rpy", 3, false, false},
+    {"axis", "xyz", 3, false, false},          {"mass", "value", 1, false, false},
+    {"inertia", "ixx", 1, false, false},       {"inertia", "ixy", 1, false, false},
+    {"inertia", "ixz", 1, false, false},       {"inertia", "iyy", 1, false, false},
+    {"inertia", "iyz", 1, false, false},       {"inertia", "izz", 1, false, false},
+    {"box", "size", 3, true, false},           {"cylinder", "radius", 1, true, false},
+    {"cylinder", "length", 1, true, false},    {"sphere", "radius", 1, true, false},
+    {"mesh", "scale", 3, false, true},         {"limit", "lower", 1, false, false},
+    {"limit", "upper", 1, false, false},       {"limit", "effort", 1, false, false},
+    {"limit", "velocity", 1, false, false},    {"dynamics", "damping", 1, false, false},
+    {"dynamics", "friction", 1, false, false},
+};
+
+/// The numbers of `text` separated by blanks, or nothing when one is not a number.
+std::optional<std::vector<double>> numbers_of(const char* text) {
+  std::vector<double> values;
+  const char* at = text;
+  while (true) {
+    while (*at != '\0' && std::isspace(static_cast<unsigned char>(*at))) ++at;
+    if (*at == '\0') return values;
+    char* end = nullptr;
+    const double value = std::strtod(at, &end);
+    if (end == at || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
+      return std::nullopt;
+    }
+    values.push_back(value);
+    at = end;
+  }
+}
+
 }  // namespace
 
 UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& file)
@@ -49,10 +92,21 @@ UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& 
                      ")");
   }
   check_no_xacro(*root);
+  std::size_t links = 0, joints = 0;
+  for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    links += std::strcmp(e->Name(), "link") == 0 ? 1 : 0;
+    joints += std::strcmp(e->Name(), "joint") == 0 ? 1 : 0;
+  }
+  if (links > kMaxUrdfLinks || joints > kMaxUrdfLinks) {
+    throw InputError(at_line(root->GetLineNum()) + "<robot>: " + std::to_string(links) +
+                     " links and " + std::to_string(joints) + " joints, more than " +
+                     std::to_string(kMaxUrdfLinks) + " (a wheeled robot has a few dozen)");
+  }
   for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const char* name = e->Attribute("name");
     if (name != nullptr) lines_.emplace(std::string(e->Name()) + ":" + name, e->GetLineNum());
   }
+  check_numbers(*root);
   check_joint_tree();
   read_meshes();
   read_gazebo_friction();
@@ -94,6 +148,38 @@ void UrdfDocument::check_no_xacro(const tinyxml2::XMLElement& element) const {
   }
 }
 
+void UrdfDocument::check_numbers(const tinyxml2::XMLElement& root) const {
+  std::vector<const tinyxml2::XMLElement*> pending{&root};
+  while (!pending.empty()) {
+    const tinyxml2::XMLElement* e = pending.back();
+    pending.pop_back();
+    for (const NumberRule& rule : kNumberRules) {
+      if (std::strcmp(e->Name(), rule.element) != 0) continue;
+      const char* text = e->Attribute(rule.attribute);
+      if (text == nullptr) continue;
+      const std::optional<std::vector<double>> values = numbers_of(text);
+      const auto bad = [&](const std::string& what) {
+        return InputError(at_line(e->GetLineNum()) + "<" + rule.element + " " + rule.attribute +
+                          ">: " + what + " (got '" + text + "')");
+      };
+      const std::string expected =
+          rule.count == 1 ? std::string("a number") : std::to_string(rule.count) + " numbers";
+      if (!values || static_cast<int>(values->size()) != rule.count) {
+        throw bad("expected " + expected);
+      }
+      for (const double v : *values) {
+        if (!std::isfinite(v)) throw bad("expected finite numbers");
+        if (rule.positive && !(v > 0.0)) throw bad("must be > 0");
+        if (rule.non_zero && v == 0.0) throw bad("must not be 0");
+      }
+    }
+    for (const auto* child = e->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      pending.push_back(child);
+    }
+  }
+}
+
 /// The joints must form a tree: each link the child of at most one joint, no joint
 /// joining a link to itself, no cycle. Checked before urdfdom sees the model, whose
 /// links would otherwise keep each other alive (and whose parents could be walked
@@ -112,14 +198,28 @@ void UrdfDocument::check_joint_tree() const {
       throw InputError(where + "link '" + child + "' already has a parent joint");
     }
   }
+  // Each link is walked towards the root once: a walk stops at a link already known to
+  // reach the root, and meeting a link of the current walk is a cycle. Linear in links.
+  enum class Mark { kOnWalk, kReachesRoot };
+  std::map<std::string, Mark> marks;
   for (const auto& [child, first_parent] : parent_of) {
-    std::string link = first_parent;
-    for (std::size_t hops = 0; parent_of.count(link) != 0; ++hops) {
-      if (hops > parent_of.size()) {
-        throw InputError(file_.string() + ": joints form a cycle through link '" + child + "'");
+    std::vector<const std::string*> walk;
+    const std::string* link = &child;
+    while (true) {
+      const auto mark = marks.find(*link);
+      if (mark != marks.end()) {
+        if (mark->second == Mark::kOnWalk) {
+          throw InputError(file_.string() + ": joints form a cycle through link '" + *link + "'");
+        }
+        break;
       }
-      link = parent_of.at(link);
+      marks.emplace(*link, Mark::kOnWalk);
+      walk.push_back(link);
+      const auto parent = parent_of.find(*link);
+      if (parent == parent_of.end()) break;
+      link = &parent->second;
     }
+    for (const std::string* done : walk) marks[*done] = Mark::kReachesRoot;
   }
 }
 

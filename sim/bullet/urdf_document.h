@@ -25,6 +25,10 @@ struct GazeboFriction {
   int line{0};      // of the <gazebo> element
 };
 
+/// The most links (and the most joints) a URDF may have: a wheeled robot has a few
+/// dozen; a bound keeps every walk over the model (and Bullet's) short.
+inline constexpr std::size_t kMaxUrdfLinks = 1000;
+
 /// The URDF as XML, read before urdfdom sees it: urdfdom reports neither lines nor the
 /// conventions it ignores (xacro leftovers, Gazebo extensions). Every check throws
 /// InputError "FILE:LINE: what".
@@ -32,7 +36,10 @@ class UrdfDocument {
  public:
   /// Parses `xml` (REQUIRES: valid UTF-8) and checks, in order: XML syntax, a <robot>
   /// root, no leftover xacro (an element in the xacro namespace, or `${...}` / `$(...)`
-  /// in an attribute or text, which xacro would have expanded), joints that form a tree
+  /// in an attribute or text, which xacro would have expanded), at most kMaxUrdfLinks
+  /// links and joints, numbers urdfdom would misread (every origin, axis, mass, inertia,
+  /// geometry size, mesh scale, limit and dynamics attribute finite; sizes > 0, scales
+  /// != 0), joints that form a tree
   /// (each link the child of at most one joint, no self-joint, no cycle), and numeric
   /// Gazebo mu1/mu2.
   UrdfDocument(const std::string& xml, const std::filesystem::path& file);
@@ -47,6 +54,7 @@ class UrdfDocument {
 
  private:
   void check_no_xacro(const tinyxml2::XMLElement& element) const;
+  void check_numbers(const tinyxml2::XMLElement& root) const;
   void check_joint_tree() const;
   void read_meshes();
   void read_gazebo_friction();

@@ -3,9 +3,12 @@
 #include "sim/bullet/robot_model.h"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "sim/io/input_error.h"
 #include "sim/io/text_file.h"
@@ -178,6 +181,164 @@ TEST_F(BadRobot, UrdfOverTheTextSizeCapIsRefusedBeforeItIsRead) {
   EXPECT_EQ(error_of(path),
             path.string() + ": larger than 256 MiB (268435457 bytes), expected a text file");
   std::filesystem::remove(path);
+}
+
+// Links l0 ... l`joints`, each fixed to the one before: one line per element.
+std::string chain(int joints) {
+  std::string xml;
+  for (int i = 0; i <= joints; ++i) xml += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+  for (int i = 1; i <= joints; ++i) {
+    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"l" +
+           std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) + "\"/></joint>\n";
+  }
+  return xml;
+}
+
+TEST_F(BadRobot, AChainOverTheLinkLimitIsRefusedBeforeAnyWalk) {
+  // 20,000 links fixed in a chain once took a minute in a quadratic cycle check and then
+  // overflowed the stack of a recursive walk.
+  const auto path = write("chain.urdf", "<robot name=\"chain\">\n" + chain(20000) + "</robot>\n");
+  EXPECT_EQ(error_of(path), path.string() +
+                                ":1: <robot>: 20001 links and 20000 joints, more than 1000 (a "
+                                "wheeled robot has a few dozen)");
+}
+
+TEST_F(BadRobot, ACycleBehindAChainIsFound) {
+  // l0 -> l1 -> ... -> l500, and a -> b -> c -> a off to the side: the linear walk
+  // still meets the cycle and names a link on it.
+  std::string xml = "<robot name=\"r\">\n" + chain(500);
+  xml += "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>\n";
+  for (const auto& [parent, child] : {std::pair{"a", "b"}, {"b", "c"}, {"c", "a"}}) {
+    xml += std::string("<joint name=\"") + parent + child + "\" type=\"fixed\"><parent link=\"" +
+           parent + "\"/><child link=\"" + child + "\"/></joint>\n";
+  }
+  const auto path = write("side_cycle.urdf", xml + "</robot>\n");
+  EXPECT_EQ(error_of(path), path.string() + ": joints form a cycle through link 'a'");
+}
+
+// A robot whose base link collides with `mesh`, on line 3.
+std::string robot_with_collision_mesh(const std::string& mesh) {
+  return "<robot name=\"r\">\n"
+         "  <link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
+         "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
+         "    <collision><geometry><mesh filename=\"" +
+         mesh + "\"/></geometry></collision>\n  </link>\n</robot>\n";
+}
+
+TEST_F(BadRobot, AMeshMustHaveAMeshExtension) {
+  // /etc/passwd "loaded" as a mesh once; any file a URDF named was read.
+  const auto path = write("passwd_mesh.urdf", robot_with_mesh("/etc/passwd"));
+  EXPECT_EQ(error_of(path), path.string() +
+                                ":3: link 'base': mesh '/etc/passwd': not a mesh file (expected "
+                                ".stl, .dae, .obj or .ply): /etc/passwd");
+}
+
+TEST_F(BadRobot, AMeshOutsideTheRobotsFolderAndPackageRootsIsRefused) {
+  std::string pattern =
+      (std::filesystem::path(::testing::TempDir()) / "outside_robot_XXXXXX").string();
+  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const std::filesystem::path outside = std::filesystem::path(pattern) / "secret.stl";
+  std::ofstream(outside) << "solid x\nendsolid x\n";
+  for (const std::string& uri :
+       {"file://" + outside.string(), outside.string(),
+        "../" + std::filesystem::path(pattern).filename().string() + "/secret.stl"}) {
+    const auto path = write("outside_mesh.urdf", robot_with_mesh(uri));
+    const std::string message = error_of(path);
+    EXPECT_EQ(message.rfind(path.string() + ":3: link 'base': mesh '" + uri +
+                                "': outside the robot's folder, its package and the package "
+                                "roots: ",
+                            0),
+              0u)
+        << message;
+  }
+  // A symbolic link inside the robot's folder that points out is refused the same way.
+  const auto link = std::filesystem::path(::testing::TempDir()) / "bad_robots" / "link.stl";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(outside, link);
+  const auto path = write("linked_mesh.urdf", robot_with_mesh("link.stl"));
+  EXPECT_NE(error_of(path).find("': outside the robot's folder"), std::string::npos)
+      << error_of(path);
+  std::filesystem::remove(link);
+  std::filesystem::remove_all(pattern);
+}
+
+TEST_F(BadRobot, AnImportersMessageNeverQuotesTheFile) {
+  // assimp's errors quote a file's first bytes ("Signature string is: root:$6$...").
+  write("secret.stl", "root:$6$a-password-hash:19000:0:99999:7:::\n");
+  const auto path = write("secret_mesh.urdf", robot_with_collision_mesh("secret.stl"));
+  const std::string message = error_of(path);
+  EXPECT_EQ(message.find("root:"), std::string::npos) << message;
+  EXPECT_EQ(message.find("password"), std::string::npos) << message;
+  EXPECT_NE(message.find(":3: link 'base': mesh 'secret.stl': cannot read "), std::string::npos)
+      << message;
+}
+
+TEST_F(BadRobot, ImpossibleGeometryIsRefusedAtItsLine) {
+  // urdfdom took "abc" as 0 (then "mass must be > 0 (got 0)"), NaN and negative sizes
+  // as they were, and the robot loaded and ran ok.
+  const auto replaced = [&](const std::string& name, const std::string& from,
+                            const std::string& to) {
+    std::string text = robot(good_, good_);
+    text.replace(text.find(from), from.size(), to);
+    return write(name, text);
+  };
+  const auto negative = replaced("negative_radius.urdf", "radius=\"0.1\"", "radius=\"-0.1\"");
+  EXPECT_EQ(error_of(negative),
+            negative.string() + ":2: <cylinder radius>: must be > 0 (got '-0.1')");
+  const auto nan = replaced("nan_length.urdf", "length=\"0.02\"", "length=\"nan\"");
+  EXPECT_EQ(error_of(nan),
+            nan.string() + ":2: <cylinder length>: expected finite numbers (got 'nan')");
+  const auto mass = replaced("text_mass.urdf", "<mass value=\"1\"/>", "<mass value=\"abc\"/>");
+  EXPECT_EQ(error_of(mass), mass.string() + ":2: <mass value>: expected a number (got 'abc')");
+  const auto origin = replaced("short_origin.urdf", "xyz=\"0 0.2 0\"", "xyz=\"0 0.2\"");
+  EXPECT_EQ(error_of(origin),
+            origin.string() + ":5: <origin xyz>: expected 3 numbers (got '0 0.2')");
+  const auto scale = write("nan_scale.urdf", robot_with_mesh("m.stl\" scale=\"nan 1 1"));
+  EXPECT_EQ(error_of(scale),
+            scale.string() + ":3: <mesh scale>: expected finite numbers (got 'nan 1 1')");
+}
+
+TEST_F(BadRobot, ADriveWheelMustHangFromTheChassis) {
+  std::string text = robot(good_, good_);
+  const std::string right = "<parent link=\"base\"/><child link=\"rw\"/>";
+  text.replace(text.find(right), right.size(), "<parent link=\"lw\"/><child link=\"rw\"/>");
+  const auto path = write("wheel_on_wheel.urdf", text);
+  EXPECT_EQ(error_of(path), path.string() +
+                                ":6: joint 'right_wheel_joint': a drive wheel must hang from the "
+                                "chassis (its parent link 'lw' is moved by joint "
+                                "'left_wheel_joint')");
+}
+
+TEST_F(BadRobot, JointTagsTheSimulationIgnoresAreRefused) {
+  const auto with_left_joint = [&](const std::string& name, const std::string& type,
+                                   const std::string& inside) {
+    std::string text = robot(good_, good_);
+    const std::string joint = "<joint name=\"left_wheel_joint\" type=\"continuous\">";
+    text.replace(text.find(joint), joint.size(),
+                 "<joint name=\"left_wheel_joint\" type=\"" + type + "\">" + inside);
+    return write(name, text);
+  };
+  const auto limits = with_left_joint(
+      "limits.urdf", "revolute", "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>");
+  EXPECT_EQ(error_of(limits),
+            limits.string() +
+                ":5: joint 'left_wheel_joint': <limit lower upper> is not "
+                "simulated (got -1 to 1); declare the joint continuous, or fixed");
+  const auto mimic =
+      with_left_joint("mimic.urdf", "continuous", "<mimic joint=\"right_wheel_joint\"/>");
+  EXPECT_EQ(error_of(mimic), mimic.string() +
+                                 ":5: joint 'left_wheel_joint': <mimic> is not simulated (each "
+                                 "moving joint turns freely or is driven)");
+  const auto dynamics =
+      with_left_joint("dynamics.urdf", "continuous", "<dynamics damping=\"0.1\"/>");
+  EXPECT_EQ(error_of(dynamics), dynamics.string() +
+                                    ":5: joint 'left_wheel_joint': <dynamics damping friction> is "
+                                    "not simulated (got damping 0.1, friction 0); the motors "
+                                    "model the drive train's losses");
+  // Zero damping and friction say nothing the simulation does not do.
+  EXPECT_NO_THROW(load_robot_model(
+      with_left_joint("no_dynamics.urdf", "continuous", "<dynamics damping=\"0\" friction=\"0\"/>"),
+      {}));
 }
 
 }  // namespace
