@@ -8,6 +8,7 @@ add_library(wmr_run
   metrics.cc
   metrics_observer.cc
   odometry_estimator.cc
+  portable_random.cc
   simulation.cc
   step_record.cc)
 add_library(wmr::run ALIAS wmr_run)

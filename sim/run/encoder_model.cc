@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/run/portable_random.h"
+
 namespace wmr {
 
 EncoderModel::EncoderModel(int counts_per_revolution, double noise_counts,
@@ -26,14 +28,13 @@ std::int64_t EncoderModel::read(double wheel_angle) {
   const std::int64_t delta = true_counts - last_true_counts_;
   last_true_counts_ = true_counts;
   if (missed_count_probability_ > 0.0 && delta != 0) {
-    std::binomial_distribution<std::int64_t> lost(delta < 0 ? -delta : delta,
-                                                  missed_count_probability_);
-    missed_ += delta < 0 ? -lost(random_) : lost(random_);
+    const std::int64_t lost =
+        binomial(random_, delta < 0 ? -delta : delta, missed_count_probability_);
+    missed_ += delta < 0 ? -lost : lost;
   }
   std::int64_t reading = true_counts - missed_;
   if (noise_counts_ > 0.0) {
-    std::normal_distribution<double> jitter(0.0, noise_counts_);
-    reading += static_cast<std::int64_t>(std::llround(jitter(random_)));
+    reading += static_cast<std::int64_t>(std::llround(noise_counts_ * standard_normal(random_)));
   }
   return reading;
 }

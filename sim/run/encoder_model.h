@@ -18,7 +18,8 @@ struct EncoderConfig {
 /// counts_per_revolution = ppr (x4 with quadrature decoding: 500 ppr -> 2000 counts).
 /// Faults, each seeded: a count step may be missed (lost for good, as a real missed
 /// edge is) with a given probability, and each reading may carry Gaussian jitter
-/// (not accumulated: a noisy read of a correct counter).
+/// (not accumulated: a noisy read of a correct counter). Drawn through
+/// portable_random.h, so a seed gives the same counts with every standard library.
 class EncoderModel {
  public:
   /// REQUIRES: counts_per_revolution > 0, noise_counts >= 0,

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/run/portable_random.h"
+
 namespace wmr {
 namespace {
 
@@ -32,8 +34,7 @@ double SplitMix64::uniform01() { return static_cast<double>(next() >> 11) * 0x1.
 
 double SplitMix64::standard_normal() {
   const double u1 = 1.0 - uniform01();  // (0, 1]: log stays finite
-  const double u2 = uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  return box_muller(u1, uniform01());
 }
 
 }  // namespace wmr

@@ -1,10 +1,12 @@
-// Tests the encoder model: quantisation, quadrature resolution, seeded faults.
+// Tests the encoder model: quantisation, quadrature resolution, seeded faults, drawn
+// the same way on every standard library.
 #include "sim/run/encoder_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace wmr {
 namespace {
@@ -47,6 +49,26 @@ TEST(EncoderModel, NoiseIsSeededAndUnbiased) {
   // sd 2 / sqrt(2e4) = 0.014: accept 0.07 (5 sd); the variance within 10 %.
   EXPECT_NEAR(sum / reads, 0.0, 0.07);
   EXPECT_NEAR(sum_sq / reads, 4.0 + 1.0 / 12, 0.4);
+}
+
+TEST(EncoderModel, NoiseIsTheSameOnEveryStandardLibrary) {
+  // The engine's output is fixed by the standard ([rand.predef]: the 10000th draw of a
+  // default-seeded mt19937_64 is 9981545732273789042); std::normal_distribution is not,
+  // so the readings are rebuilt here from the engine alone: u = top 53 bits / 2^53,
+  // z = sqrt(-2 ln(1 - u1)) cos(2 pi u2), reading = llround(sigma z) for true count 0.
+  std::mt19937_64 reference;
+  reference.discard(9999);
+  ASSERT_EQ(reference(), 9981545732273789042ULL);
+
+  std::mt19937_64 engine(42);
+  const auto u = [&engine] { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+  EncoderModel encoder(2000, 2.0, 0.0, 42, 0.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double u1 = 1.0 - u();
+    const double u2 = u();
+    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    ASSERT_EQ(encoder.read(kTwoPi * 0.5 / 2000), std::llround(2.0 * z)) << "read " << i;
+  }
 }
 
 }  // namespace
