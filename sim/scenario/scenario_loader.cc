@@ -5,6 +5,7 @@
 
 #include "controller/reference_limits_check.h"
 #include "sim/io/input_error.h"
+#include "sim/io/log_writer.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
 #include "sim/scenario/key_path.h"
@@ -82,13 +83,44 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
                  " s against w = " + readable_text(sc.controller.limits.w_max) + ")");
   }
 
-  // Frames are only made on request, but a request for this many is never meant.
+  // Frames are only made on request, but a request for this many (or none) is never meant.
   const double frames = sc.duration * sc.render.fps;
+  const YAML::Node render = node_of(document, "render");
+  if (frames < 1.0) {
+    throw_at(file, render["fps"] ? render["fps"] : render, "render.fps",
+             "gives no frame in duration = " + readable_text(sc.duration) +
+                 " s; must be at least 1 / duration");
+  }
+  if (sc.render.camera == CameraMode::kFixed) {
+    const auto& eye = sc.render.camera_position;
+    const auto& target = sc.render.camera_target;
+    const double dx = target[0] - eye[0], dy = target[1] - eye[1], dz = target[2] - eye[2];
+    const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // The view's up is +z: a camera on its target, or looking straight up or down, has
+    // no image plane and renders blank frames.
+    if (!(std::hypot(dx, dy) > 1e-9 * distance) || !(distance > 0.0)) {
+      throw_at(file, render["camera_target"] ? render["camera_target"] : render,
+               "render.camera_target",
+               distance > 0.0 ? "the fixed camera looks straight up or down (the view's up is "
+                                "+z); move camera_position sideways"
+                              : "is the fixed camera's position");
+    }
+  }
   if (frames > kMaxPhysicsSteps && !options.allow_huge_runs) {
-    const YAML::Node render = node_of(document, "render");
     throw_at(file, render["fps"] ? render["fps"] : render, "render.fps",
              "asks for " + readable_text(frames) + " frames over the duration, more than " +
                  readable_text(kMaxPhysicsSteps) + "; pass --allow-huge to run it anyway");
+  }
+  // Last: a run refused for its log is one whose other settings were fine.
+  const double rows = log_rows(sc.duration, sc.physics.dt, sc.controller.period, sc.log.rate);
+  const double log_bytes = estimated_log_bytes(rows);
+  if (log_bytes > kMaxLogBytes && !options.allow_huge_runs) {
+    const YAML::Node log = node_of(document, "log");
+    throw_at(file, log["rate"] ? log["rate"] : duration_node, log["rate"] ? "log.rate" : "duration",
+             "the log would take about " + readable_text(std::round(log_bytes / (1ull << 30))) +
+                 " GiB (" + std::to_string(std::llround(rows)) + " rows), more than " +
+                 readable_text(kMaxLogBytes / (1ull << 30)) +
+                 " GiB; pass --allow-huge to write it anyway");
   }
 }
 

@@ -12,13 +12,17 @@ namespace wmr {
 
 struct ScenarioLoadOptions {
   std::optional<PlantMode> mode_override;  // --mode on the command line
-  bool allow_huge_runs{false};             // accept more than kMaxPhysicsSteps steps
-  RobotModelCache* robot_cache{nullptr};   // when set, URDFs are loaded through it
+  bool allow_huge_runs{false};            // accept more than kMaxPhysicsSteps steps or kMaxLogBytes
+  RobotModelCache* robot_cache{nullptr};  // when set, URDFs are loaded through it
 };
 
 /// Physics steps (or rendered frames) above which a scenario is refused unless
 /// allow_huge_runs is set.
 inline constexpr double kMaxPhysicsSteps = 1e9;
+
+/// Estimated log.csv size (estimated_log_bytes) above which a scenario is refused unless
+/// allow_huge_runs is set [bytes]: 8 GiB, about 3 h of a 1 kHz physics-rate log.
+inline constexpr double kMaxLogBytes = 8.0 * (1ull << 30);
 
 /// Loads, validates and resolves a scenario file (keys in scenarios/REFERENCE.md,
 /// declared in sim/scenario/scenario_schema.cc). Strict: an

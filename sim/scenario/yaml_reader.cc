@@ -1,10 +1,13 @@
 #include "sim/scenario/yaml_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <limits>
+#include <vector>
 
 #include "sim/io/input_error.h"
 #include "sim/io/utf8.h"
@@ -29,12 +32,31 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
+bool is_control(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  return byte < 0x20 || byte == 0x7f;
+}
+
 }  // namespace
+
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (!is_control(c)) {
+      out += c;
+      continue;
+    }
+    char escaped[8];
+    std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned char>(c));
+    out += escaped;
+  }
+  return out;
+}
 
 std::string shown_value(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
-      return node.Scalar().empty() ? "an empty string" : node.Scalar();
+      return node.Scalar().empty() ? "an empty string" : printable(node.Scalar());
     case YAML::NodeType::Sequence: {
       // Short lists of plain values are shown as written, e.g. [3.0, 2.0].
       if (node.size() > 8) return "a sequence of " + std::to_string(node.size());
@@ -68,11 +90,19 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
     throw InputError(
         InputLocation{file, line, column, "yaml", "not valid UTF-8", std::string("byte ") + hex});
   }
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    // Every document is parsed: a syntax error after a `---` is an error too.
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(located(file, e.mark, "yaml", e.msg));
   }
+  if (documents.size() > 1) {
+    throw InputError(located(file, documents[1].Mark(), "yaml",
+                             "a second YAML document; the file must hold one",
+                             std::to_string(documents.size()) + " documents"));
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
 }
 
 YAML::Node parse_yaml_document(const std::string& text, const std::filesystem::path& file,
@@ -90,6 +120,11 @@ std::string as_plain_name(const std::filesystem::path& file, const YAML::Node& n
   std::string name = as_string(file, node, path);
   if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..") {
     throw_at(file, node, path, "must be a plain name (it names the output folder)");
+  }
+  // A newline or escape sequence would break sweep.manifest, the terminal and the
+  // folder names a name becomes.
+  if (std::any_of(name.begin(), name.end(), is_control)) {
+    throw_at(file, node, path, "must not hold control characters (it names the output folder)");
   }
   return name;
 }
@@ -149,9 +184,30 @@ void YamlMap::finish() const {
   }
 }
 
+namespace {
+
+/// A scalar read as a number or a boolean must be plain (tag "?"), built in code (""),
+/// or carry YAML's own tag for that type: "2.0" in quotes is a string, and a custom
+/// tag (!metres 2.0) means something this reader does not know.
+void require_plain_scalar(const std::filesystem::path& file, const YAML::Node& node,
+                          const std::string& path, const char* expected,
+                          std::initializer_list<const char*> own_tags) {
+  const std::string& tag = node.Tag();
+  if (tag == "?" || tag.empty()) return;
+  for (const char* own : own_tags) {
+    if (tag == own) return;
+  }
+  if (tag == "!") throw_at(file, node, path, std::string(expected) + ", not a quoted string");
+  throw_at(file, node, path, std::string(expected) + ", not a value tagged " + tag);
+}
+
+}  // namespace
+
 double as_finite_number(const std::filesystem::path& file, const YAML::Node& node,
                         const std::string& path) {
   if (!node.IsScalar()) throw_at(file, node, path, "expected a number");
+  require_plain_scalar(file, node, path, "expected a number",
+                       {"tag:yaml.org,2002:float", "tag:yaml.org,2002:int"});
   double value = 0.0;
   if (!YAML::convert<double>::decode(node, value)) {
     // A decimal number too large for a double is out of range, not a wrong type.
@@ -171,6 +227,15 @@ double as_finite_number(const std::filesystem::path& file, const YAML::Node& nod
 long long as_integer(const std::filesystem::path& file, const YAML::Node& node,
                      const std::string& path) {
   if (!node.IsScalar()) throw_at(file, node, path, "expected an integer");
+  require_plain_scalar(file, node, path, "expected an integer", {"tag:yaml.org,2002:int"});
+  // Decimal only, as numbers are (yaml-cpp would also take 0x10 and 0o17).
+  const std::string& text = node.Scalar();
+  const std::size_t digits = text.find_first_not_of("+-") == 1 ? 1 : 0;
+  if (text.size() <= digits || text.find_first_not_of("0123456789", digits) != std::string::npos) {
+    const bool other_base = text.find_first_of("xXoObB") != std::string::npos &&
+                            text.find_first_not_of("+-0") != digits;
+    throw_at(file, node, path, other_base ? "expected a decimal integer" : "expected an integer");
+  }
   long long value = 0;
   if (!YAML::convert<long long>::decode(node, value)) {
     throw_at(file, node, path, "expected an integer");
@@ -180,6 +245,9 @@ long long as_integer(const std::filesystem::path& file, const YAML::Node& node,
 
 bool as_bool(const std::filesystem::path& file, const YAML::Node& node, const std::string& path) {
   bool value = false;
+  if (node.IsScalar()) {
+    require_plain_scalar(file, node, path, "expected true or false", {"tag:yaml.org,2002:bool"});
+  }
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
     throw_at(file, node, path, "expected true or false");
   }

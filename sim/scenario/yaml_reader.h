@@ -44,8 +44,11 @@ class YamlMap {
 /// `path` is the node's key path, used in the message.
 [[noreturn]] void throw_at(const std::filesystem::path& file, const YAML::Node& node,
                            const std::string& path, const std::string& what);
-/// How a node's value is shown after "got": the scalar as written, or its kind.
+/// How a node's value is shown after "got": the scalar as written (control characters
+/// as \xNN, so that a message stays one line and a NUL cannot cut it), or its kind.
 std::string shown_value(const YAML::Node& node);
+/// `text` with control characters (bytes below 0x20, and 0x7f) written as \xNN.
+std::string printable(const std::string& text);
 
 double as_finite_number(const std::filesystem::path& file, const YAML::Node& node,
                         const std::string& path);
@@ -61,7 +64,8 @@ std::vector<double> as_number_list(const std::filesystem::path& file, const YAML
 std::size_t as_choice(const std::filesystem::path& file, const YAML::Node& node,
                       const std::string& path, const std::vector<std::string>& choices);
 
-/// Parses YAML text; a syntax error becomes "FILE:LINE:COL: yaml: <reason>".
+/// Parses YAML text holding one document; a syntax error (in any document) becomes
+/// "FILE:LINE:COL: yaml: <reason>", and a second document is an error too.
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file);
 
 /// Parses a whole document that must not be empty; `what` names its kind in the

@@ -185,7 +185,10 @@ TEST_F(ScenarioLoader, ReferenceOverAHugeHorizonIsCheckedAtBoundedCost) {
   lines[3] = "duration: 1.0e6";
   lines[10] = "  period: 0.001";
   lines[6] = "trajectory: {type: figure_eight, half_width: 1.0e5, period: 1.0e6}";
-  EXPECT_NO_THROW(parse_scenario(text(lines), file_));
+  // Its log (1e9 rows) is over the size guard; the horizon is what is checked here.
+  ScenarioLoadOptions huge_log;
+  huge_log.allow_huge_runs = true;
+  EXPECT_NO_THROW(parse_scenario(text(lines), file_, huge_log));
   lines[6] = "trajectory: {type: figure_eight, half_width: 1.0e6, period: 1.0e6}";
   const std::string message = error_of(text(lines));
   EXPECT_EQ(message.rfind("s.yaml:7:13: trajectory: the reference exceeds the command limits "
@@ -251,6 +254,64 @@ TEST_F(ScenarioLoader, RefusesAbsurdWork) {
   ScenarioLoadOptions force;
   force.allow_huge_runs = true;
   EXPECT_NO_THROW(parse_scenario(yaml, file_, force));
+}
+
+TEST_F(ScenarioLoader, RefusesALogTooLargeToWrite) {
+  // 3e5 s at 1 kHz is 3e8 steps (under the step guard), but one log row per step: about
+  // 3e8 rows x 43 values x 16 bytes = 192 GiB, over the 8 GiB guard. At the control rate
+  // (3e6 rows, 1.9 GiB) the same run is accepted.
+  auto lines = base_lines();
+  lines[3] = "duration: 3.0e5";
+  lines.push_back("log: {rate: physics}");
+  EXPECT_EQ(error_of(text(lines)),
+            "s.yaml:13:13: log.rate: the log would take about 192 GiB (300000002 rows), more than "
+            "8 GiB; pass --allow-huge to write it anyway (got physics)");
+  ScenarioLoadOptions force;
+  force.allow_huge_runs = true;
+  EXPECT_NO_THROW(parse_scenario(text(lines), file_, force));
+  lines.pop_back();
+  EXPECT_NO_THROW(parse_scenario(text(lines), file_));
+}
+
+TEST_F(ScenarioLoader, RefusesASecondDocument) {
+  // Extra documents were ignored, even one with a syntax error.
+  EXPECT_EQ(error_of(with_extra("---\nname: other")),
+            "s.yaml:14:1: yaml: a second YAML document; the file must hold one (got 2 documents)");
+  EXPECT_EQ(error_of(with_extra("---\n[unclosed")),
+            "s.yaml:15:1: yaml: end of sequence flow not found");
+}
+
+TEST_F(ScenarioLoader, RefusesQuotedAndTaggedNumbersAndHexIntegers) {
+  EXPECT_EQ(error_of(with_line(4, "duration: \"2.0\"")),
+            "s.yaml:4:11: duration: expected a number, not a quoted string (got 2.0)");
+  EXPECT_EQ(error_of(with_line(4, "duration: !metres 2.0")),
+            "s.yaml:4:11: duration: expected a number, not a value tagged !metres (got 2.0)");
+  EXPECT_EQ(error_of(with_extra("seed: 0x10")),
+            "s.yaml:13:7: seed: expected a decimal integer (got 0x10)");
+  // YAML's own tags stay numbers.
+  EXPECT_NO_THROW(parse_scenario(with_line(4, "duration: !!float 2.0"), file_));
+}
+
+TEST_F(ScenarioLoader, RefusesControlCharactersInTheName) {
+  // A newline or NUL in a name broke messages, sweep.manifest and folder names.
+  EXPECT_EQ(error_of(with_line(1, "name: \"a\\nb\"")),
+            "s.yaml:1:7: name: must not hold control characters (it names the output folder) "
+            "(got a\\x0Ab)");
+  EXPECT_EQ(error_of(with_line(1, "name: \"a\\0b\"")),
+            "s.yaml:1:7: name: must not hold control characters (it names the output folder) "
+            "(got a\\x00b)");
+}
+
+TEST_F(ScenarioLoader, RefusesRenderSettingsThatGiveNoPicture) {
+  // fps below 1 / duration wrote no frame and no video, silently.
+  EXPECT_EQ(error_of(with_extra("render: {fps: 0.1}")),
+            "s.yaml:13:15: render.fps: gives no frame in duration = 5 s; must be at least 1 / "
+            "duration (got 0.1)");
+  EXPECT_EQ(
+      error_of(with_extra("render: {camera: fixed, camera_position: [1, 2, 3], camera_target: "
+                          "[1, 2, 0]}")),
+      "s.yaml:13:68: render.camera_target: the fixed camera looks straight up or down (the "
+      "view's up is +z); move camera_position sideways (got [1, 2, 0])");
 }
 
 }  // namespace
