@@ -6,6 +6,7 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/output_folder.h"
 #include "sim/scenario/sweep_results.h"
 #include "tools/command_guard.h"
 #include "tools/exit_codes.h"
@@ -32,11 +33,15 @@ int merge(const MergeOptions& options) {
         throw InputError(dir.string() + ": holds another sweep than " +
                          options.folders.front().string() + " (got sweep " + m->name + ")");
       }
-      for (auto& [index, row] : read_run_rows(dir)) {
-        if (index >= manifest->runs) {
-          throw InputError(dir.string() + ": run " + std::to_string(index) +
-                           ": beyond the sweep's " + std::to_string(manifest->runs) + " runs");
-        }
+      RunRows found = read_run_rows(dir, *manifest);
+      if (!found.rejected.empty()) {
+        throw InputError(found.rejected.front() +
+                         (found.rejected.size() > 1
+                              ? " (and " + std::to_string(found.rejected.size() - 1) + " more)"
+                              : std::string()) +
+                         "; rerun its sweep command to redo the run");
+      }
+      for (auto& [index, row] : found.rows) {
         const auto [at, inserted] = rows.emplace(index, row);
         if (!inserted && at->second != row) {
           throw InputError(dir.string() + ": run " + std::to_string(index) +
@@ -61,8 +66,13 @@ int merge(const MergeOptions& options) {
     }
     const std::filesystem::path out =
         options.out.empty() ? options.folders.front() : std::filesystem::path(options.out);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
+    create_output_folder(out);
+    // Never over another sweep's table.
+    if (const std::optional<SweepManifest> there = read_manifest(out);
+        there && !(*there == *manifest)) {
+      throw InputError(out.string() + ": holds the results of another sweep (" + there->name +
+                       "); choose another --out");
+    }
     const std::filesystem::path table = out / "results.csv";
     write_results_table(table, manifest->header, rows);
     if (!options.quiet) {

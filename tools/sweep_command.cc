@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/output_folder.h"
 #include "sim/run/expectations.h"
 #include "sim/run/simulation.h"
 #include "sim/scenario/sweep_loader.h"
@@ -38,11 +40,13 @@ struct SweepOptions {
   int jobs{0};  // 0: one per CPU this process may use
   bool keep_logs{false};
   bool quiet{false};
+  double run_timeout{0.0};  // [s] wall time one run may take; 0: no limit
 };
 
 // Worker exit codes: how a run ended, read by the parent for the progress counts.
 constexpr int kWorkerOk = 0;
-constexpr int kWorkerFailed = 1;       // diverged or error: a row was written
+constexpr int kWorkerFailed = 1;       // diverged or error: a row was written (the parent
+                                       // reads which from the rows)
 constexpr int kWorkerInterrupted = 2;  // stopped by a signal: no row, rerun to finish
 constexpr int kWorkerNoRow = 3;        // the row could not be written
 
@@ -54,8 +58,8 @@ int available_cpus() {
 
 /// Runs one scenario in a forked worker and writes its row; returns the worker's exit
 /// code. Never throws: a run that fails is a row with status "error".
-int run_in_worker(const SweepRun& run, const std::filesystem::path& out, bool keep_logs,
-                  const std::atomic<bool>* stop) {
+int run_in_worker(const SweepRun& run, const std::filesystem::path& out,
+                  const SweepManifest& manifest, bool keep_logs, const std::atomic<bool>* stop) {
   std::string status;
   std::optional<Metrics> metrics;
   try {
@@ -77,7 +81,7 @@ int run_in_worker(const SweepRun& run, const std::filesystem::path& out, bool ke
     status = kRunStatusError;
   }
   try {
-    write_run_row(out, run.index, results_row(run, metrics, status));
+    write_run_row(out, run.index, results_row(run, metrics, status), manifest);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
                  static_cast<unsigned long long>(run.index), e.what());
@@ -90,9 +94,10 @@ int run_in_worker(const SweepRun& run, const std::filesystem::path& out, bool ke
 /// the parent's validated scenario by copy-on-write and a fresh Bullet world, a crash
 /// takes down one run only, and fork costs well under a millisecond against runs of a
 /// tenth of a second and more. Returns false when a signal stopped the sweep.
-bool run_pending(const Sweep& sweep, const std::vector<std::size_t>& pending,
-                 const std::filesystem::path& out, int jobs, bool keep_logs,
-                 SweepProgress& progress, const std::atomic<bool>* stop, bool& any_failed) {
+bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
+                 const std::vector<std::size_t>& pending, const std::filesystem::path& out,
+                 int jobs, bool keep_logs, double run_timeout, SweepProgress& progress,
+                 const std::atomic<bool>* stop, bool& any_no_row) {
   // SIGCHLD stays blocked in the parent and is waited for with a timeout, so that the
   // loop also wakes for the stop flag and the progress clock.
   sigset_t child_signal, previous_mask;
@@ -100,7 +105,12 @@ bool run_pending(const Sweep& sweep, const std::vector<std::size_t>& pending,
   sigaddset(&child_signal, SIGCHLD);
   sigprocmask(SIG_BLOCK, &child_signal, &previous_mask);
   const pid_t parent = ::getpid();
-  std::map<pid_t, std::size_t> active;  // worker -> run position in sweep.runs
+  struct Worker {
+    std::size_t run;  // position in sweep.runs
+    std::chrono::steady_clock::time_point started;
+    bool timed_out{false};
+  };
+  std::map<pid_t, Worker> active;
   std::size_t next = 0;
   bool launch_failed = false;
   while (true) {
@@ -118,45 +128,70 @@ bool run_pending(const Sweep& sweep, const std::vector<std::size_t>& pending,
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(kWorkerInterrupted);
         sigprocmask(SIG_SETMASK, &previous_mask, nullptr);
-        ::_exit(run_in_worker(sweep.runs[pending[next]], out, keep_logs, stop));
+        ::_exit(run_in_worker(sweep.runs[pending[next]], out, manifest, keep_logs, stop));
       }
-      active.emplace(pid, pending[next]);
+      active.emplace(pid, Worker{pending[next], std::chrono::steady_clock::now()});
       ++next;
     }
     if (active.empty()) break;
     if (stop->load()) {
-      for (const auto& [pid, run] : active) ::kill(pid, SIGTERM);
+      for (const auto& [pid, worker] : active) ::kill(pid, SIGTERM);
+    }
+    if (run_timeout > 0.0) {
+      const auto now = std::chrono::steady_clock::now();
+      for (auto& [pid, worker] : active) {
+        if (worker.timed_out ||
+            std::chrono::duration<double>(now - worker.started).count() <= run_timeout) {
+          continue;
+        }
+        std::fprintf(stderr, "\nwmrsim: error: run %llu: took more than --run-timeout %g s\n",
+                     static_cast<unsigned long long>(sweep.runs[worker.run].index), run_timeout);
+        worker.timed_out = true;
+        ::kill(pid, SIGKILL);
+      }
     }
     const timespec timeout{0, 200'000'000};
     sigtimedwait(&child_signal, nullptr, &timeout);
     int status = 0;
     pid_t pid = 0;
-    while ((pid = ::waitpid(-1, &status, WNOHANG)) > 0) {
+    while ((pid = ::waitpid(-1, &status, WNOHANG | WUNTRACED)) > 0) {
       const auto found = active.find(pid);
       if (found == active.end()) continue;
-      const SweepRun& run = sweep.runs[found->second];
+      const SweepRun& run = sweep.runs[found->second.run];
+      if (WIFSTOPPED(status)) {
+        // Stopped from outside (SIGSTOP): a stopped worker would stall the sweep for good.
+        std::fprintf(stderr, "\nwmrsim: warning: run %llu: worker stopped by signal %d; resumed\n",
+                     static_cast<unsigned long long>(run.index), WSTOPSIG(status));
+        ::kill(pid, SIGCONT);
+        continue;
+      }
+      const bool timed_out = found->second.timed_out;
       active.erase(found);
       if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
         if (code == kWorkerOk || code == kWorkerFailed) {
           progress.run_finished(code == kWorkerFailed);
-          any_failed = any_failed || code == kWorkerFailed;
         } else if (code == kWorkerNoRow) {
-          any_failed = true;
+          any_no_row = true;
         }
       } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
-        // Killed from outside (or by us): not a result, the rerun does it again.
-        if (signal == SIGKILL || signal == SIGTERM || signal == SIGINT) continue;
-        std::fprintf(stderr, "\nwmrsim: error: run %llu: worker died of signal %d\n",
-                     static_cast<unsigned long long>(run.index), signal);
+        // Killed from outside (or by us on a stop): not a result, the rerun does it again.
+        if (!timed_out && (signal == SIGKILL || signal == SIGTERM || signal == SIGINT)) continue;
+        if (!timed_out) {
+          std::fprintf(stderr, "\nwmrsim: error: run %llu: worker died of signal %d\n",
+                       static_cast<unsigned long long>(run.index), signal);
+        }
         try {
-          write_run_row(out, run.index, results_row(run, std::nullopt, kRunStatusCrashed));
+          write_run_row(
+              out, run.index,
+              results_row(run, std::nullopt, timed_out ? kRunStatusError : kRunStatusCrashed),
+              manifest);
           progress.run_finished(true);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+          any_no_row = true;
         }
-        any_failed = true;
       }
     }
     progress.tick();
@@ -178,15 +213,20 @@ int sweep(const SweepOptions& options) {
                                           ? std::filesystem::path("out") / sweep.name
                                           : std::filesystem::path(options.out);
     const SweepManifest manifest = manifest_of(sweep);
+    // Shards may share a folder; two writers of one shard may not.
+    const OutputFolderLock lock(out, ".wmrsim-shard-" + std::to_string(shard.index) + "-of-" +
+                                         std::to_string(shard.count) + ".lock");
     prepare_sweep_folder(out, manifest);
 
-    std::map<std::uint64_t, std::string> finished = read_run_rows(out);
+    std::map<std::uint64_t, std::string> finished = read_run_rows(out, manifest).rows;
     std::vector<std::size_t> pending;
     std::uint64_t owned = 0, resumed = 0;
     for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
       if (!shard.owns(sweep.runs[i].index)) continue;
       ++owned;
-      if (finished.count(sweep.runs[i].index) != 0) {
+      // A crashed run is tried again: its worker may have been killed from outside.
+      const auto done = finished.find(sweep.runs[i].index);
+      if (done != finished.end() && row_status(done->second) != kRunStatusCrashed) {
         ++resumed;
       } else {
         pending.push_back(i);
@@ -196,24 +236,25 @@ int sweep(const SweepOptions& options) {
     if (shard.count > 1) {
       label += " shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count);
     }
-    bool any_failed = false;
+    bool any_no_row = false;
     bool complete = false;
     {
       SweepProgress progress(label, owned, resumed);
       StopOnSignal stop;
-      complete = run_pending(sweep, pending, out, jobs, options.keep_logs, progress, stop.flag(),
-                             any_failed);
+      complete = run_pending(sweep, manifest, pending, out, jobs, options.keep_logs,
+                             options.run_timeout, progress, stop.flag(), any_no_row);
       progress.finish();
     }
 
-    finished = read_run_rows(out);
+    finished = read_run_rows(out, manifest).rows;
     std::map<std::uint64_t, std::string> mine;
+    bool any_error = false, any_diverged = false;
     for (const auto& [index, row] : finished) {
-      if (shard.owns(index) && index < sweep.runs.size()) mine.emplace(index, row);
+      if (!shard.owns(index) || index >= sweep.runs.size()) continue;
+      mine.emplace(index, row);
       const std::string status = row_status(row);
-      if (shard.owns(index) && (status == kRunStatusError || status == kRunStatusCrashed)) {
-        any_failed = true;
-      }
+      any_error = any_error || status == kRunStatusError || status == kRunStatusCrashed;
+      any_diverged = any_diverged || status == to_string(RunStatus::kDiverged);
     }
     if (mine.size() != owned) {
       std::fprintf(stderr,
@@ -231,7 +272,10 @@ int sweep(const SweepOptions& options) {
       std::printf("wmrsim: sweep %s: %zu runs, wrote %s\n", label.c_str(), mine.size(),
                   table.string().c_str());
     }
-    return any_failed ? kExitInternalError : kExitOk;
+    // As run and check: 4 for a run that errored or crashed (or a row that could not be
+    // written), else 3 for a divergence, else 0.
+    if (any_error || any_no_row) return kExitInternalError;
+    return any_diverged ? kExitDiverged : kExitOk;
   });
 }
 
@@ -245,16 +289,20 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", options->out, "Output folder (default: out/<sweep name>)");
   cmd->add_option("--jobs,-j", options->jobs,
                   "Parallel workers (default: the CPUs this process may use)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--shard", options->shard,
                   "Run shard I of N (runs with index % N == I); default from "
                   "SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX, else the whole sweep");
   cmd->add_option("--shard-count", options->shard_count,
                   "Shard count with JOB_COMPLETION_INDEX (else WMRSIM_SHARD_COUNT)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000}));
   cmd->add_flag("--keep-logs", options->keep_logs,
                 "Also write each run's log.csv and summary.json under runs/<index>/");
   cmd->add_flag("--quiet", options->quiet, "Print nothing but progress and errors");
+  cmd->add_option("--run-timeout", options->run_timeout,
+                  "Seconds of wall time one run may take before it is killed and recorded as "
+                  "error (default: no limit)")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->final_callback([options, &exit_code] { exit_code = sweep(*options); });
 }
 

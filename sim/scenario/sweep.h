@@ -29,8 +29,9 @@ struct Sweep {
   std::uint64_t seed{0};                // the sweep's seed
   std::vector<std::string> parameters;  // key paths: grid keys, then Monte Carlo keys
   std::vector<SweepRun> runs;           // every run, ordered by index
-  std::uint64_t fingerprint{0};         // hash of every run's scenario text, values and the
-                                        // samples its path reads from a file
+  std::uint64_t fingerprint{0};         // hash of every run's scenario text, values, the
+                                        // samples its path reads from a file, and its
+                                        // robot's URDF and mesh files
 };
 
 }  // namespace wmr

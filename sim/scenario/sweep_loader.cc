@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <set>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -128,7 +129,8 @@ std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
 
 }  // namespace
 
-Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
+Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
+                  const SweepLoadOptions& options) {
   const YAML::Node document = parse_yaml_document(text, file, "sweep");
   YamlMap root(document, "", file);
   Sweep sweep;
@@ -297,6 +299,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
   for (const std::string& p : sweep.parameters) fingerprint = fnv1a(fingerprint, p);
   const std::uint64_t total = grid_points * samples;
   sweep.runs.reserve(total);
+  std::set<std::pair<std::size_t, std::size_t>> validated_points;  // (axis, point)
   RobotModelCache robots;
   ScenarioLoadOptions load_options;
   load_options.robot_cache = &robots;
@@ -339,8 +342,15 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
     YAML::Emitter emitter;
     emitter << document_copy;
     const std::string scenario_text = emitter.c_str();
+    // A grid value is one override; a Monte Carlo axis, whatever it drew, is one too.
+    bool brings_new_override = index == 0;
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      brings_new_override = validated_points.insert({g, choice[g]}).second || brings_new_override;
+    }
     try {
-      run.scenario = parse_scenario(scenario_text, sweep.base, load_options);
+      if (options.validate_every_run || brings_new_override) {
+        run.scenario = parse_scenario(scenario_text, sweep.base, load_options);
+      }
     } catch (const InputError& e) {
       // The base scenario's error, placed at the override that caused it when one did.
       const std::optional<InputLocation>& where = e.location();
@@ -372,6 +382,18 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file) {
       }
     }
     sweep.runs.push_back(std::move(run));
+  }
+  // The robot is part of every run too: its URDF and every mesh it reads, so that a
+  // resume after the robot changed is refused rather than mixing rows of two robots.
+  std::set<std::filesystem::path> robots_seen;
+  for (const SweepRun& run : sweep.runs) {
+    const RobotModel& robot = run.scenario.robot;
+    if (robot.source.empty() || !robots_seen.insert(robot.source).second) continue;
+    fingerprint = fnv1a(fingerprint, read_text_file(robot.source));
+    for (const RobotMesh& mesh : robot.meshes) {
+      fingerprint = fnv1a(fingerprint, mesh.file.string());
+      fingerprint = fnv1a(fingerprint, read_text_file(mesh.file));
+    }
   }
   sweep.fingerprint = fingerprint;
   return sweep;

@@ -21,7 +21,17 @@ namespace wmr {
 /// grid, monte_carlo, then `seed` is set to the run seed.
 Sweep load_sweep(const std::filesystem::path& file);
 
+/// How much of a sweep parse_sweep validates.
+struct SweepLoadOptions {
+  // true: every run's scenario is built and validated (what `wmrsim sweep` needs).
+  // false: only runs that bring a grid value not validated before (each Monte Carlo
+  // axis counts as one value), so that validation costs the distinct overrides, not
+  // the runs; the other runs' `scenario` is left empty. For fuzzing the loader at depth.
+  bool validate_every_run{true};
+};
+
 /// The same from text already read; `file` names it in messages and anchors `base`.
-Sweep parse_sweep(const std::string& text, const std::filesystem::path& file);
+Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
+                  const SweepLoadOptions& options = {});
 
 }  // namespace wmr

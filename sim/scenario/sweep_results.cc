@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
@@ -28,6 +29,48 @@ std::string csv_field(const std::string& text) {
     quoted += c;
   }
   return quoted + "\"";
+}
+
+// True when `row` is one whole CSV record (RFC 4180): newline-terminated, its quotes
+// balanced, and no line break outside quotes but the last (a swept string may hold one).
+bool is_one_record(const std::string& row) {
+  if (row.empty() || row.back() != '\n') return false;
+  bool quoted = false;
+  for (std::size_t i = 0; i + 1 < row.size(); ++i) {
+    if (row[i] == '"') {
+      quoted = !quoted;
+    } else if ((row[i] == '\n' || row[i] == '\r') && !quoted) {
+      return false;
+    }
+  }
+  return !quoted;
+}
+
+// Fields of a CSV record (RFC 4180 quoting), its final newline excluded.
+std::size_t csv_field_count(const std::string& record) {
+  std::size_t fields = 1;
+  bool quoted = false;
+  for (const char c : record) {
+    if (c == '"') quoted = !quoted;
+    if (c == ',' && !quoted) ++fields;
+  }
+  return fields;
+}
+
+// The line after a run's row in runs/<index>.csv: a hash of the row keyed by the sweep's
+// fingerprint, so that an edited, cut or transplanted row is not taken for a result.
+constexpr const char* kSealPrefix = "# wmrsim-row ";
+
+std::string row_seal(const std::string& row, const SweepManifest& manifest) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL ^ manifest.fingerprint;
+  for (const char c : row) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  char text[40];
+  std::snprintf(text, sizeof text, "%s%016llx\n", kSealPrefix,
+                static_cast<unsigned long long>(hash));
+  return text;
 }
 
 std::string row_file_name(std::uint64_t index) {
@@ -103,8 +146,27 @@ std::string results_row(const SweepRun& run, const std::optional<Metrics>& metri
   return row + "," + status + "\n";
 }
 
+std::uint64_t program_identity() {
+  static const std::uint64_t identity = [] {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    std::vector<char> chunk(1 << 20);
+    while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+      const auto got = static_cast<std::size_t>(in.gcount());
+      for (std::size_t i = 0; i < got; ++i) {
+        hash ^= static_cast<unsigned char>(chunk[i]);
+        hash *= 0x100000001b3ULL;
+      }
+    }
+    return hash;
+  }();
+  return identity;
+}
+
 SweepManifest manifest_of(const Sweep& sweep) {
-  return {sweep.name, sweep.fingerprint, sweep.runs.size(), results_header(sweep)};
+  // Another build may compute other numbers: its rows must not join this one's.
+  const std::uint64_t fingerprint = (sweep.fingerprint ^ program_identity()) * 0x100000001b3ULL;
+  return {sweep.name, fingerprint, sweep.runs.size(), results_header(sweep)};
 }
 
 std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir) {
@@ -148,31 +210,55 @@ void prepare_sweep_folder(const std::filesystem::path& dir, const SweepManifest&
   }
 }
 
-void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row) {
-  write_file_atomically(dir / "runs" / row_file_name(index), row);
+void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row,
+                   const SweepManifest& manifest) {
+  write_file_atomically(dir / "runs" / row_file_name(index), row + row_seal(row, manifest));
 }
 
-std::map<std::uint64_t, std::string> read_run_rows(const std::filesystem::path& dir) {
-  std::map<std::uint64_t, std::string> rows;
+RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& manifest) {
+  RunRows found;
   std::error_code ec;
+  const std::size_t fields = csv_field_count(manifest.header);
   for (const auto& entry : std::filesystem::directory_iterator(dir / "runs", ec)) {
     const std::string name = entry.path().filename().string();
     std::uint64_t index = 0;
     const auto parsed = std::from_chars(name.data(), name.data() + name.size(), index);
-    if (parsed.ec != std::errc() || name != row_file_name(index) || !entry.is_regular_file()) {
+    if (parsed.ec != std::errc() || name != row_file_name(index)) continue;
+    const auto reject = [&](const std::string& why) {
+      found.rejected.push_back(entry.path().string() + ": " + why);
+    };
+    std::string text;
+    try {
+      text = read_text_file(entry.path());
+    } catch (const InputError&) {
+      reject("unreadable");
       continue;
     }
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string row = text.str();
-    if (row.empty() || row.back() != '\n' || row.find('\n') != row.size() - 1 ||
-        row.rfind(std::to_string(index) + ",", 0) != 0) {
+    // The row, then its seal on a line of its own.
+    const std::size_t seal_at = text.rfind(kSealPrefix);
+    if (seal_at == std::string::npos || seal_at == 0) {
+      reject("not a whole row");
       continue;
     }
-    rows.emplace(index, row);
+    const std::string row = text.substr(0, seal_at);
+    if (text.substr(seal_at) != row_seal(row, manifest)) {
+      reject("its seal does not match its row (edited, or of another sweep)");
+      continue;
+    }
+    if (!is_one_record(row) || row.rfind(std::to_string(index) + ",", 0) != 0 ||
+        csv_field_count(row) != fields || index >= manifest.runs) {
+      reject("not a row of this sweep");
+      continue;
+    }
+    const std::string status = row_status(row);
+    if (status != "ok" && status != "threshold_missed" && status != "diverged" &&
+        status != kRunStatusError && status != kRunStatusCrashed) {
+      reject("unknown status '" + status + "'");
+      continue;
+    }
+    found.rows.emplace(index, row);
   }
-  return rows;
+  return found;
 }
 
 std::string row_status(const std::string& row) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/run/metrics.h"
 #include "sim/scenario/sweep.h"
@@ -42,7 +43,13 @@ struct SweepManifest {
   bool operator==(const SweepManifest&) const = default;
 };
 
+/// The manifest of `sweep` as this program runs it: its fingerprint also covers the
+/// program's own bytes (program_identity()).
 SweepManifest manifest_of(const Sweep& sweep);
+
+/// A hash of this program's executable (/proc/self/exe), read once: two builds that
+/// might compute different numbers never share a sweep folder.
+std::uint64_t program_identity();
 
 /// Reads `dir`/sweep.manifest; nullopt when there is none. Throws InputError when it
 /// is malformed.
@@ -53,12 +60,22 @@ std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir);
 /// when it cannot be written.
 void prepare_sweep_folder(const std::filesystem::path& dir, const SweepManifest& manifest);
 
-/// Writes one finished run's row atomically to `dir`/runs/<index>.csv.
-void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row);
+/// Writes one finished run's row atomically to `dir`/runs/<index>.csv, followed by a
+/// line sealing it: a hash of the row keyed by the manifest's fingerprint.
+void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row,
+                   const SweepManifest& manifest);
 
-/// Every finished run's row in `dir`/runs, by index. Files that are not whole rows of
-/// this sweep (a foreign name, a row for another index) are skipped.
-std::map<std::uint64_t, std::string> read_run_rows(const std::filesystem::path& dir);
+/// The rows found in `dir`/runs, and why each row file there was not taken.
+struct RunRows {
+  std::map<std::uint64_t, std::string> rows;  // by index
+  std::vector<std::string> rejected;          // "FILE: why" for each row file refused
+};
+
+/// Every finished run's row in `dir`/runs. A row file is refused (listed in `rejected`)
+/// when its seal does not match (edited, cut, or from another sweep), it is not one CSV
+/// record of the header's field count starting with its index, its index is beyond the
+/// sweep, or its status is not one a run ends with. Other names are ignored.
+RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& manifest);
 
 /// The status field of a row (its last field).
 std::string row_status(const std::string& row);

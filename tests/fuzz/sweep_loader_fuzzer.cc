@@ -1,6 +1,7 @@
-// libFuzzer target: the sweep loader (which builds and validates every run's scenario)
-// must turn any bytes into a Sweep or an InputError, never a crash, hang or other
-// exception.
+// libFuzzer target: the sweep loader must turn any bytes into a Sweep or an InputError,
+// never a crash, hang or other exception. Each distinct override is validated once
+// (SweepLoadOptions::validate_every_run off): a 1e5-run grid costs its distinct values,
+// so the fuzzer spends its time on new inputs rather than on repeating one.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -15,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios/sweeps/fuzzed.yaml";
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    wmr::parse_sweep(text, file);
+    wmr::parse_sweep(text, file, wmr::SweepLoadOptions{.validate_every_run = false});
   } catch (const wmr::InputError&) {
     // The expected outcome for broken input.
   }

@@ -41,17 +41,24 @@ std::vector<std::string> lines(const std::string& text) {
 class Sweep : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::path(::testing::TempDir()) /
-        ("sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    // A fresh folder of its own: a fixed name would be shared with other checkouts'
+    // runs of this test (whose binary makes another sweep).
+    std::string pattern =
+        (fs::path(::testing::TempDir()) /
+         ("sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+          "_XXXXXX"))
+            .string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
     // The paper circle in kinematic mode, its robot path made absolute.
     std::string base = slurp(kSource / "scenarios/paper_circle.yaml");
     const std::string robot_key = "robot: ../robots/paper_wmr/paper_wmr.urdf";
     base.replace(base.find(robot_key), robot_key.size(),
                  "robot: " + (kSource / "robots/paper_wmr/paper_wmr.urdf").string());
     std::ofstream(dir_ / "base.yaml") << base;
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
   }
   Result wmrsim(const std::string& args, const std::string& env = "") {
     const std::string command = env + " " + std::string(WMRSIM_BINARY) + " " + args + " > " +
@@ -236,6 +243,85 @@ TEST_F(Sweep, MergeRefusesMissingRunsAndForeignFolders) {
       wmrsim("sweep " + (dir_ / "other.yaml").string() + " --out " + (dir_ / "a").string());
   EXPECT_EQ(reuse.exit_code, 2);
   EXPECT_NE(reuse.err.find("holds the results of another sweep"), std::string::npos);
+}
+
+TEST_F(Sweep, AResumeAfterTheRobotChangedIsRefused) {
+  // The robot (URDF and meshes) is part of the fingerprint: a resumed sweep once took
+  // rows from two different robots into one table and exited 0.
+  fs::copy(kSource / "robots/paper_wmr", dir_ / "robot", fs::copy_options::recursive);
+  std::string base = slurp(dir_ / "base.yaml");
+  const std::string robot = (kSource / "robots/paper_wmr/paper_wmr.urdf").string();
+  base.replace(base.find(robot), robot.size(), (dir_ / "robot/paper_wmr.urdf").string());
+  write("base.yaml", base);
+  const fs::path sweep = small_sweep(1.0);
+  const std::string command =
+      "sweep " + sweep.string() + " --jobs 2 --out " + (dir_ / "out").string();
+  ASSERT_EQ(wmrsim(command).exit_code, 0);
+  fs::remove(dir_ / "out/results.csv");
+  fs::remove(dir_ / "out/runs/000000.csv");
+  {
+    std::ofstream urdf(dir_ / "robot/paper_wmr.urdf", std::ios::app);
+    urdf << "<!-- edited -->\n";
+  }
+  const Result urdf_changed = wmrsim(command);
+  EXPECT_EQ(urdf_changed.exit_code, 2) << urdf_changed.err;
+  EXPECT_NE(urdf_changed.err.find("holds the results of another sweep"), std::string::npos)
+      << urdf_changed.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out/results.csv"));
+
+  // A mesh edited (the URDF as it was) is refused the same way.
+  std::string urdf = slurp(dir_ / "robot/paper_wmr.urdf");
+  urdf.erase(urdf.find("<!-- edited -->\n"));
+  write("robot/paper_wmr.urdf", urdf);
+  ASSERT_EQ(wmrsim(command).exit_code, 0);  // the original robot resumes
+  fs::remove(dir_ / "out/runs/000000.csv");
+  for (const auto& entry : fs::directory_iterator(dir_ / "robot/meshes")) {
+    std::ofstream(entry.path(), std::ios::app) << "# edited\n";
+  }
+  const Result mesh_changed = wmrsim(command);
+  EXPECT_EQ(mesh_changed.exit_code, 2) << mesh_changed.err;
+}
+
+TEST_F(Sweep, ADivergedRunExitsThreeNotFour) {
+  // 4 is for runs that errored or crashed; a reference 1e300 m away overflows the
+  // metrics, which is a divergence (never ok, never null beside "ok").
+  write("diverge.yaml",
+        "name: diverge\nbase: base.yaml\nset: {duration: 1.0, mode: kinematic}\n"
+        "grid: {initial_pose.0: [0.0, 1.0e300]}\n");
+  const Result r =
+      wmrsim("sweep " + (dir_ / "diverge.yaml").string() + " --out " + (dir_ / "d").string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::vector<std::string> rows = lines(slurp(dir_ / "d/results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  // 1 s of the paper circle misses the base's thresholds: a result, not a failure.
+  EXPECT_TRUE(rows[1].ends_with(",threshold_missed")) << rows[1];
+  EXPECT_TRUE(rows[2].ends_with(",diverged")) << rows[2];
+}
+
+TEST_F(Sweep, ASweptStringWithALineBreakFinishes) {
+  // Its row is one RFC 4180 record over two lines; it was never taken as finished.
+  const fs::path robot_dir = dir_ / "paper\nwmr";
+  fs::copy(kSource / "robots/paper_wmr", robot_dir, fs::copy_options::recursive);
+  write("newline.yaml",
+        "name: newline\nbase: base.yaml\nset: {duration: 1.0, mode: kinematic}\n"
+        "grid: {robot: [\"" +
+            dir_.string() + "/paper\\nwmr/paper_wmr.urdf\"]}\n");
+  const std::string command =
+      "sweep " + (dir_ / "newline.yaml").string() + " --out " + (dir_ / "n").string();
+  const Result r = wmrsim(command);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string table = slurp(dir_ / "n/results.csv");
+  EXPECT_NE(table.find(",\"" + robot_dir.string() + "/paper_wmr.urdf\","), std::string::npos)
+      << table;
+  // And a rerun takes the row as finished.
+  EXPECT_EQ(wmrsim(command).exit_code, 0);
+}
+
+TEST_F(Sweep, AJobCountOutOfRangeSaysTheRange) {
+  const Result r = wmrsim("sweep " + small_sweep().string() + " --jobs 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--jobs: Value 0 not in range 1 to 4096"), std::string::npos) << r.err;
+  EXPECT_LT(r.err.size(), 200u) << r.err;
 }
 
 TEST_F(Sweep, BadSweepFilesExitTwoWithFileLineAndColumn) {
