@@ -55,9 +55,11 @@ std::size_t listed_files(const fs::path& corpus) {
 // Runs `wmrsim SUBCOMMAND FILE --out DIR` for every file of the corpus from inside it,
 // so that messages name files as the table does.
 void expect_corpus_messages(const fs::path& corpus, const std::string& subcommand) {
-  const fs::path scratch = fs::path(::testing::TempDir()) / ("bad_input_" + subcommand);
-  fs::remove_all(scratch);
-  fs::create_directories(scratch);
+  // Its own folder (mkdtemp): a fixed name is shared with another checkout's run.
+  std::string pattern =
+      (fs::path(::testing::TempDir()) / ("bad_input_" + subcommand + "_XXXXXX")).string();
+  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const fs::path scratch = pattern;
   for (const auto& [file, message] : expected_errors(corpus)) {
     const fs::path out = scratch / ("out_" + file);
     const std::string command = "cd '" + corpus.string() + "' && '" + WMRSIM_BINARY + "' " +
@@ -71,6 +73,7 @@ void expect_corpus_messages(const fs::path& corpus, const std::string& subcomman
     EXPECT_EQ(slurp(scratch / "stdout"), "") << file;
     EXPECT_FALSE(fs::exists(out)) << file << " wrote " << out;
   }
+  if (!::testing::Test::HasFailure()) fs::remove_all(scratch);
 }
 
 TEST(BadInputCorpus, EveryFileIsListedAndTheCorpusIsLargeEnough) {

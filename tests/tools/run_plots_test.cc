@@ -45,7 +45,8 @@ TEST_F(RunPlots, WritesEveryFigureAtItsSizeAndAReportLinkingThem) {
   }
 }
 
-TEST_F(RunPlots, ReportWithoutPlotsHasNoPlotSectionAndLinksAVideo) {
+TEST_F(RunPlots, ReportWithoutPlotsHasNoPlotSectionAndNoStaleVideo) {
+  // A video an earlier run left is this run's no more: removed, and not linked.
   circle_scenario("circle.yaml", 2.0, "");
   std::filesystem::create_directories(dir_ / "o");
   std::ofstream(dir_ / "o/video.mp4") << "stand-in";
@@ -53,7 +54,8 @@ TEST_F(RunPlots, ReportWithoutPlotsHasNoPlotSectionAndLinksAVideo) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string report = slurp(dir_ / "o/report.md");
   EXPECT_EQ(report.find("## Plots"), std::string::npos) << report;
-  EXPECT_NE(report.find("[video.mp4](video.mp4)"), std::string::npos) << report;
+  EXPECT_EQ(report.find("video.mp4"), std::string::npos) << report;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "o/video.mp4"));
 }
 
 TEST_F(RunPlots, PlotFailureNamesTheBadLogLine) {

@@ -153,13 +153,15 @@ TEST_F(BadRobot, MissingDriveJoint) {
                 "left_wheel_joint, right_wheel_joint)");
 }
 
-// A robot whose base link draws `mesh` (a <mesh filename>), on line 3.
-std::string robot_with_mesh(const std::string& mesh) {
+// A robot whose base link draws (`part` visual) or collides with (collision) `mesh`
+// (a <mesh filename>), on line 3.
+std::string robot_with_mesh(const std::string& mesh, const std::string& part = "visual") {
   return "<robot name=\"r\">\n"
          "  <link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
          "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
-         "    <visual><geometry><mesh filename=\"" +
-         mesh + "\"/></geometry></visual>\n  </link>\n</robot>\n";
+         "    <" +
+         part + "><geometry><mesh filename=\"" + mesh + "\"/></geometry></" + part +
+         ">\n  </link>\n</robot>\n";
 }
 
 TEST_F(BadRobot, MeshFileOverTheSizeCapIsRefusedBeforeItIsRead) {
@@ -216,15 +218,6 @@ TEST_F(BadRobot, ACycleBehindAChainIsFound) {
   EXPECT_EQ(error_of(path), path.string() + ": joints form a cycle through link 'a'");
 }
 
-// A robot whose base link collides with `mesh`, on line 3.
-std::string robot_with_collision_mesh(const std::string& mesh) {
-  return "<robot name=\"r\">\n"
-         "  <link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" "
-         "izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"
-         "    <collision><geometry><mesh filename=\"" +
-         mesh + "\"/></geometry></collision>\n  </link>\n</robot>\n";
-}
-
 TEST_F(BadRobot, AMeshMustHaveAMeshExtension) {
   // /etc/passwd "loaded" as a mesh once; any file a URDF named was read.
   const auto path = write("passwd_mesh.urdf", robot_with_mesh("/etc/passwd"));
@@ -265,7 +258,7 @@ TEST_F(BadRobot, AMeshOutsideTheRobotsFolderAndPackageRootsIsRefused) {
 TEST_F(BadRobot, AnImportersMessageNeverQuotesTheFile) {
   // assimp's errors quote a file's first bytes ("Signature string is: root:$6$...").
   write("secret.stl", "root:$6$a-password-hash:19000:0:99999:7:::\n");
-  const auto path = write("secret_mesh.urdf", robot_with_collision_mesh("secret.stl"));
+  const auto path = write("secret_mesh.urdf", robot_with_mesh("secret.stl", "collision"));
   const std::string message = error_of(path);
   EXPECT_EQ(message.find("root:"), std::string::npos) << message;
   EXPECT_EQ(message.find("password"), std::string::npos) << message;
