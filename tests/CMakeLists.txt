@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(robustness)
 add_subdirectory(tools)
 add_subdirectory(bench)
 
