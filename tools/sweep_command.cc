@@ -58,7 +58,7 @@ int available_cpus() {
 
 /// Runs one scenario in a forked worker and writes its row; returns the worker's exit
 /// code. Never throws: a run that fails is a row with status "error".
-int run_in_worker(const SweepRun& run, const std::filesystem::path& out,
+int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem::path& out,
                   const SweepManifest& manifest, bool keep_logs, const std::atomic<bool>* stop) {
   std::string status;
   std::optional<Metrics> metrics;
@@ -71,7 +71,7 @@ int run_in_worker(const SweepRun& run, const std::filesystem::path& out,
       std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(run.index));
       folder = out / "runs" / name;
     }
-    const RunOutcome outcome = execute_run(run.scenario, folder, {}, stop);
+    const RunOutcome outcome = execute_run(run_scenario(sweep, run), folder, {}, stop);
     if (outcome.result.status == RunStatus::kInterrupted) return kWorkerInterrupted;
     status = to_string(outcome.result.status);
     metrics = outcome.metrics;
@@ -128,7 +128,7 @@ bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(kWorkerInterrupted);
         sigprocmask(SIG_SETMASK, &previous_mask, nullptr);
-        ::_exit(run_in_worker(sweep.runs[pending[next]], out, manifest, keep_logs, stop));
+        ::_exit(run_in_worker(sweep, sweep.runs[pending[next]], out, manifest, keep_logs, stop));
       }
       active.emplace(pid, Worker{pending[next], std::chrono::steady_clock::now()});
       ++next;

@@ -300,9 +300,10 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   const std::uint64_t total = grid_points * samples;
   sweep.runs.reserve(total);
   std::set<std::pair<std::size_t, std::size_t>> validated_points;  // (axis, point)
-  RobotModelCache robots;
+  sweep.robots = std::make_shared<RobotModelCache>();
   ScenarioLoadOptions load_options;
-  load_options.robot_cache = &robots;
+  load_options.robot_cache = sweep.robots.get();
+  std::set<std::filesystem::path> robots_seen;
   for (std::uint64_t index = 0; index < total; ++index) {
     SweepRun run;
     run.index = index;
@@ -347,9 +348,10 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     for (std::size_t g = 0; g < grid.size(); ++g) {
       brings_new_override = validated_points.insert({g, choice[g]}).second || brings_new_override;
     }
+    Scenario scenario;  // validated here, dropped at the end of the iteration
     try {
       if (options.validate_every_run || brings_new_override) {
-        run.scenario = parse_scenario(scenario_text, sweep.base, load_options);
+        scenario = parse_scenario(scenario_text, sweep.base, load_options);
       }
     } catch (const InputError& e) {
       // The base scenario's error, placed at the override that caused it when one did.
@@ -376,27 +378,32 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     for (const std::string& v : run.values) fingerprint = fnv1a(fingerprint, v);
     // A path read from a file is part of the run too: a resumed sweep whose samples
     // changed must not mix old rows with new ones.
-    for (const auto& [name, table] : run.scenario.trajectory.parameters.sample_entries()) {
+    for (const auto& [name, table] : scenario.trajectory.parameters.sample_entries()) {
       for (const std::vector<double>& column : table->values) {
         for (const double value : column) fingerprint = fnv1a(fingerprint, shortest_text(value));
       }
     }
-    sweep.runs.push_back(std::move(run));
-  }
-  // The robot is part of every run too: its URDF and every mesh it reads, so that a
-  // resume after the robot changed is refused rather than mixing rows of two robots.
-  std::set<std::filesystem::path> robots_seen;
-  for (const SweepRun& run : sweep.runs) {
-    const RobotModel& robot = run.scenario.robot;
-    if (robot.source.empty() || !robots_seen.insert(robot.source).second) continue;
-    fingerprint = fnv1a(fingerprint, read_text_file(robot.source));
-    for (const RobotMesh& mesh : robot.meshes) {
-      fingerprint = fnv1a(fingerprint, mesh.file.string());
-      fingerprint = fnv1a(fingerprint, read_text_file(mesh.file));
+    // The robot is part of every run too: its URDF and every mesh it reads, so that a
+    // resume after the robot changed is refused rather than mixing rows of two robots.
+    const RobotModel& robot = scenario.robot;
+    if (!robot.source.empty() && robots_seen.insert(robot.source).second) {
+      fingerprint = fnv1a(fingerprint, read_text_file(robot.source));
+      for (const RobotMesh& mesh : robot.meshes) {
+        fingerprint = fnv1a(fingerprint, mesh.file.string());
+        fingerprint = fnv1a(fingerprint, read_text_file(mesh.file));
+      }
     }
+    run.scenario_text = scenario_text;
+    sweep.runs.push_back(std::move(run));
   }
   sweep.fingerprint = fingerprint;
   return sweep;
+}
+
+Scenario run_scenario(const Sweep& sweep, const SweepRun& run) {
+  ScenarioLoadOptions options;
+  options.robot_cache = sweep.robots.get();
+  return parse_scenario(run.scenario_text, sweep.base, options);
 }
 
 Sweep load_sweep(const std::filesystem::path& file) {

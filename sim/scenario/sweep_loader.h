@@ -21,6 +21,11 @@ namespace wmr {
 /// grid, monte_carlo, then `seed` is set to the run seed.
 Sweep load_sweep(const std::filesystem::path& file);
 
+/// The scenario of one run of `sweep`, built from its validated text (robots from the
+/// sweep's cache): built when the run runs, so that a sweep of many runs of a large base
+/// holds one scenario at a time, not one per run.
+Scenario run_scenario(const Sweep& sweep, const SweepRun& run);
+
 /// How much of a sweep parse_sweep validates.
 struct SweepLoadOptions {
   // true: every run's scenario is built and validated (what `wmrsim sweep` needs).
