@@ -28,6 +28,7 @@ add_library(wmr_tools
   report/svg_number.cc
   report/sweep_report_html.cc
   run_command.cc
+  run_folder.cc
   run_report.cc
   shard_selection.cc
   stop_on_signal.cc
