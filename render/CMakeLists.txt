@@ -30,3 +30,17 @@ target_link_libraries(wmr_render
   PUBLIC wmr::sim
   PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::FREETYPE PkgConfig::FONTCONFIG
           PkgConfig::LIBPNG PkgConfig::FFMPEG Threads::Threads wmrsim_warnings)
+
+# The render module, wmrsim-render.so (render/frame_recording.h): everything above and
+# the libraries it needs, loaded by `wmrsim` with dlopen only when a run asks for frames
+# or video, from the folder of the wmrsim executable (build tree and bin/ alike). Its
+# copies of wmrsim's own code stay private (--exclude-libs); render_module.cc's entry
+# point is its only export.
+add_library(wmrsim_render_module MODULE render_module.cc)
+target_link_libraries(wmrsim_render_module PRIVATE wmr::render wmrsim_warnings)
+target_link_options(wmrsim_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+set_target_properties(wmrsim_render_module PROPERTIES
+  PREFIX ""
+  OUTPUT_NAME wmrsim-render
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
+install(TARGETS wmrsim_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

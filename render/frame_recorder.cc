@@ -12,7 +12,10 @@
 namespace wmr {
 namespace {
 
-constexpr std::size_t kMaxQueuedFrames = 4;
+// Frames waiting at each hand-over: enough to absorb a slow frame, few enough that a
+// 640x480 run holds a handful of images.
+constexpr std::size_t kMaxQueuedJobs = 4;
+constexpr std::size_t kMaxQueuedImages = 3;
 
 std::string frame_name(long index) {
   char name[32];
@@ -43,8 +46,6 @@ void remove_numbered_frames(const std::filesystem::path& folder) {
 }  // namespace
 
 struct FrameRecorder::Outputs {
-  GroundTrail truth;
-  GroundTrail odometry;
   std::unique_ptr<VideoEncoder> video;
   bool started{false};
   long index{0};
@@ -60,17 +61,20 @@ FrameRecorder::FrameRecorder(const Scenario& scenario, std::filesystem::path out
           scenario, make_offscreen_gl_context(scenario.render.width, scenario.render.height))),
       files_(std::make_unique<Outputs>()) {
   renderer_->context().release();
-  worker_ = std::thread([this] { worker_loop(); });
+  render_thread_ = std::thread([this] { render_loop(); });
+  encode_thread_ = std::thread([this] { encode_loop(); });
 }
 
 FrameRecorder::~FrameRecorder() {
   {
     std::lock_guard lock(mutex_);
-    closing_ = true;
-    queue_.clear();
+    aborting_ = true;
+    jobs_.clear();
+    images_.clear();
   }
   changed_.notify_all();
-  if (worker_.joinable()) worker_.join();
+  if (render_thread_.joinable()) render_thread_.join();
+  if (encode_thread_.joinable()) encode_thread_.join();
 }
 
 long FrameRecorder::frames_written() const {
@@ -78,7 +82,15 @@ long FrameRecorder::frames_written() const {
   return written_;
 }
 
-void FrameRecorder::rethrow_worker_failure() {
+void FrameRecorder::record_failure() {
+  {
+    std::lock_guard lock(mutex_);
+    if (!failure_) failure_ = std::current_exception();
+  }
+  changed_.notify_all();
+}
+
+void FrameRecorder::rethrow_failure() {
   std::lock_guard lock(mutex_);
   if (failure_) std::rethrow_exception(failure_);
 }
@@ -107,9 +119,9 @@ void FrameRecorder::on_step(const StepRecord& record) {
     odometry_sent_ = odometry_.points().size();
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return queue_.size() < kMaxQueuedFrames || failure_; });
+      changed_.wait(lock, [this] { return jobs_.size() < kMaxQueuedJobs || failure_; });
       if (failure_) std::rethrow_exception(failure_);
-      queue_.push_back(std::move(job));
+      jobs_.push_back(std::move(job));
     }
     changed_.notify_all();
     ++next_frame_;
@@ -118,48 +130,92 @@ void FrameRecorder::on_step(const StepRecord& record) {
 
 void FrameRecorder::finish() {
   {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return queue_.empty() || failure_; });
+    std::lock_guard lock(mutex_);
     closing_ = true;
   }
   changed_.notify_all();
-  if (worker_.joinable()) worker_.join();
-  rethrow_worker_failure();
+  if (render_thread_.joinable()) render_thread_.join();
+  if (encode_thread_.joinable()) encode_thread_.join();
+  rethrow_failure();
   if (files_->video) files_->video->finish();
 }
 
-void FrameRecorder::worker_loop() {
+void FrameRecorder::render_loop() {
   try {
     renderer_->context().make_current();
+    // The render thread owns these; each job brings the points added since the last.
+    GroundTrail truth;
+    GroundTrail odometry;
     for (;;) {
       Job job;
+      RgbImage image;
       {
         std::unique_lock lock(mutex_);
-        changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
-        if (queue_.empty()) break;
-        // Taken off the queue under the lock: the destructor may clear the queue while
-        // this frame is being written.
-        job = std::move(queue_.front());
-        queue_.pop_front();
+        changed_.wait(lock, [this] { return !jobs_.empty() || closing_ || aborting_ || failure_; });
+        if (aborting_ || failure_ || jobs_.empty()) break;
+        // Taken off the queue under the lock: the destructor may clear the queue.
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+        if (!spares_.empty()) {
+          image = std::move(spares_.back());
+          spares_.pop_back();
+        }
       }
-      changed_.notify_all();  // room for the producer
-      write_frame(job);
+      changed_.notify_all();  // room for the loop thread
+      for (std::size_t i = 0; i + 1 < job.truth.size(); i += 2) {
+        truth.add(job.truth[i], job.truth[i + 1]);
+      }
+      for (std::size_t i = 0; i + 1 < job.odometry.size(); i += 2) {
+        odometry.add(job.odometry[i], job.odometry[i + 1]);
+      }
+      renderer_->render(job.state, truth, odometry, image);
       {
-        std::lock_guard lock(mutex_);
-        ++written_;
+        std::unique_lock lock(mutex_);
+        changed_.wait(
+            lock, [this] { return images_.size() < kMaxQueuedImages || aborting_ || failure_; });
+        if (aborting_ || failure_) break;
+        images_.push_back(std::move(image));
       }
+      changed_.notify_all();
     }
     renderer_->context().release();
   } catch (...) {
-    {
-      std::lock_guard lock(mutex_);
-      failure_ = std::current_exception();
+    record_failure();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    rendering_done_ = true;
+  }
+  changed_.notify_all();
+}
+
+void FrameRecorder::encode_loop() {
+  try {
+    for (;;) {
+      RgbImage image;
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(
+            lock, [this] { return !images_.empty() || rendering_done_ || aborting_ || failure_; });
+        if (aborting_ || failure_ || images_.empty()) break;
+        image = std::move(images_.front());
+        images_.pop_front();
+      }
+      changed_.notify_all();  // room for the render thread
+      encode(image);
+      {
+        std::lock_guard lock(mutex_);
+        ++written_;
+        spares_.push_back(std::move(image));
+      }
+      changed_.notify_all();
     }
-    changed_.notify_all();
+  } catch (...) {
+    record_failure();
   }
 }
 
-void FrameRecorder::write_frame(const Job& job) {
+void FrameRecorder::encode(const RgbImage& image) {
   Outputs& files = *files_;
   if (!files.started) {
     create_folder(out_);
@@ -173,13 +229,6 @@ void FrameRecorder::write_frame(const Job& job) {
     }
     files.started = true;
   }
-  for (std::size_t i = 0; i + 1 < job.truth.size(); i += 2) {
-    files.truth.add(job.truth[i], job.truth[i + 1]);
-  }
-  for (std::size_t i = 0; i + 1 < job.odometry.size(); i += 2) {
-    files.odometry.add(job.odometry[i], job.odometry[i + 1]);
-  }
-  const RgbImage& image = renderer_->render(job.state, files.truth, files.odometry);
   if (outputs_.frames) write_png_atomically(out_ / "frames" / frame_name(files.index), image);
   if (files.video) files.video->add_frame(image);
   ++files.index;

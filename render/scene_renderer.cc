@@ -213,6 +213,12 @@ CameraView SceneRenderer::camera(const FrameState& state) const {
 
 const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
                                       const GroundTrail& odometry) {
+  render(state, truth, odometry, image_);
+  return image_;
+}
+
+void SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
+                           const GroundTrail& odometry, RgbImage& image) {
   const CameraView view = camera(state);
   glViewport(0, 0, context_->width(), context_->height());
   const auto sky = SceneColours::kSky;
@@ -279,12 +285,11 @@ const RgbImage& SceneRenderer::render(const FrameState& state, const GroundTrail
   }
   glDisable(GL_LIGHTING);
 
-  context_->read_rgb(image_);
-  draw_overlay(state);
-  return image_;
+  context_->read_rgb(image);
+  draw_overlay(state, image);
 }
 
-void SceneRenderer::draw_overlay(const FrameState& state) {
+void SceneRenderer::draw_overlay(const FrameState& state, RgbImage& image) {
   const int pad = std::max(4, text_.line_height() / 3);
   const int line = text_.line_height();
   const Rgb8 panel{255, 255, 255};
@@ -297,9 +302,9 @@ void SceneRenderer::draw_overlay(const FrameState& state) {
                                format("v %+.2f m/s  w %+.2f rad/s", state.v, state.w)};
   int width = 0;
   for (const std::string& l : lines) width = std::max(width, text_.text_width(l));
-  fill_rect(image_, pad, pad, width + 2 * pad, 4 * line + 2 * pad, panel, 0.8);
+  fill_rect(image, pad, pad, width + 2 * pad, 4 * line + 2 * pad, panel, 0.8);
   for (int i = 0; i < 4; ++i) {
-    text_.draw(image_, 2 * pad, 2 * pad + i * line, lines[static_cast<std::size_t>(i)], ink);
+    text_.draw(image, 2 * pad, 2 * pad + i * line, lines[static_cast<std::size_t>(i)], ink);
   }
 
   // Legend, bottom left: a swatch and a name per colour.
@@ -322,17 +327,17 @@ void SceneRenderer::draw_overlay(const FrameState& state) {
   width = 0;
   for (const Entry& e : entries) width = std::max(width, text_.text_width(e.name));
   const int rows = static_cast<int>(entries.size());
-  const int top = image_.height - pad - (rows * line + 2 * pad);
-  fill_rect(image_, pad, top, width + swatch + 4 * pad, rows * line + 2 * pad, panel, 0.8);
+  const int top = image.height - pad - (rows * line + 2 * pad);
+  fill_rect(image, pad, top, width + swatch + 4 * pad, rows * line + 2 * pad, panel, 0.8);
   for (int i = 0; i < rows; ++i) {
     const Entry& e = entries[static_cast<std::size_t>(i)];
     const int y = top + pad + i * line;
     if (e.block) {
-      fill_rect(image_, 2 * pad, y + line / 5, swatch, line * 3 / 5, e.colour, 1.0);
+      fill_rect(image, 2 * pad, y + line / 5, swatch, line * 3 / 5, e.colour, 1.0);
     } else {
-      fill_rect(image_, 2 * pad, y + line / 2 - 2, swatch, 4, e.colour, 1.0);
+      fill_rect(image, 2 * pad, y + line / 2 - 2, swatch, 4, e.colour, 1.0);
     }
-    text_.draw(image_, 3 * pad + swatch, y, e.name, ink);
+    text_.draw(image, 3 * pad + swatch, y, e.name, ink);
   }
 }
 

@@ -66,6 +66,10 @@ class SceneRenderer {
   /// Renders one frame; the image stays valid until the next call.
   const RgbImage& render(const FrameState& state, const GroundTrail& truth,
                          const GroundTrail& odometry);
+  /// Renders one frame into `image` (resized as needed), so that a caller can hand
+  /// images to another thread without copying them.
+  void render(const FrameState& state, const GroundTrail& truth, const GroundTrail& odometry,
+              RgbImage& image);
 
   /// The camera render() uses for `state`.
   CameraView camera(const FrameState& state) const;
@@ -79,7 +83,7 @@ class SceneRenderer {
   OffscreenGlContext& context() { return *context_; }
 
  private:
-  void draw_overlay(const FrameState& state);
+  void draw_overlay(const FrameState& state, RgbImage& image);
 
   const Scenario& scenario_;
   std::unique_ptr<OffscreenGlContext> context_;
@@ -91,7 +95,7 @@ class SceneRenderer {
   std::vector<unsigned> part_textures_;  // its GL texture, 0 when untextured
   unsigned ground_list_{0};              // ground, patches, grid and reference path
   unsigned marker_list_{0};              // the reference-point marker at the origin
-  RgbImage image_;
+  RgbImage image_;                       // render()'s own image
 };
 
 }  // namespace wmr

@@ -10,6 +10,7 @@ add_library(wmr_tools
   merge_command.cc
   reference_command.cc
   plot_script.cc
+  render_module.cc
   run_command.cc
   run_report.cc
   shard_selection.cc
@@ -18,13 +19,15 @@ add_library(wmr_tools
   sweep_progress.cc)
 add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
+# Rendering is not linked: tools/render_module.h loads it (render/CMakeLists.txt).
 target_link_libraries(wmr_tools
-  PUBLIC wmr::sim wmr::render CLI11::CLI11
-  PRIVATE PkgConfig::TINYXML2 wmrsim_warnings)
+  PUBLIC wmr::sim CLI11::CLI11
+  PRIVATE PkgConfig::TINYXML2 ${CMAKE_DL_LIBS} wmrsim_warnings)
 # The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
 set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
   "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py\"")
 
 add_executable(wmrsim wmrsim_main.cc)
 target_link_libraries(wmrsim PRIVATE wmr::tools wmrsim_warnings)
+add_dependencies(wmrsim wmrsim_render_module)  # `--target wmrsim` builds what --frames loads
 install(TARGETS wmrsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

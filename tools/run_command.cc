@@ -6,7 +6,6 @@
 #include <optional>
 #include <vector>
 
-#include "render/frame_recorder.h"
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
@@ -15,6 +14,7 @@
 #include "tools/exit_codes.h"
 #include "tools/mode_option.h"
 #include "tools/plot_script.h"
+#include "tools/render_module.h"
 #include "tools/run_report.h"
 #include "tools/stop_on_signal.h"
 
@@ -75,11 +75,10 @@ int run(const RunOptions& options) {
     RunOutcome outcome;
     {
       StopOnSignal stop;
-      std::unique_ptr<FrameRecorder> recorder;
+      std::unique_ptr<FrameRecording> recorder;
       std::vector<RunObserver*> observers;
       if (options.frames || options.video) {
-        recorder = std::make_unique<FrameRecorder>(scenario, out,
-                                                   FrameOutputs{options.frames, options.video});
+        recorder = make_frame_recording(scenario, out, FrameOutputs{options.frames, options.video});
         observers.push_back(recorder.get());
       }
       outcome = execute_run(scenario, out, observers, stop.flag());

@@ -19,3 +19,6 @@ wmr_add_test(controller_plugin_command_test controller_plugin_command_test.cc wm
   tinyxml2::tinyxml2)
 add_dependencies(controller_plugin_command_test wmrsim)
 wmr_use_test_plugins(controller_plugin_command_test)
+# The render module: headless runs map no rendering library; frames keep their pixels.
+wmr_add_test(render_module_test render_module_test.cc wmr::render)
+add_dependencies(render_module_test wmrsim)

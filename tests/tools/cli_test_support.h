@@ -55,9 +55,16 @@ class CliTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  CommandResult wmrsim(const std::string& args) {
-    const std::string command = "cd " + dir_.string() + " && " + std::string(WMRSIM_BINARY) + " " +
-                                args + " > stdout 2> stderr";
+  CommandResult wmrsim(const std::string& args) { return run_binary(WMRSIM_BINARY, args); }
+  /// wmrsim with `environment` ("NAME=value ...") set for it alone.
+  CommandResult wmrsim_with_env(const std::string& environment, const std::string& args) {
+    return run_binary(WMRSIM_BINARY, args, environment);
+  }
+  /// `binary args` run in dir_, stdout and stderr captured.
+  CommandResult run_binary(const fs::path& binary, const std::string& args,
+                           const std::string& environment = "") {
+    const std::string command = "cd " + dir_.string() + " && " + environment + " " +
+                                binary.string() + " " + args + " > stdout 2> stderr";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
             slurp(dir_ / "stderr")};

@@ -1,0 +1,114 @@
+// Tests tools/render_module.h through the wmrsim binary: a headless run maps no
+// rendering library, --frames loads wmrsim-render.so from beside the executable and
+// draws the reference pixels, and a missing module is a one-line error (exit 2).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "render/png_writer.h"
+#include "tests/tools/cli_test_support.h"
+
+namespace wmr::testing {
+namespace {
+
+const fs::path kReference = kSource / "tests/data/frames";
+
+/// Every shared object the dynamic loader opened in a run traced by LD_DEBUG=files.
+std::set<std::string> loaded_objects(const fs::path& folder) {
+  static const std::regex kOpened(R"(file=(\S+) \[0\];\s+(needed by|dynamically loaded by))");
+  std::set<std::string> objects;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().filename().string().rfind("ld.", 0) != 0) continue;
+    std::ifstream log(entry.path());
+    std::string line;
+    std::smatch match;
+    while (std::getline(log, line)) {
+      if (std::regex_search(line, match, kOpened)) {
+        objects.insert(fs::path(match[1].str()).filename().string());
+      }
+    }
+  }
+  return objects;
+}
+
+// The libraries only rendering needs (render/CMakeLists.txt) and the module itself.
+bool is_render_library(const std::string& name) {
+  static const std::regex kRender(
+      R"(lib(OSMesa|GL|gallium|LLVM|avcodec|avformat|avutil|swscale|x264|png16|freetype|fontconfig)[-.].*|wmrsim-render\.so)");
+  return std::regex_match(name, kRender);
+}
+
+using RenderModuleTest = CliTest;
+
+TEST_F(RenderModuleTest, AHeadlessRunLoadsNoRenderLibraryAndAFramesRunLoadsTheModule) {
+  const fs::path scenario = kReference / "reference_frames.yaml";
+  fs::create_directories(dir_ / "headless_ld");
+  const CommandResult headless =
+      wmrsim_with_env("LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir_ / "headless_ld/ld").string(),
+                      "run " + scenario.string() + " --quiet --out headless");
+  ASSERT_EQ(headless.exit_code, 0) << headless.err;
+  const std::set<std::string> headless_objects = loaded_objects(dir_ / "headless_ld");
+  ASSERT_GT(headless_objects.size(), 3u);  // the trace works: Bullet, yaml-cpp, libstdc++ ...
+  for (const std::string& object : headless_objects) {
+    EXPECT_FALSE(is_render_library(object)) << object << " mapped by a headless run";
+  }
+
+  fs::create_directories(dir_ / "frames_ld");
+  const CommandResult frames =
+      wmrsim_with_env("LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir_ / "frames_ld/ld").string(),
+                      "run " + scenario.string() + " --quiet --frames --out frames");
+  ASSERT_EQ(frames.exit_code, 0) << frames.err;
+  const std::set<std::string> frames_objects = loaded_objects(dir_ / "frames_ld");
+  EXPECT_EQ(frames_objects.count("wmrsim-render.so"), 1u);
+  EXPECT_EQ(frames_objects.count("libOSMesa.so.8"), 1u);
+}
+
+// The reference PNGs were written by wmrsim before rendering moved into the module and
+// onto separate render and encode threads, and before the PNG encoder changed its zlib
+// level and filter: decoded, today's frames must hold the same pixels, every byte.
+TEST_F(RenderModuleTest, FramesHoldTheReferencePixels) {
+  const CommandResult run = wmrsim("run " + (kReference / "reference_frames.yaml").string() +
+                                   " --quiet --frames --out out");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* name : {"000000.png", "000001.png", "000002.png"}) {
+    const RgbImage expected = read_png(kReference / name);
+    const RgbImage actual = read_png(dir_ / "out/frames" / name);
+    ASSERT_EQ(actual.width, 320) << name;
+    ASSERT_EQ(actual.height, 240) << name;
+    ASSERT_EQ(actual.width, expected.width) << name;
+    ASSERT_EQ(actual.height, expected.height) << name;
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < actual.pixels.size(); ++i) {
+      differing += actual.pixels[i] != expected.pixels[i];
+    }
+    EXPECT_EQ(differing, 0u) << name << ": bytes that differ from the reference";
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out/frames/000003.png"));  // 1 s at 3 fps: 3 frames
+}
+
+TEST_F(RenderModuleTest, AMissingModuleIsABadInputErrorAndHeadlessRunsStillWork) {
+  // The executable alone, as an installation that lost wmrsim-render.so would have it.
+  fs::create_directories(dir_ / "bin");
+  fs::copy_file(WMRSIM_BINARY, dir_ / "bin/wmrsim");
+  const fs::path scenario = kReference / "reference_frames.yaml";
+  const CommandResult frames =
+      run_binary(dir_ / "bin/wmrsim", "run " + scenario.string() + " --frames --out frames");
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_EQ(frames.err, "wmrsim: error: --frames/--video: cannot load the render module " +
+                            (dir_ / "bin/wmrsim-render.so").string() + " (" +
+                            (dir_ / "bin/wmrsim-render.so").string() +
+                            ": cannot open shared object file: No such file or directory); it "
+                            "is built and installed next to the wmrsim executable\n");
+  EXPECT_FALSE(fs::exists(dir_ / "frames/log.csv"));  // refused before the run
+
+  const CommandResult headless =
+      run_binary(dir_ / "bin/wmrsim", "run " + scenario.string() + " --quiet --out headless");
+  EXPECT_EQ(headless.exit_code, 0) << headless.err;
+  EXPECT_TRUE(fs::exists(dir_ / "headless/log.csv"));
+}
+
+}  // namespace
+}  // namespace wmr::testing
