@@ -62,27 +62,35 @@ bool DivergenceMonitor::ChatterTracker::update(double wheel_speed) {
 DivergenceMonitor::DivergenceMonitor(double dt) : dt_(dt) {}
 
 std::optional<std::string> DivergenceMonitor::check(const PlantState& state, long step) {
-  std::ostringstream why;
-  why << "step " << step << " (t = " << static_cast<double>(step) * dt_ << " s): ";
+  // The message is built only for a step that diverged: this runs every physics step.
+  const auto why = [&] {
+    std::ostringstream text;
+    text << "step " << step << " (t = " << static_cast<double>(step) * dt_ << " s): ";
+    return text;
+  };
   if (const char* name = first_non_finite(state)) {
-    why << name << " is not finite";
-    return why.str();
+    std::ostringstream text = why();
+    text << name << " is not finite";
+    return text.str();
   }
   if (state.tilt > kMaxTilt) {
-    why << "tilt " << state.tilt * 180.0 / 3.141592653589793 << " deg exceeds 45 deg";
-    return why.str();
+    std::ostringstream text = why();
+    text << "tilt " << state.tilt * 180.0 / 3.141592653589793 << " deg exceeds 45 deg";
+    return text.str();
   }
   const bool chatter_l = chatter_l_.update(state.wheel_w_l);
   const bool chatter_r = chatter_r_.update(state.wheel_w_r);
   if (chatter_l || chatter_r) {
     const ChatterTracker& wheel = chatter_l ? chatter_l_ : chatter_r_;
-    describe_chatter(why, chatter_l ? "left" : "right", wheel.before, wheel.speed);
-    return why.str();
+    std::ostringstream text = why();
+    describe_chatter(text, chatter_l ? "left" : "right", wheel.before, wheel.speed);
+    return text.str();
   }
   airborne_steps_ = (!state.contact_l && !state.contact_r) ? airborne_steps_ + 1 : 0;
   if (static_cast<double>(airborne_steps_) * dt_ >= kMaxAirborneTime) {
-    why << "both drive wheels off the ground for " << kMaxAirborneTime << " s";
-    return why.str();
+    std::ostringstream text = why();
+    text << "both drive wheels off the ground for " << kMaxAirborneTime << " s";
+    return text.str();
   }
   return std::nullopt;
 }
