@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""wmrsim's performance figures (README "Performance"), each a ratio against a baseline
+measured in the same run, side by side, so that the machine's load hurts both alike.
+
+    tools/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000]
+
+Each figure times whole processes (what a user or CI waits for) and keeps the best of
+several interleaved repeats; it prints wall time and CPU time (user + system, which a
+busy neighbour disturbs less). A ratio >= 1 means wmrsim is at least as fast as the
+baseline. MuJoCo (Debian libmujoco-dev) is a benchmark-only dependency: without it the
+MuJoCo figures are skipped with a message.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.environ.get("WMRSIM_BUILD_DIR", os.path.join(ROOT, "build", os.environ.get("WMRSIM_PRESET", "release")))
+WMRSIM = os.path.join(BUILD, "tools", "wmrsim")
+MUJOCO = os.path.join(BUILD, "tests", "bench", "mujoco_steps")
+RENDER_BENCH = os.path.join(BUILD, "tests", "bench", "render_benchmark")
+BENCH = os.path.join(ROOT, "tests", "bench")
+MJCF = os.path.join(BENCH, "paper_wmr.xml")
+# Drive-wheel speeds of the 1 m circle at 1 m/s: (v -+ w b / 2) / r, b = 0.504 m, r = 0.085 m.
+CIRCLE_WHEEL_SPEEDS = ["8.8", "14.729"]
+# The libraries a headless run must not map (render/ and what only it needs).
+RENDER_LIBRARIES = re.compile(r"lib(OSMesa|GL|gallium|LLVM|avcodec|avformat|avutil|swscale|x264|png16|freetype|fontconfig)\b")
+
+
+class Timing:
+    def __init__(self, wall, cpu, rss_kb):
+        self.wall, self.cpu, self.rss_kb = wall, cpu, rss_kb
+
+
+def timed(command, env=None):
+    """Runs `command` to completion; its wall time, CPU time and peak RSS.
+
+    The peak RSS comes from GNU time (Debian `time`) between this script and the command:
+    Linux carries a process's RSS high-water mark across exec, so a command forked from
+    Python would report Python's own RSS when it is larger; GNU time adds about 1 MB.
+    """
+    with tempfile.NamedTemporaryFile("r") as rss_file:
+        start = time.perf_counter()
+        process = subprocess.Popen(["/usr/bin/time", "-q", "-f", "%M", "-o", rss_file.name] + command,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
+        _, status, usage = os.wait4(process.pid, 0)
+        wall = time.perf_counter() - start
+        stderr = process.stderr.read().decode(errors="replace")
+        process.stderr.close()
+        rss_kb = int(rss_file.read().strip().splitlines()[-1] or 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
+        sys.exit(f"bench: {' '.join(command)} exited {code}: {stderr.strip()}")
+    return Timing(wall, usage.ru_utime + usage.ru_stime, rss_kb)
+
+
+def best_of(repeats, *commands):
+    """The best wall and CPU time of each command over `repeats` interleaved runs."""
+    best = [None] * len(commands)
+    for _ in range(repeats):
+        for i, command in enumerate(commands):
+            t = timed(command)
+            if best[i] is None:
+                best[i] = t
+            else:
+                best[i] = Timing(min(best[i].wall, t.wall), min(best[i].cpu, t.cpu), max(best[i].rss_kb, t.rss_kb))
+    return best
+
+
+def have_mujoco():
+    if os.access(MUJOCO, os.X_OK):
+        return True
+    print("  (skipped: no MuJoCo baseline; install Debian libmujoco-dev and rebuild for mujoco_steps)")
+    return False
+
+
+def ratio_line(name, ours, baseline, baseline_name, target):
+    wall = baseline.wall / ours.wall
+    cpu = baseline.cpu / ours.cpu if ours.cpu > 0 else float("inf")
+    verdict = "meets" if wall >= target else "MISSES"
+    print(f"  {name}: wmrsim {ours.wall * 1000:.1f} ms wall, {ours.cpu * 1000:.1f} ms CPU; "
+          f"{baseline_name} {baseline.wall * 1000:.1f} ms wall, {baseline.cpu * 1000:.1f} ms CPU")
+    print(f"  ratio {baseline_name} / wmrsim: {wall:.2f} wall, {cpu:.2f} CPU "
+          f"(target >= {target:g}: {verdict})")
+
+
+def startup(out):
+    print("startup: 0.1 s kinematic run as a process vs MuJoCo load + 100 steps")
+    run = [WMRSIM, "run", os.path.join(BENCH, "startup_kinematic.yaml"), "--quiet", "--out", out]
+    help_only = [WMRSIM, "--help"]
+    if not have_mujoco():
+        ours, = best_of(20, run)
+        print(f"  wmrsim {ours.wall * 1000:.1f} ms wall, {ours.cpu * 1000:.1f} ms CPU")
+        return
+    mujoco = [MUJOCO, MJCF, "100"] + CIRCLE_WHEEL_SPEEDS
+    ours, theirs, helped = best_of(20, run, mujoco, help_only)
+    ratio_line("0.1 s run", ours, theirs, "MuJoCo", 1.0)
+    print(f"  wmrsim --help alone: {helped.wall * 1000:.1f} ms wall")
+
+
+def rss(out):
+    print("peak RSS of a headless run (VmHWM), and the libraries it maps")
+    env = dict(os.environ, LD_DEBUG="files", LD_DEBUG_OUTPUT=os.path.join(out, "ld"))
+    for name, scenario in [("0.1 s kinematic", "startup_kinematic.yaml"), ("20 s physics", "../../scenarios/paper_circle.yaml")]:
+        command = [WMRSIM, "run", os.path.join(BENCH, scenario), "--quiet", "--out", out]
+        t = timed(command)
+        for f in os.listdir(out):
+            if f.startswith("ld."):
+                os.remove(os.path.join(out, f))
+        timed(command, env)
+        mapped = set()
+        for f in os.listdir(out):
+            if f.startswith("ld."):
+                with open(os.path.join(out, f), errors="replace") as log:
+                    for line in log:
+                        m = re.search(r"file=(\S+)\s+\[0\];\s+needed by|file=(\S+)\s+\[0\];\s+dynamically loaded", line)
+                        if m:
+                            mapped.add(os.path.basename(m.group(1) or m.group(2)))
+        render = sorted(lib for lib in mapped if RENDER_LIBRARIES.search(lib))
+        verdict = "meets" if t.rss_kb < 30 * 1024 else "MISSES"
+        print(f"  {name}: {t.rss_kb / 1024:.1f} MB peak RSS (target < 30 MB: {verdict}); "
+              f"{len(mapped)} shared libraries mapped, render libraries: {', '.join(render) or 'none'}")
+    if have_mujoco():
+        theirs = timed([MUJOCO, MJCF, "100"] + CIRCLE_WHEEL_SPEEDS)
+        print(f"  baseline: MuJoCo load + 100 steps {theirs.rss_kb / 1024:.1f} MB peak RSS")
+
+
+def stepping(out):
+    print("stepping: 60 s closed-loop physics run as a process vs MuJoCo load + 60,000 steps")
+    run = [WMRSIM, "run", os.path.join(BENCH, "closed_loop_60s.yaml"), "--quiet", "--out", out]
+    if not have_mujoco():
+        ours, = best_of(3, run)
+        print(f"  wmrsim {ours.wall:.3f} s wall, {ours.cpu:.3f} s CPU")
+        return
+    mujoco = [MUJOCO, MJCF, "60000"] + CIRCLE_WHEEL_SPEEDS
+    ours, theirs = best_of(3, run, mujoco)
+    ratio_line("60 s run", ours, theirs, "MuJoCo", 1.0)
+
+
+def frames(out):
+    print("frames: 10 s physics run with --frames --video (300 frames, 640x480) vs the serial limit")
+    scenario = os.path.join(BENCH, "frames_10s.yaml")
+    run = [WMRSIM, "run", scenario, "--frames", "--video", "--quiet", "--out", out]
+    limit, ours, stages = None, None, ""
+    for _ in range(3):  # interleaved, the best of each
+        serial = subprocess.run([RENDER_BENCH, "--serial-limit", scenario],
+                                check=True, capture_output=True, text=True).stdout
+        wall = float(re.search(r"serial limit ([0-9.]+) s wall", serial).group(1))
+        if limit is None or wall < limit:
+            limit, stages = wall, serial.strip()
+        t = timed(run)
+        ours = t if ours is None or t.wall < ours.wall else ours
+    print("  serial limit, best of 3: " + stages.replace("\n", "\n  "))
+    verdict = "meets" if limit / ours.wall >= 1.5 else "MISSES"
+    print(f"  wmrsim run --frames --video: {ours.wall:.3f} s wall, {ours.cpu:.3f} s CPU")
+    print(f"  ratio serial limit / wmrsim: {limit / ours.wall:.2f} wall (target >= 1.5: {verdict})")
+
+
+def sweep(out, name, jobs_list, target_line):
+    results = {}
+    for jobs in jobs_list:
+        command = [WMRSIM, "sweep", os.path.join(BENCH, f"{name}.yaml"), "--jobs", str(jobs), "--out", os.path.join(out, f"j{jobs}")]
+        results[jobs] = timed(command)
+    target_line(results)
+
+
+def sweep_scaling(out):
+    print("sweep scaling: 60 runs of 20 s physics, --jobs 1 vs --jobs 2")
+
+    def report(r):
+        speedup = r[1].wall / r[2].wall
+        same = open(os.path.join(out, "j1", "results.csv")).read() == open(os.path.join(out, "j2", "results.csv")).read()
+        verdict = "meets" if speedup >= 1.9 else "MISSES"
+        print(f"  --jobs 1 {r[1].wall:.2f} s, --jobs 2 {r[2].wall:.2f} s: {speedup:.2f}x "
+              f"(target >= 1.9: {verdict}); tables {'byte-identical' if same else 'DIFFER'}")
+    sweep(out, "sweep_scaling", [1, 2], report)
+
+
+def sweep_1000(out):
+    print("sweep of 1000 runs of 20 s physics, --jobs 2")
+
+    def report(r):
+        verdict = "meets" if r[2].wall <= 100 else "MISSES"
+        print(f"  {r[2].wall:.1f} s wall (target <= 100 s: {verdict}): {100 / r[2].wall:.2f} of the budget's speed")
+    sweep(out, "sweep_1000", [2], report)
+
+
+SECTIONS = {"startup": startup, "rss": rss, "stepping": stepping, "frames": frames,
+            "sweep": sweep_scaling, "sweep1000": sweep_1000}
+
+
+def main():
+    names = sys.argv[1:] or list(SECTIONS)
+    unknown = [n for n in names if n not in SECTIONS]
+    if unknown:
+        sys.exit(f"bench: unknown section {unknown[0]} (one of {', '.join(SECTIONS)})")
+    print(f"wmrsim benchmarks, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}")
+    for name in names:
+        with tempfile.TemporaryDirectory(prefix="wmrsim-bench-") as out:
+            SECTIONS[name](out)
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
