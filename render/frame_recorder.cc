@@ -45,6 +45,21 @@ void remove_numbered_frames(const std::filesystem::path& folder) {
 
 }  // namespace
 
+FrameState frame_state(const StepRecord& record) {
+  const PlantState& plant = *record.plant;
+  FrameState state;
+  state.t = record.t;
+  state.pose = plant.pose;
+  state.wheel_angle_l = plant.wheel_angle_l;
+  state.wheel_angle_r = plant.wheel_angle_r;
+  state.reference = record.reference().pose;
+  state.position_error = std::hypot(record.reference().pose.x - plant.pose.x,
+                                    record.reference().pose.y - plant.pose.y);
+  state.v = plant.v;
+  state.w = plant.w;
+  return state;
+}
+
 struct FrameRecorder::Outputs {
   std::unique_ptr<VideoEncoder> video;
   bool started{false};
@@ -102,15 +117,7 @@ void FrameRecorder::on_step(const StepRecord& record) {
   while (next_frame_ < frames_expected_ &&
          frame_step(next_frame_, scenario_.render.fps, scenario_.physics.dt) <= record.step) {
     Job job;
-    job.state.t = record.t;
-    job.state.pose = plant.pose;
-    job.state.wheel_angle_l = plant.wheel_angle_l;
-    job.state.wheel_angle_r = plant.wheel_angle_r;
-    job.state.reference = record.reference().pose;
-    job.state.position_error = std::hypot(record.reference().pose.x - plant.pose.x,
-                                          record.reference().pose.y - plant.pose.y);
-    job.state.v = plant.v;
-    job.state.w = plant.w;
+    job.state = frame_state(record);
     job.truth.assign(truth_.points().begin() + static_cast<std::ptrdiff_t>(truth_sent_),
                      truth_.points().end());
     job.odometry.assign(odometry_.points().begin() + static_cast<std::ptrdiff_t>(odometry_sent_),

@@ -18,6 +18,10 @@
 
 namespace wmr {
 
+/// What a frame shows of `record`: the true pose, wheel angles and velocities, the
+/// reference and the position error at that step.
+FrameState frame_state(const StepRecord& record);
+
 /// A RunObserver that renders the run (SceneRenderer) at render.fps of simulated time
 /// (render/frame_schedule.h: frame k shows step round(k / fps / dt), frames cover
 /// [0, duration)) and writes PNG frames and/or an MP4 video, each file atomically.

@@ -81,17 +81,7 @@ class FrameStates final : public wmr::RunObserver {
     while (static_cast<long>(frames.size()) < count &&
            wmr::frame_step(static_cast<long>(frames.size()), scenario_.render.fps,
                            scenario_.physics.dt) <= record.step) {
-      wmr::FrameState state;
-      state.t = record.t;
-      state.pose = plant.pose;
-      state.wheel_angle_l = plant.wheel_angle_l;
-      state.wheel_angle_r = plant.wheel_angle_r;
-      state.reference = record.reference().pose;
-      state.position_error = std::hypot(record.reference().pose.x - plant.pose.x,
-                                        record.reference().pose.y - plant.pose.y);
-      state.v = plant.v;
-      state.w = plant.w;
-      frames.push_back(state);
+      frames.push_back(wmr::frame_state(record));
       points_at_frame.push_back(truth.size());
     }
   }

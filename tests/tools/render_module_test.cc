@@ -45,25 +45,23 @@ using RenderModuleTest = CliTest;
 
 TEST_F(RenderModuleTest, AHeadlessRunLoadsNoRenderLibraryAndAFramesRunLoadsTheModule) {
   const fs::path scenario = kReference / "reference_frames.yaml";
-  fs::create_directories(dir_ / "headless_ld");
-  const CommandResult headless =
-      wmrsim_with_env("LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir_ / "headless_ld/ld").string(),
-                      "run " + scenario.string() + " --quiet --out headless");
-  ASSERT_EQ(headless.exit_code, 0) << headless.err;
-  const std::set<std::string> headless_objects = loaded_objects(dir_ / "headless_ld");
-  ASSERT_GT(headless_objects.size(), 3u);  // the trace works: Bullet, yaml-cpp, libstdc++ ...
-  for (const std::string& object : headless_objects) {
+  // `wmrsim run SCENARIO --quiet ARGS` under LD_DEBUG=files: the objects it loaded.
+  const auto traced_run = [&](const std::string& name, const std::string& args) {
+    fs::create_directories(dir_ / name);
+    const CommandResult run =
+        wmrsim_with_env("LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir_ / name / "ld").string(),
+                        "run " + scenario.string() + " --quiet " + args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return loaded_objects(dir_ / name);
+  };
+  const std::set<std::string> headless = traced_run("headless", "--out headless_out");
+  ASSERT_GT(headless.size(), 3u);  // the trace works: Bullet, yaml-cpp, libstdc++ ...
+  for (const std::string& object : headless) {
     EXPECT_FALSE(is_render_library(object)) << object << " mapped by a headless run";
   }
-
-  fs::create_directories(dir_ / "frames_ld");
-  const CommandResult frames =
-      wmrsim_with_env("LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir_ / "frames_ld/ld").string(),
-                      "run " + scenario.string() + " --quiet --frames --out frames");
-  ASSERT_EQ(frames.exit_code, 0) << frames.err;
-  const std::set<std::string> frames_objects = loaded_objects(dir_ / "frames_ld");
-  EXPECT_EQ(frames_objects.count("wmrsim-render.so"), 1u);
-  EXPECT_EQ(frames_objects.count("libOSMesa.so.8"), 1u);
+  const std::set<std::string> frames = traced_run("frames", "--frames --out frames_out");
+  EXPECT_EQ(frames.count("wmrsim-render.so"), 1u);
+  EXPECT_EQ(frames.count("libOSMesa.so.8"), 1u);
 }
 
 // The reference PNGs were written by wmrsim before rendering moved into the module and
