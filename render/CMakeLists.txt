@@ -38,7 +38,7 @@ target_link_libraries(wmr_render
 # point is its only export.
 add_library(wmrsim_render_module MODULE render_module.cc)
 target_link_libraries(wmrsim_render_module PRIVATE wmr::render wmrsim_warnings)
-target_link_options(wmrsim_render_module PRIVATE -Wl,--exclude-libs,ALL -Wl,-z,defs)
+target_link_options(wmrsim_render_module PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(wmrsim_render_module PROPERTIES
   PREFIX ""
   OUTPUT_NAME wmrsim-render
