@@ -87,6 +87,18 @@ TEST_F(RenderModuleTest, FramesHoldTheReferencePixels) {
   EXPECT_FALSE(fs::exists(dir_ / "out/frames/000003.png"));  // 1 s at 3 fps: 3 frames
 }
 
+// The module's OutputError crosses into wmrsim (same type by name, RTLD_LOCAL or not)
+// and keeps its exit code and one-line message.
+TEST_F(RenderModuleTest, AnOutputErrorInsideTheModuleIsExitTwoWithItsMessage) {
+  fs::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "out/frames") << "a file where the frames folder goes";
+  const CommandResult run = wmrsim("run " + (kReference / "reference_frames.yaml").string() +
+                                   " --quiet --frames --out out");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "wmrsim: error: out/frames: cannot create the output folder (Not a directory)\n");
+}
+
 TEST_F(RenderModuleTest, AMissingModuleIsABadInputErrorAndHeadlessRunsStillWork) {
   // The executable alone, as an installation that lost wmrsim-render.so would have it.
   fs::create_directories(dir_ / "bin");
