@@ -9,7 +9,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <LinearMath/btQuickprof.h>
 
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,11 +16,6 @@ namespace wmr {
 namespace {
 
 constexpr double kGravity = 9.81;  // [m/s^2]
-
-// Bullet's built-in profiler times some 20 zones of every step (a clock read and a
-// tree walk each) for a report nothing here prints: its zones are made no-ops.
-void ignore_profile_zone_entry(const char*) {}
-void ignore_profile_zone_exit() {}
 
 /// The multibody world with one hook: ground contact friction set per point just
 /// before the constraint solver reads it (solveConstraints runs after collision
@@ -111,11 +105,14 @@ struct GroundWorld::Bullet {
 
 GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   validate(physics_);
-  static std::once_flag profiler_off;  // process-wide; worlds may be built on several threads
-  std::call_once(profiler_off, [] {
-    btSetCustomEnterProfileZoneFunc(ignore_profile_zone_entry);
-    btSetCustomLeaveProfileZoneFunc(ignore_profile_zone_exit);
-  });
+  // Bullet's built-in profiler times some 20 zones of every step (a clock read and a tree
+  // walk each) for a report nothing here prints: its zones become no-ops, once per process.
+  static const bool profiler_off = [] {
+    btSetCustomEnterProfileZoneFunc([](const char*) {});
+    btSetCustomLeaveProfileZoneFunc([] {});
+    return true;
+  }();
+  static_cast<void>(profiler_off);
   bullet_ = std::make_unique<Bullet>();
   Bullet& b = *bullet_;
   b.world = std::make_unique<PatchFrictionWorld>(&b.dispatcher, &b.broadphase, &b.solver,
