@@ -3,14 +3,16 @@
 #include <memory>
 #include <vector>
 
+#include "tools/render_module.h"
+
 namespace wmr {
 
 RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
                                 FrameOutputs outputs, const std::atomic<bool>* stop) {
-  std::unique_ptr<FrameRecorder> recorder;
+  std::unique_ptr<FrameRecording> recorder;
   std::vector<RunObserver*> observers;
   if (outputs.frames || outputs.video) {
-    recorder = std::make_unique<FrameRecorder>(scenario, out, outputs);
+    recorder = make_frame_recording(scenario, out, outputs);
     observers.push_back(recorder.get());
   }
   RunOutcome outcome = execute_run(scenario, out, observers, stop);

@@ -3,15 +3,16 @@
 #include <atomic>
 #include <filesystem>
 
-#include "render/frame_recorder.h"
+#include "render/frame_recording.h"
 #include "sim/execution/run_execution.h"
 
 namespace wmr {
 
-/// execute_run() with a FrameRecorder watching when `outputs` asks for frames or a video
-/// (written into `out` beside log.csv), finished after the run: what `run` and `check`
-/// do for --frames and --video. Throws what execute_run and FrameRecorder throw
-/// (RenderError when the robot's meshes or the GL context cannot be had).
+/// execute_run() with the render module's recording (tools/render_module.h) watching when
+/// `outputs` asks for frames or a video (written into `out` beside log.csv), finished after
+/// the run: what `run` and `check` do for --frames and --video. Throws what execute_run
+/// and make_frame_recording throw (InputError for a missing module, RenderError when the
+/// robot's meshes or the GL context cannot be had).
 RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
                                 FrameOutputs outputs, const std::atomic<bool>* stop);
 

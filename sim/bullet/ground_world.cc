@@ -9,6 +9,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <LinearMath/btQuickprof.h>
 
 #include <algorithm>
 #include <cmath>
@@ -211,6 +212,14 @@ struct GroundWorld::Bullet {
 
 GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   validate(physics_);
+  // Bullet's built-in profiler times some 20 zones of every step (a clock read and a tree
+  // walk each) for a report nothing here prints: its zones become no-ops, once per process.
+  static const bool profiler_off = [] {
+    btSetCustomEnterProfileZoneFunc([](const char*) {});
+    btSetCustomLeaveProfileZoneFunc([] {});
+    return true;
+  }();
+  static_cast<void>(profiler_off);
   bullet_ = std::make_unique<Bullet>();
   Bullet& b = *bullet_;
   b.ground = make_ground(physics_, &b.heights);

@@ -28,3 +28,6 @@ add_dependencies(check_baseline_test wmrsim)
 wmr_add_test(report_browser_test report_browser_test.cc wmr::tools)
 target_include_directories(report_browser_test SYSTEM PRIVATE ${STB_IMAGE_INCLUDE_DIR})
 add_dependencies(report_browser_test wmrsim)
+# The render module: headless runs map no rendering library; frames keep their pixels.
+wmr_add_test(render_module_test render_module_test.cc wmr::render)
+add_dependencies(render_module_test wmrsim)
