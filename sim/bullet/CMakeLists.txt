@@ -17,4 +17,6 @@ add_library(wmr_bullet
 add_library(wmr::bullet ALIAS wmr_bullet)
 target_link_libraries(wmr_bullet
   PUBLIC wmr::plant wmr::io PkgConfig::URDFDOM PkgConfig::BULLET
+  # run: only its portable random draws (sim/run/portable_random.h), for the gusts
+  PRIVATE wmr::run
   PRIVATE PkgConfig::TINYXML2 PkgConfig::ASSIMP wmrsim_warnings)

@@ -1,7 +1,8 @@
 #include "sim/bullet/disturbance_schedule.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "sim/run/portable_random.h"
 
 namespace wmr {
 
@@ -13,14 +14,6 @@ DisturbanceSchedule::DisturbanceSchedule(std::vector<DisturbanceConfig> disturba
       values_(disturbances_.size(), {0.0, 0.0, 0.0}),
       gusts_(disturbances_.size(), {0.0, 0.0, 0.0}),
       started_(disturbances_.size(), false) {}
-
-double DisturbanceSchedule::standard_normal() {
-  // Box-Muller on two 53-bit uniforms; u1 in (0, 1] keeps the logarithm finite.
-  const double scale = 1.0 / 9007199254740992.0;  // 2^-53
-  const double u1 = (static_cast<double>(random_() >> 11) + 1.0) * scale;
-  const double u2 = static_cast<double>(random_() >> 11) * scale;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
 
 void DisturbanceSchedule::update(long step) {
   const double t = static_cast<double>(step) * dt_;
@@ -40,7 +33,7 @@ void DisturbanceSchedule::update(long step) {
     const double spread = std::sqrt(1.0 - keep * keep);
     for (std::size_t axis = 0; axis < 3; ++axis) {
       double& x = gusts_[i][axis];
-      const double n = standard_normal();
+      const double n = standard_normal(random_);
       x = started_[i] ? x * keep + d.stddev[axis] * spread * n : d.stddev[axis] * n;
     }
     started_[i] = true;

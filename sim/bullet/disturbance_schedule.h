@@ -17,9 +17,9 @@ namespace wmr {
 /// standard deviation s and correlation time T, advanced exactly per step:
 ///   x_{k+1} = x_k e^(-dt/T) + s sqrt(1 - e^(-2 dt/T)) n_k,   n_k ~ N(0, 1),
 /// started from its stationary distribution at `start`, so that its autocorrelation is
-/// s^2 e^(-|tau|/T) for any dt. The normals come from std::mt19937_64 (its output is fixed
-/// by the C++ standard) through Box-Muller, not std::normal_distribution (whose output
-/// differs between standard libraries): a seed gives the same gusts everywhere.
+/// s^2 e^(-|tau|/T) for any dt. The normals are sim/run/portable_random.h's (mt19937_64
+/// through Box-Muller, not std::normal_distribution, whose output differs between
+/// standard libraries): a seed gives the same gusts everywhere.
 class DisturbanceSchedule {
  public:
   /// REQUIRES: validated configs (start >= 0, duration > 0, correlation_time > 0,
@@ -34,8 +34,6 @@ class DisturbanceSchedule {
   const std::array<double, 3>& value(std::size_t i) const { return values_[i]; }
 
  private:
-  double standard_normal();
-
   std::vector<DisturbanceConfig> disturbances_;
   double dt_;
   std::mt19937_64 random_;

@@ -144,7 +144,7 @@ TEST_F(CheckCommand, ScenarioNamesNeverShareAnOutputFolder) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   std::set<std::string> folders;
   for (const auto& entry : std::filesystem::directory_iterator(dir_ / "o")) {
-    folders.insert(entry.path().filename().string());
+    if (entry.is_directory()) folders.insert(entry.path().filename().string());
   }
   EXPECT_EQ(folders, (std::set<std::string>{"x", "x_2", "x_2_2"}));
   EXPECT_NE(wmr::testing::slurp(dir_ / "o/x_2_2/summary.json").find("\"scenario\": \"x_2\""),

@@ -88,13 +88,13 @@ TEST_F(RenderModuleTest, FramesHoldTheReferencePixels) {
 }
 
 // The module's OutputError crosses into wmrsim (same type by name, RTLD_LOCAL or not)
-// and keeps its exit code and one-line message.
-TEST_F(RenderModuleTest, AnOutputErrorInsideTheModuleIsExitTwoWithItsMessage) {
+// and keeps its exit code (5: an output could not be written) and one-line message.
+TEST_F(RenderModuleTest, AnOutputErrorInsideTheModuleKeepsItsExitCodeAndMessage) {
   fs::create_directories(dir_ / "out");
   std::ofstream(dir_ / "out/frames") << "a file where the frames folder goes";
   const CommandResult run = wmrsim("run " + (kReference / "reference_frames.yaml").string() +
                                    " --quiet --frames --out out");
-  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.exit_code, 5);
   EXPECT_EQ(run.err,
             "wmrsim: error: out/frames: cannot create the output folder (Not a directory)\n");
 }

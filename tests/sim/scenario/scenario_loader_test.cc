@@ -259,13 +259,13 @@ TEST_F(ScenarioLoader, RefusesAbsurdWork) {
 
 TEST_F(ScenarioLoader, RefusesALogTooLargeToWrite) {
   // 3e5 s at 1 kHz is 3e8 steps (under the step guard), but one log row per step: about
-  // 3e8 rows x 43 values x 16 bytes = 192 GiB, over the 8 GiB guard. At the control rate
+  // 3e8 rows x 52 values x 16 bytes = 232 GiB, over the 8 GiB guard. At the control rate
   // (3e6 rows, 1.9 GiB) the same run is accepted.
   auto lines = base_lines();
   lines[3] = "duration: 3.0e5";
   lines.push_back("log: {rate: physics}");
   EXPECT_EQ(error_of(text(lines)),
-            "s.yaml:13:13: log.rate: the log would take about 192 GiB (300000002 rows), more than "
+            "s.yaml:13:13: log.rate: the log would take about 232 GiB (300000002 rows), more than "
             "8 GiB; pass --allow-huge to write it anyway (got physics)");
   ScenarioLoadOptions force;
   force.allow_huge_runs = true;
