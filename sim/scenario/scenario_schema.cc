@@ -227,6 +227,18 @@ std::vector<MetricExpectation> read_expect(const YAML::Node& node, const std::st
   return out;
 }
 
+/// A list of exactly `count` numbers, each > 0, into out[0..count).
+void read_positive_numbers(const YAML::Node& node, const std::string& path,
+                           const std::filesystem::path& file, std::size_t count, double* out) {
+  const std::vector<double> v = as_number_list(file, node, path, count);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!(v[i] > 0.0)) {
+      throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be > 0");
+    }
+    out[i] = v[i];
+  }
+}
+
 /// Each entry of a list of sections, read by `schema` into a new T.
 template <class T>
 std::vector<T> read_section_list(const YAML::Node& node, const std::string& path,
@@ -337,19 +349,11 @@ const StructSchema<TerrainConfig>& terrain_schema() {
                    "heightfield: a PNG whose grey level is height (black 0, white max_height; "
                    "top row north, i.e. largest y), relative to the scenario file"},
                   [](const YAML::Node&, const std::string&, const std::filesystem::path&, T&) {})
-          .custom({"size", "list of 2 numbers", "m", "required for a heightfield", "> 0",
-                   "heightfield: its extent along x and y", "", 2},
-                  [](const YAML::Node& node, const std::string& path,
-                     const std::filesystem::path& file, T& t) {
-                    const std::vector<double> v = as_number_list(file, node, path, 2);
-                    for (std::size_t i = 0; i < 2; ++i) {
-                      if (!(v[i] > 0.0)) {
-                        throw_at(file, node[i], path + "[" + std::to_string(i) + "]",
-                                 "must be > 0");
-                      }
-                      t.size[i] = v[i];
-                    }
-                  })
+          .custom(
+              {"size", "list of 2 numbers", "m", "required for a heightfield", "> 0",
+               "heightfield: its extent along x and y", "", 2},
+              [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
+                 T& t) { read_positive_numbers(node, path, file, 2, t.size.data()); })
           .number("max_height", &T::max_height, Bound::kPositive, "m",
                   "heightfield: the height of white (required for a heightfield)")
           .numbers<2>("centre", &T::centre, "m", "heightfield: the world point under its middle");
@@ -366,15 +370,7 @@ const StructSchema<ObstacleConfig>& obstacle_schema() {
               {"size", "list of 3 numbers", "m", "required", "> 0",
                "edge lengths along the box's own x, y, z", "", 3},
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
-                 O& o) {
-                const std::vector<double> v = as_number_list(file, node, path, 3);
-                for (std::size_t i = 0; i < 3; ++i) {
-                  if (!(v[i] > 0.0)) {
-                    throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be > 0");
-                  }
-                  o.size[i] = v[i];
-                }
-              },
+                 O& o) { read_positive_numbers(node, path, file, 3, o.size.data()); },
               true)
           .numbers<3>("position", &O::position, "m", "the box's centre in the world", true)
           .numbers<3>("rpy", &O::rpy, "rad", "roll, pitch, yaw of the box (URDF order)")
@@ -563,13 +559,7 @@ const StructSchema<UncertaintyConfig>& uncertainty_schema() {
   using U = UncertaintyConfig;
   const auto positive_pair = [](const YAML::Node& node, const std::string& path,
                                 const std::filesystem::path& file, U& u) {
-    const std::vector<double> v = as_number_list(file, node, path, 2);
-    for (std::size_t i = 0; i < 2; ++i) {
-      if (!(v[i] > 0.0)) {
-        throw_at(file, node[i], path + "[" + std::to_string(i) + "]", "must be > 0");
-      }
-      u.wheel_radius_scale[i] = v[i];
-    }
+    read_positive_numbers(node, path, file, 2, u.wheel_radius_scale.data());
   };
   static const auto schema =
       StructSchema<U>("uncertainty",

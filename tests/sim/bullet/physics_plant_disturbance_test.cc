@@ -1,7 +1,6 @@
 // Tests disturbance wrenches on the physics plant against Newton's laws: a lateral push
 // above the friction limit, a yaw torque, the body frame, a link's force, and the seeded
 // random force's statistics.
-#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,8 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using physics_test::kGravity;
+using physics_test::total_mass;
 
-const fs::path kRobots = fs::path(WMRSIM_SOURCE_DIR) / "robots";
+const fs::path& kRobots = physics_test::robots_folder();
 constexpr double kDt = 0.001;  // [s]
 
 /// robots/mini_diff_drive: 0.984 kg, r = 0.033 m; its ball caster is frictionless, so the
@@ -44,13 +44,6 @@ PhysicsPlantConfig mini_config(double mu, std::vector<DisturbanceConfig> disturb
   config.motors = motors_for(scenario);
   config.disturbances = std::move(disturbances);
   return config;
-}
-
-double total_mass(const PhysicsPlant& plant) {
-  const btMultiBody& body = plant.robot().body();
-  double mass = body.getBaseMass();
-  for (int i = 0; i < body.getNumLinks(); ++i) mass += body.getLinkMass(i);
-  return mass;
 }
 
 TEST(PhysicsPlantDisturbance, LateralPushAboveFrictionChangesLateralSpeedByTheExcessImpulse) {

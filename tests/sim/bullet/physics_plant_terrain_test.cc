@@ -1,7 +1,6 @@
 // Tests the physics plant on terrain against statics: the extra wheel torque a slope
 // demands, sliding on a slope steeper than atan(mu), the pose reported on a slope, a start
 // on a heightfield, and an obstacle that stops the robot.
-#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,8 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using physics_test::kGravity;
+using physics_test::total_mass;
 
-const fs::path kRobots = fs::path(WMRSIM_SOURCE_DIR) / "robots";
+const fs::path& kRobots = physics_test::robots_folder();
 constexpr double kDt = 0.001;  // [s]
 
 TerrainConfig slope(double angle, double uphill = 0.0) {
@@ -30,13 +30,6 @@ TerrainConfig slope(double angle, double uphill = 0.0) {
   terrain.angle = angle;
   terrain.uphill = uphill;
   return terrain;
-}
-
-double total_mass(const PhysicsPlant& plant) {
-  const btMultiBody& body = plant.robot().body();
-  double mass = body.getBaseMass();
-  for (int i = 0; i < body.getNumLinks(); ++i) mass += body.getLinkMass(i);
-  return mass;
 }
 
 /// The summed joint torque of both sides [N m], averaged over the last second of 4 s

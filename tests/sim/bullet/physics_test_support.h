@@ -2,7 +2,10 @@
 
 // Shared set-up for the physics plant tests: the paper robot as a PhysicsPlantConfig.
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "sim/bullet/physics_plant.h"
@@ -27,6 +30,20 @@ inline PhysicsPlantConfig paper_plant_config(double mu = 0.9) {
   config.physics.dt = 0.001;
   config.physics.ground_friction = mu;
   return config;
+}
+
+/// The shipped example robots (robots/).
+inline const std::filesystem::path& robots_folder() {
+  static const std::filesystem::path folder = std::filesystem::path(WMRSIM_SOURCE_DIR) / "robots";
+  return folder;
+}
+
+/// The built robot's whole mass [kg]: base and every link (payload included).
+inline double total_mass(const PhysicsPlant& plant) {
+  const btMultiBody& body = plant.robot().body();
+  double mass = body.getBaseMass();
+  for (int i = 0; i < body.getNumLinks(); ++i) mass += body.getLinkMass(i);
+  return mass;
 }
 
 /// Steps `plant` for `seconds` of simulated time.
