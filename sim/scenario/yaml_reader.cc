@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "sim/io/input_error.h"
@@ -82,6 +84,38 @@ void throw_at(const std::filesystem::path& file, const YAML::Node& node, const s
   throw InputError(located(file, node.Mark(), path, what, shown_value(node)));
 }
 
+namespace {
+
+/// Where a second document starts: a "---" after the first document's content (the first
+/// may open with one), or content after a "..." that ended it. Document markers stand at
+/// the start of a line, alone or before a space (YAML 1.2: never inside a scalar).
+std::optional<std::size_t> second_document_offset(const std::string& text) {
+  bool content = false, ended = false;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line(text.data() + start, end - start);
+    const auto marker = [&](std::string_view m) {
+      return line.substr(0, 3) == m &&
+             (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    };
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || line[first] == '#';
+    if (marker("---")) {
+      if (content || ended) return start;
+      content = line.find_first_not_of(" \t\r", 3) != std::string_view::npos;  // "--- {a: 1}"
+    } else if (marker("...")) {
+      ended = content;
+    } else if (!blank && line[0] != '%') {
+      if (ended) return start;
+      content = true;
+    }
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file) {
   if (const auto bad = first_invalid_utf8(text)) {
     char hex[8];
@@ -90,19 +124,19 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
     throw InputError(
         InputLocation{file, line, column, "yaml", "not valid UTF-8", std::string("byte ") + hex});
   }
-  std::vector<YAML::Node> documents;
+  if (const std::optional<std::size_t> second = second_document_offset(text)) {
+    const auto [line, column] = line_and_column_of(text, *second);
+    throw InputError(InputLocation{
+        file, line, column, "yaml", "a second YAML document; the file must hold one",
+        text.substr(*second, std::min<std::size_t>(text.find('\n', *second) - *second, 40))});
+  }
   try {
-    // Every document is parsed: a syntax error after a `---` is an error too.
-    documents = YAML::LoadAll(text);
+    // Not YAML::LoadAll: yaml-cpp 0.7's LoadAll never returns on a stray ',' at the start
+    // of a document (found by tools/fuzz); a second document is refused above instead.
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(located(file, e.mark, "yaml", e.msg));
   }
-  if (documents.size() > 1) {
-    throw InputError(located(file, documents[1].Mark(), "yaml",
-                             "a second YAML document; the file must hold one",
-                             std::to_string(documents.size()) + " documents"));
-  }
-  return documents.empty() ? YAML::Node() : documents.front();
 }
 
 YAML::Node parse_yaml_document(const std::string& text, const std::filesystem::path& file,

@@ -275,11 +275,18 @@ TEST_F(ScenarioLoader, RefusesALogTooLargeToWrite) {
 }
 
 TEST_F(ScenarioLoader, RefusesASecondDocument) {
-  // Extra documents were ignored, even one with a syntax error.
+  // Extra documents were ignored, even one with a syntax error. A leading "---" opens the
+  // one document; a stray ',' at a document's start (which made yaml-cpp's LoadAll loop
+  // forever) is a syntax error like any other.
   EXPECT_EQ(error_of(with_extra("---\nname: other")),
-            "s.yaml:14:1: yaml: a second YAML document; the file must hold one (got 2 documents)");
+            "s.yaml:13:1: yaml: a second YAML document; the file must hold one (got ---)");
   EXPECT_EQ(error_of(with_extra("---\n[unclosed")),
-            "s.yaml:15:1: yaml: end of sequence flow not found");
+            "s.yaml:13:1: yaml: a second YAML document; the file must hold one (got ---)");
+  EXPECT_EQ(error_of(with_extra("...\nname: other")),
+            "s.yaml:14:1: yaml: a second YAML document; the file must hold one (got name: other)");
+  EXPECT_NO_THROW(parse_scenario("---\n" + text(base_lines()), file_));
+  EXPECT_NO_THROW(parse_scenario(text(base_lines()) + "...\n# the end\n", file_));
+  EXPECT_THROW(parse_scenario(",\n" + text(base_lines()), file_), InputError);
 }
 
 TEST_F(ScenarioLoader, RefusesQuotedAndTaggedNumbersAndHexIntegers) {
