@@ -52,9 +52,9 @@ MotorConfig motors_for(const Scenario& scenario) {
 }
 
 PhysicsPlantConfig physics_plant_config(const Scenario& scenario) {
-  return {scenario.robot,        scenario.physics,          motors_for(scenario), scenario.payload,
-          scenario.initial_pose, scenario.initial_velocity, scenario.uncertainty,
-          scenario.disturbances, scenario.seed};
+  return {scenario.robot,       scenario.physics,      motors_for(scenario),
+          scenario.payload,     scenario.initial_pose, scenario.initial_velocity,
+          scenario.uncertainty, scenario.disturbances, scenario.seed};
 }
 
 std::unique_ptr<Plant> make_plant(const Scenario& scenario) {

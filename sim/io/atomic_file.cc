@@ -76,8 +76,7 @@ int own_descriptor(const fs::path& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(fs::path final_path)
-    : final_path_(resolve_final_links(final_path)) {
+AtomicFile::AtomicFile(fs::path final_path) : final_path_(resolve_final_links(final_path)) {
   struct stat st {};
   if (const int own = own_descriptor(final_path); own >= 0) {
     std::fflush(nullptr);  // what the process printed comes first
