@@ -391,6 +391,7 @@ void PhysicsPlant::Impl::apply_actuation() {
 }
 
 void PhysicsPlant::Impl::apply_disturbances() {
+  if (disturbed_bodies.empty()) return;  // no work in the stepping loop of an undisturbed run
   disturbances.update(step_count);
   btMultiBody& body = robot->body();
   const btMatrix3x3 sim_from_world = world_from_sim.getBasis().transpose();
