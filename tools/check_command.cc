@@ -243,8 +243,9 @@ int check(const CheckOptions& options) {
   try {
     files = expand_scenario_inputs(options.inputs);
     if (!options.junit.empty()) {
-      const fs::path folder = fs::absolute(fs::path(options.junit)).parent_path();
-      if (fs::is_directory(fs::path(options.junit)) || !fs::is_directory(folder)) {
+      std::error_code ec;
+      const fs::path folder = fs::absolute(fs::path(options.junit), ec).parent_path();
+      if (fs::is_directory(fs::path(options.junit), ec) || !fs::is_directory(folder, ec)) {
         throw InputError(options.junit + ": --junit needs a file in an existing folder");
       }
     }

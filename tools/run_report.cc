@@ -75,13 +75,14 @@ std::string run_report_markdown(const Scenario& scenario, const RunOutcome& outc
   }
 
   std::string plots;
+  std::error_code ec;
   for (const std::string& file : run_plot_names()) {
-    if (std::filesystem::is_regular_file(out / "plots" / file)) {
+    if (std::filesystem::is_regular_file(out / "plots" / file, ec)) {
       plots += "![" + caption(file) + "](plots/" + file + ")\n\n";
     }
   }
   if (!plots.empty()) md += "\n## Plots\n\n" + plots;
-  if (std::filesystem::is_regular_file(out / "video.mp4")) {
+  if (std::filesystem::is_regular_file(out / "video.mp4", ec)) {
     md += "\n## Video\n\n[video.mp4](video.mp4)\n";
   }
   return md;

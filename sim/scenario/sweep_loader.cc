@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <system_error>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -138,8 +139,13 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   sweep.name = as_plain_name(file, root.required("name"), "name");
   const YAML::Node base_node = root.required("base");
   sweep.base = file.parent_path() / as_string(file, base_node, "base");
-  if (!std::filesystem::is_regular_file(sweep.base)) {
-    throw_at(file, base_node, "base", "no such scenario file: " + sweep.base.string());
+  // The error_code overload: a path the OS rejects (ENAMETOOLONG, ELOOP) is bad input, not a throw.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sweep.base, ec)) {
+    throw_at(file, base_node, "base",
+             "no such scenario file: " + sweep.base.string() +
+                 (ec && ec != std::errc::no_such_file_or_directory ? " (" + ec.message() + ")"
+                                                                   : std::string()));
   }
   if (auto seed = root.optional("seed")) {
     const long long value = as_integer(file, *seed, "seed");

@@ -171,7 +171,8 @@ SweepManifest manifest_of(const Sweep& sweep) {
 
 std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / kManifestName;
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
   std::optional<SweepManifest> m = parse_manifest(read_text_file(path));
   if (!m) throw InputError(path.string() + ": not a wmrsim sweep manifest");
   return m;
@@ -180,7 +181,7 @@ std::optional<SweepManifest> read_manifest(const std::filesystem::path& dir) {
 void prepare_sweep_folder(const std::filesystem::path& dir, const SweepManifest& manifest) {
   std::error_code ec;
   std::filesystem::create_directories(dir / "runs", ec);
-  if (ec || !std::filesystem::is_directory(dir / "runs")) {
+  if (ec || !std::filesystem::is_directory(dir / "runs", ec)) {
     throw OutputError((dir / "runs").string() + ": cannot create the output folder" +
                       (ec ? " (" + ec.message() + ")" : std::string()));
   }

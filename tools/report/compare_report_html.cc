@@ -52,8 +52,9 @@ std::string compare_report_html(
           "from log.csv.</figcaption></figure>\n";
   if (with_plots) {
     body += "<h2>Plots</h2>\n<div class=\"plots\">\n";
+    std::error_code ec;
     for (const char* file : {"compare_trajectory.png", "compare_error.png"}) {
-      if (!std::filesystem::is_regular_file(out / "plots" / file)) continue;
+      if (!std::filesystem::is_regular_file(out / "plots" / file, ec)) continue;
       body += "<figure><a href=\"plots/" + std::string(file) +
               "\"><img loading=\"lazy\" src=\"plots/" + file + "\" alt=\"" + file +
               "\"></a><figcaption>" + file + "</figcaption></figure>\n";
