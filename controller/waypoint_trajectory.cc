@@ -63,9 +63,15 @@ WaypointTrajectory::WaypointTrajectory(const std::vector<Eigen::Vector2d>& point
       x_(chord_parameters(points, speed), coordinate(points, 0), SplineEnds::kNatural),
       y_(x_.knots(), coordinate(points, 1), SplineEnds::kNatural) {
   arc_at_point_.push_back(0.0);
+  arc_at_panel_.push_back(0.0);
   const std::vector<double>& s = x_.knots();
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    arc_at_point_.push_back(arc_at_point_.back() + arc_on_piece(i, s[i], s[i + 1]));
+    const double width = (s[i + 1] - s[i]) / kSubintervals;
+    for (int k = 0; k < kSubintervals; ++k) {
+      const double to = k + 1 == kSubintervals ? s[i + 1] : s[i] + (k + 1) * width;
+      arc_at_panel_.push_back(arc_at_panel_.back() + arc_on_piece(i, s[i] + k * width, to, 1));
+    }
+    arc_at_point_.push_back(arc_at_panel_.back());
   }
 }
 
@@ -75,10 +81,11 @@ WaypointTrajectory::Geometry WaypointTrajectory::geometry(std::size_t piece, dou
   return {{x.value, y.value}, {x.first, y.first}, {x.second, y.second}};
 }
 
-double WaypointTrajectory::arc_on_piece(std::size_t piece, double from, double to) const {
-  const double width = (to - from) / kSubintervals;
+double WaypointTrajectory::arc_on_piece(std::size_t piece, double from, double to,
+                                        int subintervals) const {
+  const double width = (to - from) / subintervals;
   double arc = 0.0;
-  for (int k = 0; k < kSubintervals; ++k) {
+  for (int k = 0; k < subintervals; ++k) {
     const double centre = from + (k + 0.5) * width;
     for (std::size_t q = 0; q < kNodes.size(); ++q) {
       arc += kWeights[q] * geometry(piece, centre + 0.5 * width * kNodes[q]).first.norm();
@@ -97,16 +104,32 @@ double WaypointTrajectory::parameter_at(double arc) const {
   // Newton on sigma(s) = arc, kept inside a bracket that bisection shrinks.
   double low = s[piece];
   double high = s[piece + 1];
+  const double piece_width = high - low;
   const double a0 = arc_at_point_[piece];
   const double a1 = arc_at_point_[piece + 1];
   double guess = low + (high - low) * (arc - a0) / (a1 - a0);
+  // sigma(guess): the table up to the panel that holds it, then the part of that panel.
+  const int panel = std::clamp(static_cast<int>((guess - low) / piece_width * kSubintervals), 0,
+                               kSubintervals - 1);
+  const double panel_start = low + panel * (piece_width / kSubintervals);  // as in the table
+  double arc_at_guess =
+      arc_at_panel_[piece * kSubintervals + panel] + arc_on_piece(piece, panel_start, guess, 1);
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const double residual = a0 + arc_on_piece(piece, s[piece], guess) - arc;
+    const double residual = arc_at_guess - arc;
     if (std::abs(residual) <= kArcTolerance) break;
     (residual > 0.0 ? high : low) = guess;
     const double slope = geometry(piece, guess).first.norm();
-    const double next = guess - residual / slope;
-    guess = slope > 0.0 && next > low && next < high ? next : 0.5 * (low + high);
+    const double proposed = guess - residual / slope;
+    const double next =
+        slope > 0.0 && proposed > low && proposed < high ? proposed : 0.5 * (low + high);
+    // sigma(next) from sigma(guess): the step's own arc, on subintervals no wider than
+    // those of a whole piece (a Newton step near the root is one Gauss-Legendre panel,
+    // not a fresh integral from the knot).
+    const int panels = std::clamp(
+        static_cast<int>(std::ceil(kSubintervals * std::abs(next - guess) / piece_width)), 1,
+        kSubintervals);
+    arc_at_guess += arc_on_piece(piece, guess, next, panels);
+    guess = next;
     if (high - low <= 1e-15 * std::max(1.0, high)) break;
   }
   return guess;

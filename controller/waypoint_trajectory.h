@@ -53,8 +53,9 @@ class WaypointTrajectory final : public ReferenceTrajectory {
   };
 
   Geometry geometry(std::size_t piece, double s) const;
-  /// integral of |P'| over [from, to] within one piece [m].
-  double arc_on_piece(std::size_t piece, double from, double to) const;
+  /// integral of |P'| over [from, to] within one piece [m], by Gauss-Legendre on
+  /// `subintervals` equal panels.
+  double arc_on_piece(std::size_t piece, double from, double to, int subintervals) const;
   /// The parameter s at which the arc length is `arc`, 0 < arc < length().
   double parameter_at(double arc) const;
 
@@ -62,6 +63,7 @@ class WaypointTrajectory final : public ReferenceTrajectory {
   CubicSpline x_;
   CubicSpline y_;
   std::vector<double> arc_at_point_;  // sigma(s_i) [m]
+  std::vector<double> arc_at_panel_;  // sigma at each of the kSubintervals panels' ends [m]
 };
 
 }  // namespace wmr

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <set>
 
 #include "sim/run/metrics.h"
@@ -58,8 +59,30 @@ std::vector<SectionDoc> scenario_schema() {
   return sections;
 }
 
+namespace {
+
+/// scenario_schema(), built once per thread and again only after a controller or trajectory
+/// type registers: a sweep checks every key path it sets against it, and building it
+/// allocates some thousand strings.
+const std::vector<SectionDoc>& current_scenario_schema() {
+  struct Built {
+    std::size_t trajectories{0};
+    std::size_t controllers{0};
+    std::vector<SectionDoc> sections;
+  };
+  thread_local std::optional<Built> built;
+  const std::size_t trajectories = trajectory_registry().entries().size();
+  const std::size_t controllers = controller_registry().entries().size();
+  if (!built || built->trajectories != trajectories || built->controllers != controllers) {
+    built = Built{trajectories, controllers, scenario_schema()};
+  }
+  return built->sections;
+}
+
+}  // namespace
+
 std::optional<KeyPathProblem> scenario_key_problem(const std::vector<std::string>& components) {
-  const std::vector<SectionDoc> sections = scenario_schema();
+  const std::vector<SectionDoc>& sections = current_scenario_schema();
   // The keys of a section path, over every variant of it.
   const auto keys_of = [&](const std::string& path) {
     std::vector<const KeyDoc*> keys;
