@@ -120,6 +120,64 @@ std::optional<double> draw(const Distribution& d, SplitMix64& rng) {
   return std::nullopt;
 }
 
+}  // namespace
+
+/// One axis of the grid: a key and its values, or (zip) several keys whose i-th values go
+/// together.
+struct SweepGridAxis {
+  std::vector<std::size_t> keys;
+  std::vector<std::vector<Override>> points;  // per point, one override per key
+};
+
+/// A Monte Carlo parameter.
+struct SweepRandomAxis {
+  std::size_t key;
+  Distribution distribution;
+  YAML::Node origin;
+  std::string where;
+};
+
+struct SweepDefinition {
+  std::filesystem::path file;  // the sweep file, for messages
+  YAML::Node base;             // the base scenario's document
+  std::vector<KeyPath> keys;   // never reallocated once filled (an Override points in)
+  std::vector<Override> fixed;
+  std::vector<SweepGridAxis> grid;
+  std::vector<SweepRandomAxis> random;
+};
+
+namespace {
+
+/// The overrides of `run` in the order they apply: set, grid, monte_carlo.
+std::vector<Override> run_overrides(const SweepDefinition& d, const SweepRun& run) {
+  std::vector<Override> applied = d.fixed;
+  for (std::size_t g = 0; g < d.grid.size(); ++g) {
+    const std::vector<Override>& point = d.grid[g].points[run.grid_point[g]];
+    applied.insert(applied.end(), point.begin(), point.end());
+  }
+  // A run's drawn values close its list of values, in the order of the axes.
+  const std::size_t first_drawn = run.values.size() - d.random.size();
+  for (std::size_t r = 0; r < d.random.size(); ++r) {
+    const std::string& drawn = run.values[first_drawn + r];
+    const SweepRandomAxis& axis = d.random[r];
+    applied.push_back({&d.keys[axis.key], YAML::Node(drawn), axis.origin,
+                       axis.where + " (run " + std::to_string(run.index) + " drew " + drawn + ")",
+                       drawn});
+  }
+  return applied;
+}
+
+/// The base scenario with `applied` put in and `seed` set to the run's seed, as YAML.
+std::string run_scenario_text(const SweepDefinition& d, const SweepRun& run,
+                              const std::vector<Override>& applied) {
+  YAML::Node document = YAML::Clone(d.base);
+  for (const Override& o : applied) apply(d.file, document, o);
+  document["seed"] = run.seed;
+  YAML::Emitter emitter;
+  emitter << document;
+  return emitter.c_str();
+}
+
 std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
   for (const char c : text) {
     hash ^= static_cast<unsigned char>(c);
@@ -153,23 +211,12 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     sweep.seed = static_cast<std::uint64_t>(value);
   }
 
-  // Key paths live in a list that never reallocates after this block (Override points in).
-  std::vector<KeyPath> keys;
-  std::vector<Override> fixed;
-  // One axis of the grid: a key and its values, or (zip) several keys whose i-th
-  // values go together.
-  struct GridAxis {
-    std::vector<std::size_t> keys;
-    std::vector<std::vector<Override>> points;  // per point, one override per key
-  };
-  std::vector<GridAxis> grid;
-  struct RandomAxis {
-    std::size_t key;
-    Distribution distribution;
-    YAML::Node origin;
-    std::string where;
-  };
-  std::vector<RandomAxis> random;
+  const auto definition = std::make_shared<SweepDefinition>();
+  definition->file = file;
+  std::vector<KeyPath>& keys = definition->keys;
+  std::vector<Override>& fixed = definition->fixed;
+  std::vector<SweepGridAxis>& grid = definition->grid;
+  std::vector<SweepRandomAxis>& random = definition->random;
   std::uint64_t samples = 1;
 
   struct PendingKey {
@@ -224,7 +271,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   std::uint64_t grid_points = 1;
   std::function<void(const YAML::Node&, bool)> add_axis = [&](const YAML::Node& map_node,
                                                               bool zipped) {
-    GridAxis axis;
+    SweepGridAxis axis;
     for (const auto& entry : map_node) {
       if (!zipped && entry.first.Scalar() == "zip") {
         add_axis(entry.second, true);
@@ -254,7 +301,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
                    "the grid has more than " + std::to_string(kMaxRuns) + " points");
         }
         grid.push_back(std::move(axis));
-        axis = GridAxis{};
+        axis = SweepGridAxis{};
       }
     }
     if (zipped) {
@@ -277,8 +324,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   }
   // A key swept twice would make its column ambiguous.
   std::vector<std::size_t> swept;
-  for (const GridAxis& axis : grid) swept.insert(swept.end(), axis.keys.begin(), axis.keys.end());
-  for (const RandomAxis& axis : random) swept.push_back(axis.key);
+  for (const SweepGridAxis& axis : grid)
+    swept.insert(swept.end(), axis.keys.begin(), axis.keys.end());
+  for (const SweepRandomAxis& axis : random) swept.push_back(axis.key);
   for (std::size_t i = 0; i < swept.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (keys[swept[i]].dotted == keys[swept[j]].dotted) {
@@ -296,13 +344,20 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   }
 
   const std::string base_text = read_text_file(sweep.base);
-  const YAML::Node base_document = parse_yaml(base_text, sweep.base);
-  if (!base_document.IsMap()) {
+  definition->base = parse_yaml(base_text, sweep.base);
+  if (!definition->base.IsMap()) {
     throw_at(file, base_node, "base", "the base scenario is not a map of scenario keys");
   }
+  sweep.definition = definition;
 
+  // A run's scenario is a function of the base's text, the fixed overrides, its values and
+  // its seed: those are hashed rather than every run's scenario text.
   std::uint64_t fingerprint = 0xcbf29ce484222325ULL;
   for (const std::string& p : sweep.parameters) fingerprint = fnv1a(fingerprint, p);
+  fingerprint = fnv1a(fingerprint, base_text);
+  for (const Override& o : fixed) {
+    fingerprint = fnv1a(fnv1a(fingerprint, o.key->dotted), flow_text(o.value));
+  }
   const std::uint64_t total = grid_points * samples;
   sweep.runs.reserve(total);
   std::set<std::pair<std::size_t, std::size_t>> validated_points;  // (axis, point)
@@ -314,73 +369,62 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     SweepRun run;
     run.index = index;
     run.seed = run_seed(sweep.seed, index);
-    std::vector<Override> applied = fixed;
     // Row-major: the last grid key varies fastest.
     std::uint64_t point = index / samples;
-    std::vector<std::size_t> choice(grid.size());
+    run.grid_point.resize(grid.size());
     for (std::size_t g = grid.size(); g-- > 0;) {
-      choice[g] = point % grid[g].points.size();
+      run.grid_point[g] = static_cast<std::uint32_t>(point % grid[g].points.size());
       point /= grid[g].points.size();
     }
     for (std::size_t g = 0; g < grid.size(); ++g) {
-      for (const Override& o : grid[g].points[choice[g]]) {
-        applied.push_back(o);
-        run.values.push_back(o.shown);
-      }
+      for (const Override& o : grid[g].points[run.grid_point[g]]) run.values.push_back(o.shown);
     }
     // A stream of its own, apart from the scenario's seed use (encoder faults).
     SplitMix64 rng(mix64(run.seed ^ 0x6d6f6e7465636172ULL));
-    for (const RandomAxis& axis : random) {
+    for (const SweepRandomAxis& axis : random) {
       const std::optional<double> value = draw(axis.distribution, rng);
       if (!value) {
         throw_at(file, axis.origin, axis.where,
                  "run " + std::to_string(index) + ": min/max reject nearly every draw");
       }
-      const std::string drawn = shortest_text(*value);
-      applied.push_back({&keys[axis.key], YAML::Node(drawn), axis.origin,
-                         axis.where + " (run " + std::to_string(index) + " drew " + drawn + ")",
-                         drawn});
-      run.values.push_back(drawn);
+      run.values.push_back(shortest_text(*value));
     }
 
-    YAML::Node document_copy = YAML::Clone(base_document);
-    for (const Override& o : applied) apply(file, document_copy, o);
-    document_copy["seed"] = run.seed;
-    YAML::Emitter emitter;
-    emitter << document_copy;
-    const std::string scenario_text = emitter.c_str();
     // A grid value is one override; a Monte Carlo axis, whatever it drew, is one too.
     bool brings_new_override = index == 0;
     for (std::size_t g = 0; g < grid.size(); ++g) {
-      brings_new_override = validated_points.insert({g, choice[g]}).second || brings_new_override;
+      brings_new_override =
+          validated_points.insert({g, run.grid_point[g]}).second || brings_new_override;
     }
     Scenario scenario;  // validated here, dropped at the end of the iteration
-    try {
-      if (options.validate_every_run || brings_new_override) {
-        scenario = parse_scenario(scenario_text, sweep.base, load_options);
-      }
-    } catch (const InputError& e) {
-      // The base scenario's error, placed at the override that caused it when one did.
-      const std::optional<InputLocation>& where = e.location();
-      if (where && !where->key_path.empty()) {
-        for (auto o = applied.rbegin(); o != applied.rend(); ++o) {
-          if (!key_path_covers(o->key->loader_path, where->key_path)) continue;
-          throw error_at(
-              file, o->origin,
-              o->where +
-                  (where->key_path == o->key->loader_path ? std::string() : ": " + where->key_path),
-              where->message, where->value);
+    if (options.validate_every_run || brings_new_override) {
+      const std::vector<Override> applied = run_overrides(*definition, run);
+      try {
+        scenario =
+            parse_scenario(run_scenario_text(*definition, run, applied), sweep.base, load_options);
+      } catch (const InputError& e) {
+        // The base scenario's error, placed at the override that caused it when one did.
+        const std::optional<InputLocation>& where = e.location();
+        if (where && !where->key_path.empty()) {
+          for (auto o = applied.rbegin(); o != applied.rend(); ++o) {
+            if (!key_path_covers(o->key->loader_path, where->key_path)) continue;
+            throw error_at(
+                file, o->origin,
+                o->where + (where->key_path == o->key->loader_path ? std::string()
+                                                                   : ": " + where->key_path),
+                where->message, where->value);
+          }
         }
+        std::string shown;
+        for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
+          shown += (p == 0 ? "" : ", ") + sweep.parameters[p] + "=" + run.values[p];
+        }
+        throw error_at(file, base_node, "base",
+                       "run " + std::to_string(index) + " (" + shown +
+                           "): " + (where ? InputError::unplaced(*where) : std::string(e.what())));
       }
-      std::string shown;
-      for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
-        shown += (p == 0 ? "" : ", ") + sweep.parameters[p] + "=" + run.values[p];
-      }
-      throw error_at(file, base_node, "base",
-                     "run " + std::to_string(index) + " (" + shown +
-                         "): " + (where ? InputError::unplaced(*where) : std::string(e.what())));
     }
-    fingerprint = fnv1a(fingerprint, scenario_text);
+    fingerprint = fnv1a(fingerprint, std::to_string(run.seed));
     for (const std::string& v : run.values) fingerprint = fnv1a(fingerprint, v);
     // A path read from a file is part of the run too: a resumed sweep whose samples
     // changed must not mix old rows with new ones.
@@ -399,7 +443,6 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
         fingerprint = fnv1a(fingerprint, read_text_file(mesh.file));
       }
     }
-    run.scenario_text = scenario_text;
     sweep.runs.push_back(std::move(run));
   }
   sweep.fingerprint = fingerprint;
@@ -409,7 +452,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
 Scenario run_scenario(const Sweep& sweep, const SweepRun& run) {
   ScenarioLoadOptions options;
   options.robot_cache = sweep.robots.get();
-  return parse_scenario(run.scenario_text, sweep.base, options);
+  const SweepDefinition& definition = *sweep.definition;
+  return parse_scenario(run_scenario_text(definition, run, run_overrides(definition, run)),
+                        sweep.base, options);
 }
 
 Sweep load_sweep(const std::filesystem::path& file) {

@@ -21,9 +21,9 @@ namespace wmr {
 /// grid, monte_carlo, then `seed` is set to the run seed.
 Sweep load_sweep(const std::filesystem::path& file);
 
-/// The scenario of one run of `sweep`, built from its validated text (robots from the
-/// sweep's cache): built when the run runs, so that a sweep of many runs of a large base
-/// holds one scenario at a time, not one per run.
+/// The scenario of one run of `sweep`, built from the base document and the run's
+/// overrides (robots from the sweep's cache) when the run runs: a sweep of many runs of a
+/// large base holds the base once and each run's values, never a scenario per run.
 Scenario run_scenario(const Sweep& sweep, const SweepRun& run);
 
 /// How much of a sweep parse_sweep validates.
@@ -31,7 +31,8 @@ struct SweepLoadOptions {
   // true: every run's scenario is built and validated (what `wmrsim sweep` needs).
   // false: only runs that bring a grid value not validated before (each Monte Carlo
   // axis counts as one value), so that validation costs the distinct overrides, not
-  // the runs; the other runs' `scenario` is left empty. For fuzzing the loader at depth.
+  // the runs; the other runs are built only by run_scenario(). For fuzzing the loader at
+  // depth.
   bool validate_every_run{true};
 };
 
