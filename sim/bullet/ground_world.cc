@@ -199,9 +199,21 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y) {
   return friction;
 }
 
+/// Pools sized for one robot on a few ground bodies. Bullet's default of 4096 manifolds and
+/// 4096 collision algorithms is several MB cleared at every start (3 % of a 60 s run);
+/// past a pool's end Bullet allocates from the heap, with the same results.
+namespace {
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+}  // namespace
+
 // Members in construction order; destroyed in reverse (the world before what it uses).
 struct GroundWorld::Bullet {
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{small_pools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
