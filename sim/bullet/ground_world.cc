@@ -4,6 +4,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -25,13 +26,17 @@ constexpr double kGravity = 9.81;          // [m/s^2]
 constexpr double kMaxSlope = 1.2;          // [rad]: ~69 degrees, beyond any wheeled robot's grip
 constexpr double kPlaneBelowField = 1e-3;  // [m]: so the plane never touches the field itself
 
-/// A static body of the ground: the plane or slope, the heightfield, an obstacle.
+/// A static body of the ground: the plane or slope, the heightfield, or every obstacle
+/// together (one compound: the turning frame then moves one body a step, not one per box,
+/// and contact queries go through the compound's tree of boxes).
 struct GroundBody {
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btRigidBody> body;
   btTransform world_pose;          // where it lies in the world
   bool turns_with_frame{true};     // false for the level plane z = 0, the same in any turned frame
   std::optional<double> friction;  // its own coefficient; unset: the patch map's
+  std::vector<std::unique_ptr<btCollisionShape>> children;  // a compound's boxes
+  std::vector<std::optional<double>> child_friction;        // per box, as `friction`
 };
 
 /// The multibody world with one hook: ground contact friction set per point just
@@ -62,9 +67,15 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
         btManifoldPoint& point = manifold->getContactPoint(p);
         const btVector3 on_ground = world_from_sim_ * (ground_is_a ? point.getPositionWorldOnA()
                                                                    : point.getPositionWorldOnB());
+        // A compound's point names the child it touched (Bullet's shape identifiers).
+        const int child = ground_is_a ? point.m_index0 : point.m_index1;
+        const std::optional<double>& own =
+            child >= 0 && static_cast<std::size_t>(child) < ground.child_friction.size()
+                ? ground.child_friction[static_cast<std::size_t>(child)]
+                : ground.friction;
         point.m_combinedFriction =
             other->getFriction() *
-            ground.friction.value_or(ground_friction_at(*physics_, on_ground.x(), on_ground.y()));
+            own.value_or(ground_friction_at(*physics_, on_ground.x(), on_ground.y()));
       }
     }
     btMultiBodyDynamicsWorld::solveConstraints(solver_info);
@@ -132,7 +143,8 @@ btTransform from_rpy(const std::array<double, 3>& rpy, const std::array<double, 
   return btTransform(rotation, btVector3(position[0], position[1], position[2]));
 }
 
-/// The ground's bodies: the terrain, then the obstacles in the order given.
+/// The ground's bodies: the terrain, then every obstacle in one compound (boxes in the order
+/// given).
 std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<double>* heights) {
   std::vector<GroundBody> ground;
   const TerrainConfig& terrain = physics.terrain;
@@ -170,10 +182,19 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
       break;
     }
   }
-  for (const ObstacleConfig& box : physics.obstacles) {
-    ground.push_back(
-        {std::make_unique<btBoxShape>(btVector3(box.size[0], box.size[1], box.size[2]) * 0.5),
-         nullptr, from_rpy(box.rpy, box.position), true, box.friction});
+  if (!physics.obstacles.empty()) {
+    GroundBody boxes;
+    auto compound =
+        std::make_unique<btCompoundShape>(true, static_cast<int>(physics.obstacles.size()));
+    for (const ObstacleConfig& box : physics.obstacles) {
+      boxes.children.push_back(
+          std::make_unique<btBoxShape>(btVector3(box.size[0], box.size[1], box.size[2]) * 0.5));
+      compound->addChildShape(from_rpy(box.rpy, box.position), boxes.children.back().get());
+      boxes.child_friction.push_back(box.friction);
+    }
+    boxes.shape = std::move(compound);
+    boxes.world_pose = btTransform::getIdentity();
+    ground.push_back(std::move(boxes));
   }
   for (GroundBody& g : ground) {
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, g.shape.get());

@@ -181,5 +181,39 @@ TEST(PhysicsPlantTerrain, AWallStopsTheRobot) {
   EXPECT_GT(plant.state().pose.x, 0.3);  // it did drive up to the wall
 }
 
+TEST(PhysicsPlantTerrain, EachObstacleGivesItsOwnFriction) {
+  // All obstacles form one compound body: a contact must take the friction of the box it
+  // touches. The robot stands on a slab 1 mm above the plane (the second box; the first,
+  // far away, has mu 0.9) whose mu is 0.05. Traction is at most mu m g, so from rest the
+  // robot covers at most mu g t^2 / 2 = 0.061 m in 0.5 s whatever its wheels do; with the
+  // first box's mu it would cover over 0.15 m.
+  ObstacleConfig far_box;
+  far_box.size = {0.5, 0.5, 0.5};
+  far_box.position = {20.0, 20.0, 0.25};
+  far_box.friction = 0.9;
+  ObstacleConfig slab;
+  slab.size = {20.0, 20.0, 0.01};
+  slab.position = {0.0, 0.0, -0.004};
+  slab.friction = 0.05;
+  PhysicsPlantConfig config = physics_test::paper_plant_config(0.9);
+  config.physics.obstacles = {far_box, slab};
+  PhysicsPlant plant(config);
+  physics_test::run_for(plant, 0.3);  // settle onto the slab
+  const double x0 = plant.state().pose.x;
+  const double setpoint = 0.5 / config.robot.wheel_radius;
+  plant.set_wheel_speed_setpoints({setpoint, setpoint});
+  physics_test::run_for(plant, 0.5);
+  EXPECT_LT(plant.state().pose.x - x0, 0.5 * 0.05 * 9.81 * 0.25 + 0.005);
+  EXPECT_GT(plant.state().pose.x - x0, 0.005);  // it did move: the slab is not stuck
+
+  config.physics.obstacles[1].friction = 0.9;
+  PhysicsPlant grippy(config);
+  physics_test::run_for(grippy, 0.3);
+  const double g0 = grippy.state().pose.x;
+  grippy.set_wheel_speed_setpoints({setpoint, setpoint});
+  physics_test::run_for(grippy, 0.5);
+  EXPECT_GT(grippy.state().pose.x - g0, 0.15);
+}
+
 }  // namespace
 }  // namespace wmr
