@@ -9,6 +9,11 @@
 
 namespace wmr {
 
+/// The farthest a ground body reaches from the origin, and its largest dimension [m]: a
+/// 10 km world, far past any test track, short of where Bullet's contact tolerances (1e-3 m
+/// and below) are lost to round-off.
+inline constexpr double kMaxGroundExtent = 1e4;
+
 /// Heights on a regular grid, row 0 at the grid's minimum y, column 0 at its minimum x.
 struct HeightGrid {
   std::size_t columns{0};      // samples along x, >= 2

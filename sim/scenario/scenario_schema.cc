@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario_schema.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -227,6 +228,18 @@ std::vector<MetricExpectation> read_expect(const YAML::Node& node, const std::st
   return out;
 }
 
+/// Each of values[0..count) of the list at `node` within kMaxGroundExtent in magnitude.
+void check_ground_extent(const std::filesystem::path& file, const YAML::Node& node,
+                         const std::string& path, const double* values, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!(std::abs(values[i]) <= kMaxGroundExtent)) {
+      const bool listed = node.IsSequence() && i < node.size();
+      throw_at(file, listed ? node[i] : node, listed ? path + "[" + std::to_string(i) + "]" : path,
+               "must be within " + readable_text(kMaxGroundExtent) + " m");
+    }
+  }
+}
+
 /// A list of exactly `count` numbers, each > 0, into out[0..count).
 void read_positive_numbers(const YAML::Node& node, const std::string& path,
                            const std::filesystem::path& file, std::size_t count, double* out) {
@@ -285,6 +298,11 @@ void read_terrain(const YAML::Node& node, const std::string& path,
   }
   if (terrain.type != Type::kHeightfield) return;
   for (const char* key : {"file", "size", "max_height"}) require(key);
+  check_ground_extent(file, node["size"], path + ".size", terrain.size.data(), 2);
+  check_ground_extent(file, node["max_height"], path + ".max_height", &terrain.max_height, 1);
+  if (node["centre"]) {
+    check_ground_extent(file, node["centre"], path + ".centre", terrain.centre.data(), 2);
+  }
   const YAML::Node file_node = node["file"];
   terrain.file = file.parent_path() / as_string(file, file_node, path + ".file");
   try {
@@ -350,13 +368,14 @@ const StructSchema<TerrainConfig>& terrain_schema() {
                    "top row north, i.e. largest y), relative to the scenario file"},
                   [](const YAML::Node&, const std::string&, const std::filesystem::path&, T&) {})
           .custom(
-              {"size", "list of 2 numbers", "m", "required for a heightfield", "> 0",
+              {"size", "list of 2 numbers", "m", "required for a heightfield", "> 0, at most 1e4",
                "heightfield: its extent along x and y", "", 2},
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
                  T& t) { read_positive_numbers(node, path, file, 2, t.size.data()); })
           .number("max_height", &T::max_height, Bound::kPositive, "m",
-                  "heightfield: the height of white (required for a heightfield)")
-          .numbers<2>("centre", &T::centre, "m", "heightfield: the world point under its middle");
+                  "heightfield: the height of white, at most 1e4 (required for a heightfield)")
+          .numbers<2>("centre", &T::centre, "m",
+                      "heightfield: the world point under its middle, within 1e4 of the origin");
   return schema;
 }
 
@@ -367,12 +386,13 @@ const StructSchema<ObstacleConfig>& obstacle_schema() {
                       "a static box on the ground: a step, a bump, or a ramp when pitched "
                       "(physics mode)")
           .custom(
-              {"size", "list of 3 numbers", "m", "required", "> 0",
+              {"size", "list of 3 numbers", "m", "required", "> 0, at most 1e4",
                "edge lengths along the box's own x, y, z", "", 3},
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
                  O& o) { read_positive_numbers(node, path, file, 3, o.size.data()); },
               true)
-          .numbers<3>("position", &O::position, "m", "the box's centre in the world", true)
+          .numbers<3>("position", &O::position, "m",
+                      "the box's centre in the world, within 1e4 of the origin", true)
           .numbers<3>("rpy", &O::rpy, "rad", "roll, pitch, yaw of the box (URDF order)")
           .optional_number("friction", &O::friction, Bound::kNonNegative, "-",
                            "its Coulomb coefficient; none: the ground's (patches included)");
@@ -713,6 +733,14 @@ const StructSchema<Scenario>& scenario_root_schema() {
                   [](const YAML::Node& node, const std::string& path,
                      const std::filesystem::path& file, Scenario& s) {
                     s.physics.obstacles = read_section_list(node, path, file, obstacle_schema());
+                    for (std::size_t i = 0; i < s.physics.obstacles.size(); ++i) {
+                      const ObstacleConfig& box = s.physics.obstacles[i];
+                      const std::string entry = path + "[" + std::to_string(i) + "]";
+                      check_ground_extent(file, node[i]["size"], entry + ".size", box.size.data(),
+                                          3);
+                      check_ground_extent(file, node[i]["position"], entry + ".position",
+                                          box.position.data(), 3);
+                    }
                   })
           .custom(section_key("disturbances", "disturbances[]",
                               "forces and torques on the robot over time", "list of maps", "none"),

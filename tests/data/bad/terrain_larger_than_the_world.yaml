@@ -1,0 +1,12 @@
+name: bad
+robot: ../../../robots/paper_wmr/paper_wmr.urdf
+mode: physics
+duration: 5.0
+physics: {dt: 0.001}
+trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}
+initial_pose: [0.0, -0.5, 0.0]
+controller:
+  type: improved_smc
+  period: 0.1
+  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
+terrain: {type: heightfield, file: ../../../scenarios/terrain/bumps.png, size: [1e300, 20.0], max_height: 0.05}
