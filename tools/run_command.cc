@@ -82,8 +82,10 @@ int run(const RunOptions& options) {
     }
     if (!options.quiet) print_report(scenario, outcome, out);
     if (outcome.result.status == RunStatus::kDiverged) {
-      std::fprintf(stderr, "wmrsim: error: %s: diverged at %s\n", options.scenario.string().c_str(),
-                   outcome.result.reason.c_str());
+      // "diverged at step N (t = ...): why", or a reason of the whole run as it stands.
+      const std::string& reason = outcome.result.reason;
+      std::fprintf(stderr, "wmrsim: error: %s: %s%s\n", options.scenario.string().c_str(),
+                   reason.starts_with("step ") ? "diverged at " : "", reason.c_str());
     }
     int code = exit_code_for(outcome.result.status);
     if (options.plots && outcome.result.status != RunStatus::kInterrupted) {

@@ -10,6 +10,7 @@
 #include "sim/io/log_writer.h"
 #include "sim/io/output_folder.h"
 #include "sim/run/metrics_observer.h"
+#include "sim/run/path_progress.h"
 
 namespace wmr {
 
@@ -48,7 +49,8 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   const auto started = std::chrono::steady_clock::now();
   std::optional<LogWriter> log;
   MetricsObserver metrics(scenario.metrics.settling_tolerance);
-  std::vector<RunObserver*> observers{&metrics};
+  PathProgressObserver progress(scenario.metrics.settling_tolerance);
+  std::vector<RunObserver*> observers{&metrics, &progress};
   if (writes) observers.push_back(&log.emplace(out / "log.csv", scenario.log.rate));
   observers.insert(observers.end(), extra_observers.begin(), extra_observers.end());
 
@@ -63,6 +65,13 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
       outcome.result.reason = "metric " + std::string(name) + " is not finite (" +
                               (std::isnan(value) ? "NaN" : "overflow") + ")";
       break;
+    }
+  }
+  // A robot that never followed its path gives figures of no tracking at all: never ok.
+  if (outcome.result.status == RunStatus::kOk) {
+    if (std::optional<std::string> problem = progress.problem()) {
+      outcome.result.status = RunStatus::kDiverged;
+      outcome.result.reason = std::move(*problem);
     }
   }
   outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);

@@ -8,8 +8,9 @@ add_library(wmr_run
   metrics.cc
   metrics_observer.cc
   odometry_estimator.cc
+  path_progress.cc
   portable_random.cc
   simulation.cc
   step_record.cc)
 add_library(wmr::run ALIAS wmr_run)
-target_link_libraries(wmr_run PUBLIC wmr::plant PRIVATE wmrsim_warnings)
+target_link_libraries(wmr_run PUBLIC wmr::plant PRIVATE wmr::io wmrsim_warnings)
