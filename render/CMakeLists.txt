@@ -21,7 +21,8 @@ add_library(wmr_render
   texture_image.cc
   triangle_mesh.cc
   video_encoder.cc
-  view_scale.cc)
+  view_scale.cc
+  world_shapes.cc)
 add_library(wmr::render ALIAS wmr_render)
 target_include_directories(wmr_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_render PUBLIC cxx_std_20)

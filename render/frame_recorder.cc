@@ -49,6 +49,9 @@ FrameState frame_state(const StepRecord& record) {
                                     record.reference().pose.y - plant.pose.y);
   state.v = plant.v;
   state.w = plant.w;
+  state.z = plant.z;
+  state.roll = plant.roll;
+  state.pitch = plant.pitch;
   return state;
 }
 

@@ -148,10 +148,19 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
 
 std::vector<Eigen::Isometry3d> RobotVisuals::link_poses(const Pose2& pose, double wheel_angle_l,
                                                         double wheel_angle_r) const {
+  return link_poses(Eigen::Vector3d(pose.x, pose.y, 0.0),
+                    Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                    wheel_angle_l, wheel_angle_r);
+}
+
+std::vector<Eigen::Isometry3d> RobotVisuals::link_poses(const Eigen::Vector3d& axle_ground,
+                                                        const Eigen::Matrix3d& attitude,
+                                                        double wheel_angle_l,
+                                                        double wheel_angle_r) const {
   std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.linear() = Eigen::AngleAxisd(pose.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  base.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0) - base.linear() * axle_centre_;
+  base.linear() = attitude;
+  base.translation() = axle_ground - base.linear() * axle_centre_;
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const LinkNode& node = links_[i];
     if (node.parent < 0) {

@@ -46,6 +46,11 @@ class RobotVisuals {
   /// are at `wheel_angle_l`, `wheel_angle_r` [rad]; every other joint at 0.
   std::vector<Eigen::Isometry3d> link_poses(const Pose2& pose, double wheel_angle_l,
                                             double wheel_angle_r) const;
+  /// The same with the axle centre's ground point at `axle_ground` and the root link turned
+  /// by `attitude` (yaw, pitch, roll): the robot on a slope, a bump or an obstacle.
+  std::vector<Eigen::Isometry3d> link_poses(const Eigen::Vector3d& axle_ground,
+                                            const Eigen::Matrix3d& attitude, double wheel_angle_l,
+                                            double wheel_angle_r) const;
 
   double base_height() const { return base_height_; }  // base_link above the ground [m]
 

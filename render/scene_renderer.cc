@@ -140,6 +140,9 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<Offscreen
     part_textures_.push_back(texture);
   }
   marker_list_ = compile_mesh(make_sphere_mesh(view_.marker_radius(), 16, 8));
+  world_ = world_shapes(scenario.physics);
+  if (world_.obstacles.corner_count() > 0) obstacle_list_ = compile_mesh(world_.obstacles);
+  if (world_.surface.corner_count() > 0) surface_list_ = compile_mesh(world_.surface);
 
   // Ground layers, back to front: plane, patches, grid, reference path.
   const double x0 = std::floor(path_bounds_.x_min) - 10, x1 = std::ceil(path_bounds_.x_max) + 10;
@@ -234,8 +237,24 @@ void SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
   glLightfv(GL_LIGHT0, GL_POSITION, key_direction);
   glLightfv(GL_LIGHT1, GL_POSITION, fill_direction);
 
-  // The ground and everything on it, painted in order (no depth fighting at z = 0).
-  glDisable(GL_DEPTH_TEST);
+  // A heightfield first, lit and pushed back a little in depth: the level ground's layers
+  // then show where it is flat and hide where it rises.
+  if (surface_list_ != 0) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    glEnable(GL_LIGHTING);
+    gl_colour(SceneColours::kGround);
+    glCallList(surface_list_);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+  // The ground and everything on it, painted in order (no depth fighting at z = 0), draped
+  // over a slope.
+  glPushMatrix();
+  glMultMatrixd(world_.drape.data());
+  if (surface_list_ == 0) glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glEnable(GL_BLEND);
   glEnable(GL_LINE_SMOOTH);
@@ -263,9 +282,22 @@ void SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
   glTranslated(state.reference.x, state.reference.y, view_.marker_height());
   glCallList(marker_list_);
   glPopMatrix();
+  glPopMatrix();  // the drape
+  if (obstacle_list_ != 0) {
+    gl_colour(SceneColours::kObstacle);
+    glCallList(obstacle_list_);
+  }
 
+  // On shaped ground the robot stands as the physics left it: its height, pitch and roll.
   const std::vector<Eigen::Isometry3d> links =
-      robot_.link_poses(state.pose, state.wheel_angle_l, state.wheel_angle_r);
+      world_.shaped
+          ? robot_.link_poses(Eigen::Vector3d(state.pose.x, state.pose.y, state.z),
+                              (Eigen::AngleAxisd(state.pose.theta, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(state.pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(state.roll, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix(),
+                              state.wheel_angle_l, state.wheel_angle_r)
+          : robot_.link_poses(state.pose, state.wheel_angle_l, state.wheel_angle_r);
   for (std::size_t i = 0; i < robot_.parts().size(); ++i) {
     const VisualPart& part = robot_.parts()[i];
     const Eigen::Matrix4d pose =

@@ -12,6 +12,7 @@
 #include "render/robot_visuals.h"
 #include "render/text_painter.h"
 #include "render/view_scale.h"
+#include "render/world_shapes.h"
 #include "sim/scenario/scenario.h"
 
 namespace wmr {
@@ -26,6 +27,9 @@ struct FrameState {
   double position_error{0.0};  // |reference - ground truth| [m]
   double v{0.0};               // true forward velocity [m/s]
   double w{0.0};               // true yaw rate [rad/s]
+  double z{0.0};               // height of the axle centre's ground point [m]
+  double roll{0.0};            // of the root link (PlantState) [rad]
+  double pitch{0.0};
 };
 
 /// The colours of the world, shared by the scene, its legend and the tests.
@@ -36,6 +40,7 @@ struct SceneColours {
   static constexpr Rgb8 kGround{217, 217, 212};
   static constexpr Rgb8 kGrid{150, 150, 150};  // 1 m lines
   static constexpr Rgb8 kSky{236, 241, 247};
+  static constexpr Rgb8 kObstacle{176, 150, 118};  // obstacle boxes, lit
 };
 
 /// Colour of a friction patch of coefficient `mu`: icy blue at 0 through to brown
@@ -95,6 +100,9 @@ class SceneRenderer {
   std::vector<unsigned> part_textures_;  // its GL texture, 0 when untextured
   unsigned ground_list_{0};              // ground, patches, grid and reference path
   unsigned marker_list_{0};              // the reference-point marker at the origin
+  WorldShapes world_;                    // terrain and obstacles as drawn
+  unsigned obstacle_list_{0};            // every obstacle box (0: none)
+  unsigned surface_list_{0};             // a heightfield's surface (0: none)
   RgbImage image_;                       // render()'s own image
 };
 
