@@ -112,8 +112,8 @@ double WaypointTrajectory::parameter_at(double arc) const {
   const int panel = std::clamp(static_cast<int>((guess - low) / piece_width * kSubintervals), 0,
                                kSubintervals - 1);
   const double panel_start = low + panel * (piece_width / kSubintervals);  // as in the table
-  double arc_at_guess =
-      arc_at_panel_[piece * kSubintervals + panel] + arc_on_piece(piece, panel_start, guess, 1);
+  double arc_at_guess = arc_at_panel_[piece * kSubintervals + static_cast<std::size_t>(panel)] +
+                        arc_on_piece(piece, panel_start, guess, 1);
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double residual = arc_at_guess - arc;
     if (std::abs(residual) <= kArcTolerance) break;

@@ -150,14 +150,24 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
   const TerrainConfig& terrain = physics.terrain;
   switch (terrain.type) {
     case TerrainConfig::Type::kFlat:
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
-                        btTransform::getIdentity(), false, std::nullopt});
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                        nullptr,
+                        btTransform::getIdentity(),
+                        false,
+                        std::nullopt,
+                        {},
+                        {}});
       break;
     case TerrainConfig::Type::kSlope: {
       // The plane z = 0 tilted about the horizontal axis across the uphill heading.
       const btVector3 across(-std::sin(terrain.uphill), std::cos(terrain.uphill), 0.0);
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
-                        btTransform(btQuaternion(across, -terrain.angle)), true, std::nullopt});
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                        nullptr,
+                        btTransform(btQuaternion(across, -terrain.angle)),
+                        true,
+                        std::nullopt,
+                        {},
+                        {}});
       break;
     }
     case TerrainConfig::Type::kHeightfield: {
@@ -172,13 +182,22 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
                                        terrain.size[1] / static_cast<double>(grid.rows - 1), 1.0));
       // Bullet centres the shape on its bounding box: the middle of the height range.
       const btVector3 centre(terrain.centre[0], terrain.centre[1], 0.5 * (min_height + max_height));
-      ground.push_back({std::move(shape), nullptr, btTransform(btQuaternion::getIdentity(), centre),
-                        true, std::nullopt});
+      ground.push_back({std::move(shape),
+                        nullptr,
+                        btTransform(btQuaternion::getIdentity(), centre),
+                        true,
+                        std::nullopt,
+                        {},
+                        {}});
       // Beyond the heightfield's edges the ground goes on as a plane just below its zero.
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), nullptr,
+      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                        nullptr,
                         btTransform(btQuaternion::getIdentity(),
                                     btVector3(0, 0, std::min(0.0, min_height) - kPlaneBelowField)),
-                        false, std::nullopt});
+                        false,
+                        std::nullopt,
+                        {},
+                        {}});
       break;
     }
   }
