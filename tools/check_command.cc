@@ -31,6 +31,10 @@ namespace wmr {
 namespace {
 
 namespace fs = std::filesystem;
+// The largest --fail-on-regression or --same-within: a stated range (CLI11 would print
+// the largest double, 309 digits), far past any change a metric can show.
+constexpr double kMaxPercent = 1e6;
+
 using Outcome = JunitTestCase::Outcome;
 
 struct CheckOptions {
@@ -394,12 +398,12 @@ void add_check_command(CLI::App& app, int& exit_code) {
                   "Exit 1 when a metric is worse than the baseline's by more than PCT percent, "
                   "even when every threshold passes (needs --baseline)")
       ->type_name("PCT")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, kMaxPercent));
   cmd->add_option("--same-within", options->same_within,
                   "Relative change in percent that still counts as the same (changes within "
                   "each metric's absolute floor always do)")
       ->type_name("PCT")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0.0, kMaxPercent))
       ->capture_default_str();
   cmd->final_callback([options, &exit_code] { exit_code = check(*options); });
 }

@@ -122,6 +122,20 @@ TEST_F(CheckCommand, AllPassingExitsZero) {
       << r.out;
 }
 
+TEST_F(CheckCommand, APercentOutOfRangeSaysTheRange) {
+  circle_scenario("ok.yaml", 3.0, "{rms_position_error_m: {max: 1.0}}");
+  for (const char* option : {"--fail-on-regression", "--same-within"}) {
+    const auto r = wmrsim(std::string("check ok.yaml --out o ") + option + " -5");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(
+        r.err.find(std::string(option) + ": Value -5 not in range 0.000000 to 1000000.000000"),
+        std::string::npos)
+        << r.err;
+    EXPECT_LT(r.err.size(), 200u) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "o"));
+  }
+}
+
 TEST_F(CheckCommand, FolderWithoutScenariosIsBadInputAndWritesNothing) {
   std::filesystem::create_directories(dir_ / "empty");
   const auto r = wmrsim("check empty --junit junit.xml --out o");
