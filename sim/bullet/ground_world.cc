@@ -32,12 +32,21 @@ constexpr double kPlaneBelowField = 1e-3;  // [m]: so the plane never touches th
 struct GroundBody {
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btRigidBody> body;
-  btTransform world_pose;          // where it lies in the world
-  bool turns_with_frame{true};     // false for the level plane z = 0, the same in any turned frame
-  std::optional<double> friction;  // its own coefficient; unset: the patch map's
+  btTransform world_pose{btTransform::getIdentity()};  // where it lies in the world
+  bool turns_with_frame{true};  // false for the level plane z = 0, the same in any turned frame
   std::vector<std::unique_ptr<btCollisionShape>> children;  // a compound's boxes
-  std::vector<std::optional<double>> child_friction;        // per box, as `friction`
+  std::vector<std::optional<double>> child_friction;  // per box: its own; unset: the patch map's
 };
+
+/// A ground body of one shape (the terrain's), whose friction is the patch map's.
+GroundBody terrain_body(std::unique_ptr<btCollisionShape> shape, const btTransform& world_pose,
+                        bool turns_with_frame) {
+  GroundBody g;
+  g.shape = std::move(shape);
+  g.world_pose = world_pose;
+  g.turns_with_frame = turns_with_frame;
+  return g;
+}
 
 /// The multibody world with one hook: ground contact friction set per point just
 /// before the constraint solver reads it (solveConstraints runs after collision
@@ -69,10 +78,10 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
                                                                    : point.getPositionWorldOnB());
         // A compound's point names the child it touched (Bullet's shape identifiers).
         const int child = ground_is_a ? point.m_index0 : point.m_index1;
-        const std::optional<double>& own =
+        const std::optional<double> own =
             child >= 0 && static_cast<std::size_t>(child) < ground.child_friction.size()
                 ? ground.child_friction[static_cast<std::size_t>(child)]
-                : ground.friction;
+                : std::nullopt;
         point.m_combinedFriction =
             other->getFriction() *
             own.value_or(ground_friction_at(*physics_, on_ground.x(), on_ground.y()));
@@ -150,24 +159,14 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
   const TerrainConfig& terrain = physics.terrain;
   switch (terrain.type) {
     case TerrainConfig::Type::kFlat:
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
-                        nullptr,
-                        btTransform::getIdentity(),
-                        false,
-                        std::nullopt,
-                        {},
-                        {}});
+      ground.push_back(terrain_body(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                                    btTransform::getIdentity(), false));
       break;
     case TerrainConfig::Type::kSlope: {
       // The plane z = 0 tilted about the horizontal axis across the uphill heading.
       const btVector3 across(-std::sin(terrain.uphill), std::cos(terrain.uphill), 0.0);
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
-                        nullptr,
-                        btTransform(btQuaternion(across, -terrain.angle)),
-                        true,
-                        std::nullopt,
-                        {},
-                        {}});
+      ground.push_back(terrain_body(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                                    btTransform(btQuaternion(across, -terrain.angle)), true));
       break;
     }
     case TerrainConfig::Type::kHeightfield: {
@@ -182,22 +181,14 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
                                        terrain.size[1] / static_cast<double>(grid.rows - 1), 1.0));
       // Bullet centres the shape on its bounding box: the middle of the height range.
       const btVector3 centre(terrain.centre[0], terrain.centre[1], 0.5 * (min_height + max_height));
-      ground.push_back({std::move(shape),
-                        nullptr,
-                        btTransform(btQuaternion::getIdentity(), centre),
-                        true,
-                        std::nullopt,
-                        {},
-                        {}});
+      ground.push_back(
+          terrain_body(std::move(shape), btTransform(btQuaternion::getIdentity(), centre), true));
       // Beyond the heightfield's edges the ground goes on as a plane just below its zero.
-      ground.push_back({std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
-                        nullptr,
-                        btTransform(btQuaternion::getIdentity(),
-                                    btVector3(0, 0, std::min(0.0, min_height) - kPlaneBelowField)),
-                        false,
-                        std::nullopt,
-                        {},
-                        {}});
+      ground.push_back(
+          terrain_body(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0),
+                       btTransform(btQuaternion::getIdentity(),
+                                   btVector3(0, 0, std::min(0.0, min_height) - kPlaneBelowField)),
+                       false));
       break;
     }
   }
@@ -212,7 +203,6 @@ std::vector<GroundBody> make_ground(const PhysicsConfig& physics, std::vector<do
       boxes.child_friction.push_back(box.friction);
     }
     boxes.shape = std::move(compound);
-    boxes.world_pose = btTransform::getIdentity();
     ground.push_back(std::move(boxes));
   }
   for (GroundBody& g : ground) {
@@ -239,16 +229,18 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y) {
   return friction;
 }
 
+namespace {
+
 /// Pools sized for one robot on a few ground bodies. Bullet's default of 4096 manifolds and
 /// 4096 collision algorithms is several MB cleared at every start (3 % of a 60 s run);
 /// past a pool's end Bullet allocates from the heap, with the same results.
-namespace {
 btDefaultCollisionConstructionInfo small_pools() {
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = 64;
   info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
   return info;
 }
+
 }  // namespace
 
 // Members in construction order; destroyed in reverse (the world before what it uses).

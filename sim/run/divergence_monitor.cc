@@ -29,12 +29,14 @@ const char* first_non_finite(const PlantState& s) {
 
 /// "flips between +330 and -306" when the speeds differ in sign, else
 /// "alternates between 17 and 23".
-void describe_chatter(std::ostream& out, const char* wheel, double before, double after) {
+std::string chatter_text(const char* wheel, double before, double after) {
   const bool flips = before * after < 0.0;
+  std::ostringstream out;
   out << wheel << " wheel speed chatters: " << (flips ? "flips" : "alternates") << " between "
       << std::setprecision(4) << (flips ? std::showpos : std::noshowpos) << before << " and "
       << after << std::noshowpos
       << " rad/s step to step (an unstable motor loop; lower physics.dt or the motor gains)";
+  return out.str();
 }
 
 }  // namespace
@@ -63,34 +65,25 @@ DivergenceMonitor::DivergenceMonitor(double dt) : dt_(dt) {}
 
 std::optional<std::string> DivergenceMonitor::check(const PlantState& state, long step) {
   // The message is built only for a step that diverged: this runs every physics step.
-  const auto why = [&] {
+  const auto diverged = [&](const auto&... what) {
     std::ostringstream text;
     text << "step " << step << " (t = " << static_cast<double>(step) * dt_ << " s): ";
-    return text;
+    (text << ... << what);
+    return std::optional<std::string>(text.str());
   };
-  if (const char* name = first_non_finite(state)) {
-    std::ostringstream text = why();
-    text << name << " is not finite";
-    return text.str();
-  }
+  if (const char* name = first_non_finite(state)) return diverged(name, " is not finite");
   if (state.tilt > kMaxTilt) {
-    std::ostringstream text = why();
-    text << "tilt " << state.tilt * 180.0 / 3.141592653589793 << " deg exceeds 45 deg";
-    return text.str();
+    return diverged("tilt ", state.tilt * 180.0 / 3.141592653589793, " deg exceeds 45 deg");
   }
   const bool chatter_l = chatter_l_.update(state.wheel_w_l);
   const bool chatter_r = chatter_r_.update(state.wheel_w_r);
   if (chatter_l || chatter_r) {
     const ChatterTracker& wheel = chatter_l ? chatter_l_ : chatter_r_;
-    std::ostringstream text = why();
-    describe_chatter(text, chatter_l ? "left" : "right", wheel.before, wheel.speed);
-    return text.str();
+    return diverged(chatter_text(chatter_l ? "left" : "right", wheel.before, wheel.speed));
   }
   airborne_steps_ = (!state.contact_l && !state.contact_r) ? airborne_steps_ + 1 : 0;
   if (static_cast<double>(airborne_steps_) * dt_ >= kMaxAirborneTime) {
-    std::ostringstream text = why();
-    text << "both drive wheels off the ground for " << kMaxAirborneTime << " s";
-    return text.str();
+    return diverged("both drive wheels off the ground for ", kMaxAirborneTime, " s");
   }
   return std::nullopt;
 }
