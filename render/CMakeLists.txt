@@ -3,6 +3,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+# libdeflate compresses the frames (png_writer.cc); libpng reads PNGs back for tests and tools.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 # stb_image (Debian libstb-dev), header-only: texture_image.cc compiles its decoder.
 find_path(STB_IMAGE_INCLUDE_DIR stb/stb_image.h REQUIRED)
@@ -30,7 +32,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(wmr_render
   PUBLIC wmr::sim
   PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::FREETYPE PkgConfig::FONTCONFIG
-          PkgConfig::LIBPNG PkgConfig::FFMPEG Threads::Threads wmrsim_warnings)
+          PkgConfig::LIBPNG PkgConfig::LIBDEFLATE PkgConfig::FFMPEG Threads::Threads wmrsim_warnings)
 
 # The render module, wmrsim-render.so (render/frame_recording.h): everything above and
 # the libraries it needs, loaded by `wmrsim` with dlopen only when a run asks for frames

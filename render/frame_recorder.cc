@@ -1,21 +1,22 @@
 #include "render/frame_recorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
 
 #include "render/frame_schedule.h"
 #include "render/png_writer.h"
-#include "render/video_encoder.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/output_folder.h"
 
 namespace wmr {
 namespace {
 
-// Frames waiting at each hand-over: enough to absorb a slow frame, few enough that a
-// 640x480 run holds a handful of images.
-constexpr std::size_t kMaxQueuedJobs = 4;
+// Frames waiting at each hand-over: jobs (a few hundred bytes each) enough for the run to
+// go on while the scene loads, images enough to absorb a slow frame and few enough that
+// a 640x480 run holds a handful.
+constexpr std::size_t kMaxQueuedJobs = 512;
 constexpr std::size_t kMaxQueuedImages = 3;
 
 std::string frame_name(long index) {
@@ -55,41 +56,59 @@ FrameState frame_state(const StepRecord& record) {
   return state;
 }
 
-struct FrameRecorder::Outputs {
-  std::unique_ptr<VideoEncoder> video;
-  bool started{false};
-  long index{0};
-};
-
 FrameRecorder::FrameRecorder(const Scenario& scenario, std::filesystem::path out,
                              FrameOutputs outputs)
     : scenario_(scenario),
       out_(std::move(out)),
       outputs_(outputs),
-      frames_expected_(frame_count(scenario.duration, scenario.render.fps)),
-      renderer_(std::make_unique<SceneRenderer>(
-          scenario, make_offscreen_gl_context(scenario.render.width, scenario.render.height))),
-      files_(std::make_unique<Outputs>()) {
-  renderer_->context().release();
+      frames_expected_(frame_count(scenario.duration, scenario.render.fps)) {
+  // Each output opens on its own thread (x264 starts its threads) while the render
+  // thread loads the scene and the run begins: errors surface at the next step.
+  for (Sink which : {Sink::kPng, Sink::kVideo}) {
+    if (wanted(which)) sink(which).thread = std::thread([this, which] { sink_loop(which); });
+  }
   render_thread_ = std::thread([this] { render_loop(); });
-  encode_thread_ = std::thread([this] { encode_loop(); });
 }
 
-FrameRecorder::~FrameRecorder() {
+FrameRecorder::~FrameRecorder() { stop_threads(); }
+
+void FrameRecorder::stop_threads() {
   {
     std::lock_guard lock(mutex_);
     aborting_ = true;
     jobs_.clear();
-    images_.clear();
+    for (SinkQueue& queue : sinks_) queue.images.clear();
   }
   changed_.notify_all();
+  join_threads();
+}
+
+void FrameRecorder::join_threads() {
   if (render_thread_.joinable()) render_thread_.join();
-  if (encode_thread_.joinable()) encode_thread_.join();
+  for (SinkQueue& queue : sinks_) {
+    if (queue.thread.joinable()) queue.thread.join();
+  }
+}
+
+FrameRecorder::SinkQueue& FrameRecorder::sink(Sink which) {
+  return sinks_[static_cast<std::size_t>(which)];
+}
+
+const FrameRecorder::SinkQueue& FrameRecorder::sink(Sink which) const {
+  return sinks_[static_cast<std::size_t>(which)];
+}
+
+bool FrameRecorder::wanted(Sink which) const {
+  return which == Sink::kPng ? outputs_.frames : outputs_.video;
 }
 
 long FrameRecorder::frames_written() const {
   std::lock_guard lock(mutex_);
-  return written_;
+  long written = frames_expected_;
+  for (Sink which : {Sink::kPng, Sink::kVideo}) {
+    if (wanted(which)) written = std::min(written, sink(which).done);
+  }
+  return written;
 }
 
 void FrameRecorder::record_failure() {
@@ -136,15 +155,15 @@ void FrameRecorder::finish() {
     closing_ = true;
   }
   changed_.notify_all();
-  if (render_thread_.joinable()) render_thread_.join();
-  if (encode_thread_.joinable()) encode_thread_.join();
+  join_threads();
   rethrow_failure();
-  if (files_->video) files_->video->finish();
+  if (video_) video_->finish();
 }
 
 void FrameRecorder::render_loop() {
   try {
-    renderer_->context().make_current();
+    renderer_ = std::make_unique<SceneRenderer>(
+        scenario_, make_offscreen_gl_context(scenario_.render.width, scenario_.render.height));
     // The render thread owns these; each job brings the points added since the last.
     GroundTrail truth;
     GroundTrail odometry;
@@ -173,10 +192,14 @@ void FrameRecorder::render_loop() {
       renderer_->render(job.state, truth, odometry, image);
       {
         std::unique_lock lock(mutex_);
-        changed_.wait(
-            lock, [this] { return images_.size() < kMaxQueuedImages || aborting_ || failure_; });
+        changed_.wait(lock, [this] { return !sinks_full() || aborting_ || failure_; });
         if (aborting_ || failure_) break;
-        images_.push_back(std::move(image));
+        // Shared by the sinks; created and dropped under the lock only, so that its use
+        // count tells the last sink done with it.
+        auto shared = std::make_shared<RgbImage>(std::move(image));
+        for (Sink which : {Sink::kPng, Sink::kVideo}) {
+          if (wanted(which)) sink(which).images.push_back(shared);
+        }
       }
       changed_.notify_all();
     }
@@ -191,24 +214,45 @@ void FrameRecorder::render_loop() {
   changed_.notify_all();
 }
 
-void FrameRecorder::encode_loop() {
+bool FrameRecorder::sinks_full() const {
+  for (Sink which : {Sink::kPng, Sink::kVideo}) {
+    if (wanted(which) && sink(which).images.size() >= kMaxQueuedImages) return true;
+  }
+  return false;
+}
+
+void FrameRecorder::sink_loop(Sink which) {
   try {
+    SinkQueue& queue = sink(which);
+    if (which == Sink::kVideo) {
+      create_output_folder(out_);
+      video_ = std::make_unique<VideoEncoder>(out_ / "video.mp4", scenario_.render.width,
+                                              scenario_.render.height, scenario_.render.fps);
+    }
     for (;;) {
-      RgbImage image;
+      std::shared_ptr<RgbImage> image;
+      long index = 0;
       {
         std::unique_lock lock(mutex_);
-        changed_.wait(
-            lock, [this] { return !images_.empty() || rendering_done_ || aborting_ || failure_; });
-        if (aborting_ || failure_ || images_.empty()) break;
-        image = std::move(images_.front());
-        images_.pop_front();
+        changed_.wait(lock, [&] {
+          return !queue.images.empty() || rendering_done_ || aborting_ || failure_;
+        });
+        if (aborting_ || failure_ || queue.images.empty()) break;
+        image = std::move(queue.images.front());
+        queue.images.pop_front();
+        index = queue.done;
       }
       changed_.notify_all();  // room for the render thread
-      encode(image);
+      if (which == Sink::kPng) {
+        write_png(*image, index);
+      } else {
+        video_->add_frame(*image);
+      }
       {
         std::lock_guard lock(mutex_);
-        ++written_;
-        spares_.push_back(std::move(image));
+        ++queue.done;
+        if (image.use_count() == 1) spares_.push_back(std::move(*image));  // the last sink
+        image.reset();
       }
       changed_.notify_all();
     }
@@ -217,23 +261,12 @@ void FrameRecorder::encode_loop() {
   }
 }
 
-void FrameRecorder::encode(const RgbImage& image) {
-  Outputs& files = *files_;
-  if (!files.started) {
-    create_output_folder(out_);
-    if (outputs_.frames) {
-      create_output_folder(out_ / "frames");
-      remove_numbered_frames(out_ / "frames");
-    }
-    if (outputs_.video) {
-      files.video = std::make_unique<VideoEncoder>(out_ / "video.mp4", scenario_.render.width,
-                                                   scenario_.render.height, scenario_.render.fps);
-    }
-    files.started = true;
+void FrameRecorder::write_png(const RgbImage& image, long index) {
+  if (index == 0) {
+    create_output_folder(out_ / "frames");
+    remove_numbered_frames(out_ / "frames");
   }
-  if (outputs_.frames) write_png_atomically(out_ / "frames" / frame_name(files.index), image);
-  if (files.video) files.video->add_frame(image);
-  ++files.index;
+  write_png_atomically(out_ / "frames" / frame_name(index), image);
 }
 
 }  // namespace wmr

@@ -13,6 +13,7 @@
 #include "render/ground_trail.h"
 #include "render/rgb_image.h"
 #include "render/scene_renderer.h"
+#include "render/video_encoder.h"
 #include "sim/run/simulation.h"
 #include "sim/scenario/scenario.h"
 
@@ -26,20 +27,23 @@ FrameState frame_state(const StepRecord& record);
 /// (render/frame_schedule.h: frame k shows step round(k / fps / dt), frames cover
 /// [0, duration)) and writes PNG frames and/or an MP4 video, each file atomically.
 ///
-/// Three threads overlap: the loop thread only records trails and copies a small state
-/// per frame; a render thread draws each frame into an image from a small pool; an
-/// encode thread writes the PNG and feeds the video encoder, then hands the image back.
-/// At most a few frames wait at each hand-over (a producer blocks when its consumer
-/// falls behind), so memory stays bounded whatever the run's length.
+/// The work overlaps on up to four threads: the loop thread only records trails and
+/// copies a small state per frame (a job); a render thread draws each frame into an image from a
+/// small pool; a PNG thread writes the frames and a video thread feeds the encoder (opened
+/// as the recorder starts, while the scene is still loading), each image going back to
+/// the pool when both are done with it. A bounded number of frames waits at each
+/// hand-over (a producer blocks when a consumer falls behind: 512 jobs of a few hundred
+/// bytes, 3 images), so memory stays bounded whatever the run's length.
 /// Old numbered frames in OUT/frames are removed when the first frame is written.
 ///
 /// Usage: construct, pass to execute_run() as an extra observer, then call finish().
 /// A run that stops early (interrupted, diverged) keeps the frames taken so far.
 class FrameRecorder final : public FrameRecording {
  public:
-  /// Loads the robot's visual meshes and creates the GL context (on the calling
-  /// thread, so that errors surface before the run). Nothing is written until the
-  /// first frame. Throws RenderError (bad mesh, no GL, no font).
+  /// Starts the threads; the render thread loads the robot's visual meshes and creates
+  /// the GL context while the run begins, and a failure there (InputError: a bad mesh;
+  /// RenderError: no GL, no font) is rethrown by the next on_step() or by finish().
+  /// Nothing is written under a final name until the first frame.
   FrameRecorder(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs);
   /// Stops the threads; a video not finished is removed (its temporary only).
   ~FrameRecorder() override;
@@ -63,9 +67,22 @@ class FrameRecorder final : public FrameRecording {
     std::vector<float> truth;  // trail points (x, y) added since the previous job [m]
     std::vector<float> odometry;
   };
+  /// One output of the frames: PNG files or the video, with its queue and thread.
+  enum class Sink { kPng, kVideo };
+  struct SinkQueue {
+    std::deque<std::shared_ptr<RgbImage>> images;  // from the render thread, in frame order
+    long done{0};                                  // images this sink has written
+    std::thread thread;
+  };
+  SinkQueue& sink(Sink which);
+  const SinkQueue& sink(Sink which) const;
+  bool wanted(Sink which) const;
   void render_loop();
-  void encode_loop();
-  void encode(const RgbImage& image);
+  void sink_loop(Sink which);
+  void write_png(const RgbImage& image, long index);
+  bool sinks_full() const;  // a wanted sink's queue is full; REQUIRES: mutex_ held
+  void stop_threads();      // drops what waits and joins every thread
+  void join_threads();
   void record_failure();
   void rethrow_failure();
 
@@ -79,22 +96,19 @@ class FrameRecorder final : public FrameRecording {
   std::size_t truth_sent_{0};  // floats of each trail already sent
   std::size_t odometry_sent_{0};
 
-  std::unique_ptr<SceneRenderer> renderer_;  // render thread only, after construction
-  struct Outputs;
-  std::unique_ptr<Outputs> files_;  // encode thread only: video, frame index
+  std::unique_ptr<SceneRenderer> renderer_;  // render thread only
+  std::unique_ptr<VideoEncoder> video_;      // video thread only
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> jobs_;          // loop -> render thread
-  std::deque<RgbImage> images_;   // render -> encode thread, in frame order
-  std::vector<RgbImage> spares_;  // images the encode thread is done with
+  SinkQueue sinks_[2];            // by Sink; a sink not asked for gets no thread
+  std::vector<RgbImage> spares_;  // images every sink is done with
   bool closing_{false};           // no more jobs will come (finish)
   bool rendering_done_{false};    // the render thread has queued its last image
   bool aborting_{false};          // the destructor runs: drop what waits
-  long written_{0};
   std::exception_ptr failure_;
   std::thread render_thread_;
-  std::thread encode_thread_;
 };
 
 }  // namespace wmr

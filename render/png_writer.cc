@@ -1,9 +1,12 @@
 #include "render/png_writer.h"
 
+#include <libdeflate.h>
 #include <png.h>
 
-#include <csetjmp>
+#include <cstdint>
 #include <cstring>
+#include <memory>
+#include <vector>
 
 #include "render/render_error.h"
 #include "sim/io/atomic_file.h"
@@ -11,62 +14,95 @@
 namespace wmr {
 namespace {
 
-// zlib level 1 with the Sub filter alone (each byte minus the one three bytes left):
-// a frame's flat colours and smooth shading become runs of zeros that level 1 packs
-// nearly as tight as libpng's default, at a fraction of the time of its adaptive
-// filter choice, which tries all five filters on every row.
-constexpr int kCompressionLevel = 1;
-constexpr int kFilters = PNG_FILTER_SUB;
+// The Sub filter alone (each byte minus the one three bytes left) turns a frame's flat
+// colours and smooth shading into runs of zeros; libdeflate's level 2 packs them about
+// 10 % tighter than zlib's level 1 in two thirds of its time, and nothing spends time on
+// an adaptive filter choice (libpng's default tries all five filters on every row).
+constexpr int kCompressionLevel = 2;
+constexpr unsigned char kFilterSub = 1;
 
-void append_to_string(png_structp png, png_bytep data, png_size_t length) {
-  static_cast<std::string*>(png_get_io_ptr(png))
-      ->append(reinterpret_cast<const char*>(data), length);
+void append_u32(std::string& out, std::uint32_t value) {
+  const unsigned char bytes[4] = {
+      static_cast<unsigned char>(value >> 24), static_cast<unsigned char>(value >> 16),
+      static_cast<unsigned char>(value >> 8), static_cast<unsigned char>(value)};
+  out.append(reinterpret_cast<const char*>(bytes), 4);
 }
 
-void flush_nothing(png_structp) {}
-
-[[noreturn]] void throw_png_error(png_structp png, png_const_charp message) {
-  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
-  png_longjmp(png, 1);
+// A chunk (PNG, ISO/IEC 15948 5.3): length, type, data, CRC-32 of type and data. The data
+// is already in `out` after an 8-byte gap left for the length and type.
+void close_chunk(std::string& out, std::size_t chunk_start, const char (&type)[5]) {
+  const std::size_t length = out.size() - chunk_start - 8;
+  std::string header;
+  append_u32(header, static_cast<std::uint32_t>(length));
+  header.append(type, 4);
+  out.replace(chunk_start, 8, header);
+  const std::uint32_t crc = libdeflate_crc32(0, out.data() + chunk_start + 4, length + 4);
+  append_u32(out, crc);
 }
 
-void ignore_png_warning(png_structp, png_const_charp) {}
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
 
 }  // namespace
 
-std::string encode_png(const RgbImage& image) {
-  std::string error;
-  std::string bytes;
-  bytes.reserve(image.pixels.size() / 4);
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, throw_png_error, ignore_png_warning);
-  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    throw RenderError("libpng: cannot encode a frame (out of memory)");
-  }
-  if (setjmp(png_jmpbuf(png)) != 0) {
-    png_destroy_write_struct(&png, &info);
-    throw RenderError("libpng: cannot encode a frame (" + error + ")");
-  }
-  png_set_write_fn(png, &bytes, append_to_string, flush_nothing);
-  png_set_compression_level(png, kCompressionLevel);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, kFilters);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
+void encode_png(const RgbImage& image, std::string& bytes) {
+  // Per thread, reused from frame to frame: the compressor (~1 MB of tables) and the
+  // filtered and packed rows (a fresh megabyte a frame would cost its page faults).
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(
+      libdeflate_alloc_compressor(kCompressionLevel));
+  thread_local std::vector<unsigned char> filtered;
+  thread_local std::vector<unsigned char> packed;
+  if (compressor == nullptr) throw RenderError("libdeflate: cannot encode a frame (out of memory)");
+
   const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+  filtered.resize((stride + 1) * static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
-    png_write_row(png, image.pixels.data() + static_cast<std::size_t>(y) * stride);
+    const unsigned char* row = image.pixels.data() + static_cast<std::size_t>(y) * stride;
+    unsigned char* out = filtered.data() + static_cast<std::size_t>(y) * (stride + 1);
+    out[0] = kFilterSub;
+    std::memcpy(out + 1, row, 3);
+    for (std::size_t i = 3; i < stride; ++i) {
+      out[1 + i] = static_cast<unsigned char>(row[i] - row[i - 3]);
+    }
   }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), filtered.size());
+  if (packed.size() < bound) packed.resize(bound);
+  const std::size_t packed_size = libdeflate_zlib_compress(compressor.get(), filtered.data(),
+                                                           filtered.size(), packed.data(), bound);
+  if (packed_size == 0) throw RenderError("libdeflate: cannot encode a frame (output too large)");
+
+  static const char kSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  bytes.assign(kSignature, sizeof kSignature);
+  std::size_t chunk = bytes.size();
+  bytes.append(8, '\0');
+  append_u32(bytes, static_cast<std::uint32_t>(image.width));
+  append_u32(bytes, static_cast<std::uint32_t>(image.height));
+  // 8-bit RGB, deflate, adaptive filtering (a filter byte per row), no interlace.
+  const char kFormat[5] = {8, 2, 0, 0, 0};
+  bytes.append(kFormat, sizeof kFormat);
+  close_chunk(bytes, chunk, "IHDR");
+
+  chunk = bytes.size();
+  bytes.append(8, '\0');
+  bytes.append(reinterpret_cast<const char*>(packed.data()), packed_size);
+  close_chunk(bytes, chunk, "IDAT");
+
+  chunk = bytes.size();
+  bytes.append(8, '\0');
+  close_chunk(bytes, chunk, "IEND");
+}
+
+std::string encode_png(const RgbImage& image) {
+  std::string bytes;
+  encode_png(image, bytes);
   return bytes;
 }
 
 void write_png_atomically(const std::filesystem::path& path, const RgbImage& image) {
-  write_file_atomically(path, encode_png(image));
+  thread_local std::string bytes;  // its capacity kept from frame to frame
+  encode_png(image, bytes);
+  write_file_atomically(path, bytes);
 }
 
 RgbImage read_png(const std::filesystem::path& path) {

@@ -7,9 +7,10 @@
 
 namespace wmr {
 
-/// `image` as PNG bytes (8-bit RGB). libpng's fast compression: frames are written
-/// at video rates, and zlib's default level costs about 3x the time for 10 % less.
-/// Throws RenderError when libpng fails.
+/// `image` as PNG bytes (8-bit RGB) in `bytes` (replaced; its capacity reused). Fast
+/// compression (libdeflate level 2, Sub filter): frames are written at video rates.
+/// Throws RenderError when libdeflate fails.
+void encode_png(const RgbImage& image, std::string& bytes);
 std::string encode_png(const RgbImage& image);
 
 /// Writes `image` as a PNG file atomically (temporary name, then rename). Throws

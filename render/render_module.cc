@@ -1,5 +1,7 @@
 // The entry point of the render module, wmrsim-render.so (render/frame_recording.h):
 // the only symbol the module exports; everything else it holds is linked in privately.
+#include <malloc.h>
+
 #include "render/frame_recorder.h"
 #include "render/frame_recording.h"
 
@@ -7,5 +9,10 @@ extern "C" __attribute__((visibility("default"))) wmr::FrameRecording* wmrsim_ma
     unsigned long abi, const wmr::Scenario& scenario, const std::filesystem::path& out,
     wmr::FrameOutputs outputs) {
   if (abi != wmr::kRenderModuleAbi) return nullptr;
+  // Large blocks stay in the heap once freed (glibc would hand them back and fault them
+  // in again): assimp's OBJ reader takes and frees a 16 MB buffer per mesh file, and
+  // each frame passes megabyte images between threads. A frames run only.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   return new wmr::FrameRecorder(scenario, out, outputs);
 }

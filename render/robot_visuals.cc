@@ -1,6 +1,7 @@
 #include "render/robot_visuals.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 #include "render/mesh_loader.h"
@@ -64,6 +65,10 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
   axle_centre_ = model.axle_centre;
   base_height_ = -model.axle_centre.z();
 
+  // Each file and scale is read once: both wheels usually draw the same meshes, and
+  // assimp's OBJ reader alone spends ~50 ms on a 16 MB line buffer per file.
+  std::map<std::pair<std::filesystem::path, std::array<double, 3>>, std::vector<MeshSurface>>
+      read_meshes;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const urdf::Link& link = *order[i];
     for (const urdf::VisualSharedPtr& visual : link.visual_array) {
@@ -98,9 +103,18 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
           // Resolved and read at load (RobotModel::meshes); drawn from the same file.
           const RobotMesh& resolved = model.mesh(link.name, mesh.filename, false);
           const std::filesystem::path& file = resolved.file;
+          const auto key =
+              std::make_pair(file, std::array{mesh.scale.x, mesh.scale.y, mesh.scale.z});
           try {
-            surfaces =
-                load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)).surfaces;
+            auto found = read_meshes.find(key);
+            if (found == read_meshes.end()) {
+              found = read_meshes
+                          .emplace(key, load_mesh(file, Eigen::Vector3d(mesh.scale.x, mesh.scale.y,
+                                                                        mesh.scale.z))
+                                            .surfaces)
+                          .first;
+            }
+            surfaces = found->second;
           } catch (const RenderError& e) {
             // The robot's files are bad input (exit 2), found when a run first draws them.
             throw InputError(model.source.string() + ":" + std::to_string(resolved.line) +
