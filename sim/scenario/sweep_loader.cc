@@ -9,6 +9,8 @@
 #include <set>
 #include <system_error>
 
+#include "sim/bullet/robot_model_cache.h"
+#include "sim/io/fnv1a.h"
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
@@ -178,14 +180,6 @@ std::string run_scenario_text(const SweepDefinition& d, const SweepRun& run,
   return emitter.c_str();
 }
 
-std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash ^ 0xff;  // separates "ab","c" from "a","bc"
-}
-
 }  // namespace
 
 Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
@@ -352,16 +346,16 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
 
   // A run's scenario is a function of the base's text, the fixed overrides, its values and
   // its seed: those are hashed rather than every run's scenario text.
-  std::uint64_t fingerprint = 0xcbf29ce484222325ULL;
-  for (const std::string& p : sweep.parameters) fingerprint = fnv1a(fingerprint, p);
-  fingerprint = fnv1a(fingerprint, base_text);
+  std::uint64_t fingerprint = kFnv1aOffset;
+  for (const std::string& p : sweep.parameters) fingerprint = fnv1a_field(fingerprint, p);
+  fingerprint = fnv1a_field(fingerprint, base_text);
   for (const Override& o : fixed) {
-    fingerprint = fnv1a(fnv1a(fingerprint, o.key->dotted), flow_text(o.value));
+    fingerprint = fnv1a_field(fnv1a_field(fingerprint, o.key->dotted), flow_text(o.value));
   }
   const std::uint64_t total = grid_points * samples;
   sweep.runs.reserve(total);
   std::set<std::pair<std::size_t, std::size_t>> validated_points;  // (axis, point)
-  sweep.robots = std::make_shared<RobotModelCache>();
+  sweep.robots = options.robot_cache ? options.robot_cache : std::make_shared<RobotModelCache>();
   ScenarioLoadOptions load_options;
   load_options.robot_cache = sweep.robots.get();
   std::set<std::filesystem::path> robots_seen;
@@ -424,24 +418,21 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
                            "): " + (where ? InputError::unplaced(*where) : std::string(e.what())));
       }
     }
-    fingerprint = fnv1a(fingerprint, std::to_string(run.seed));
-    for (const std::string& v : run.values) fingerprint = fnv1a(fingerprint, v);
+    fingerprint = fnv1a_field(fingerprint, std::to_string(run.seed));
+    for (const std::string& v : run.values) fingerprint = fnv1a_field(fingerprint, v);
     // A path read from a file is part of the run too: a resumed sweep whose samples
     // changed must not mix old rows with new ones.
     for (const auto& [name, table] : scenario.trajectory.parameters.sample_entries()) {
       for (const std::vector<double>& column : table->values) {
-        for (const double value : column) fingerprint = fnv1a(fingerprint, shortest_text(value));
+        for (const double value : column)
+          fingerprint = fnv1a_field(fingerprint, shortest_text(value));
       }
     }
     // The robot is part of every run too: its URDF and every mesh it reads, so that a
     // resume after the robot changed is refused rather than mixing rows of two robots.
     const RobotModel& robot = scenario.robot;
     if (!robot.source.empty() && robots_seen.insert(robot.source).second) {
-      fingerprint = fnv1a(fingerprint, read_text_file(robot.source));
-      for (const RobotMesh& mesh : robot.meshes) {
-        fingerprint = fnv1a(fingerprint, mesh.file.string());
-        fingerprint = fnv1a(fingerprint, read_text_file(mesh.file));
-      }
+      fingerprint = fnv1a_field(fingerprint, std::to_string(sweep.robots->files_digest(robot)));
     }
     sweep.runs.push_back(std::move(run));
   }

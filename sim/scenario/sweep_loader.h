@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "sim/scenario/sweep.h"
@@ -34,6 +35,9 @@ struct SweepLoadOptions {
   // the runs; the other runs are built only by run_scenario(). For fuzzing the loader at
   // depth.
   bool validate_every_run{true};
+  // The robots' cache (the sweep keeps it for run_scenario); null: a fresh one, so that
+  // the robot's files are read as they are now. A fuzzer shares one across inputs.
+  std::shared_ptr<RobotModelCache> robot_cache;
 };
 
 /// The same from text already read; `file` names it in messages and anchors `base`.

@@ -7,9 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/fnv1a.h"
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
@@ -62,11 +64,7 @@ std::size_t csv_field_count(const std::string& record) {
 constexpr const char* kSealPrefix = "# wmrsim-row ";
 
 std::string row_seal(const std::string& row, const SweepManifest& manifest) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL ^ manifest.fingerprint;
-  for (const char c : row) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
+  const std::uint64_t hash = fnv1a(kFnv1aOffset ^ manifest.fingerprint, row);
   char text[40];
   std::snprintf(text, sizeof text, "%s%016llx\n", kSealPrefix,
                 static_cast<unsigned long long>(hash));
@@ -148,15 +146,11 @@ std::string results_row(const SweepRun& run, const std::optional<Metrics>& metri
 
 std::uint64_t program_identity() {
   static const std::uint64_t identity = [] {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    std::uint64_t hash = kFnv1aOffset;
     std::ifstream in("/proc/self/exe", std::ios::binary);
     std::vector<char> chunk(1 << 20);
     while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
-      const auto got = static_cast<std::size_t>(in.gcount());
-      for (std::size_t i = 0; i < got; ++i) {
-        hash ^= static_cast<unsigned char>(chunk[i]);
-        hash *= 0x100000001b3ULL;
-      }
+      hash = fnv1a(hash, std::string_view(chunk.data(), static_cast<std::size_t>(in.gcount())));
     }
     return hash;
   }();
