@@ -147,6 +147,13 @@ void FrameRecorder::on_step(const StepRecord& record) {
     changed_.notify_all();
     ++next_frame_;
   }
+  if (record.final) {
+    // The run commits its outputs after this record: a scene that cannot load (a bad
+    // mesh is bad input) must stop it first.
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return scene_loaded_ || failure_; });
+    if (failure_) std::rethrow_exception(failure_);
+  }
 }
 
 void FrameRecorder::finish() {
@@ -164,6 +171,11 @@ void FrameRecorder::render_loop() {
   try {
     renderer_ = std::make_unique<SceneRenderer>(
         scenario_, make_offscreen_gl_context(scenario_.render.width, scenario_.render.height));
+    {
+      std::lock_guard lock(mutex_);
+      scene_loaded_ = true;
+    }
+    changed_.notify_all();
     // The render thread owns these; each job brings the points added since the last.
     GroundTrail truth;
     GroundTrail odometry;

@@ -42,7 +42,8 @@ class FrameRecorder final : public FrameRecording {
  public:
   /// Starts the threads; the render thread loads the robot's visual meshes and creates
   /// the GL context while the run begins, and a failure there (InputError: a bad mesh;
-  /// RenderError: no GL, no font) is rethrown by the next on_step() or by finish().
+  /// RenderError: no GL, no font) is rethrown by the next on_step() that queues a frame,
+  /// at the latest by the final record's, which waits for the scene.
   /// Nothing is written under a final name until the first frame.
   FrameRecorder(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs);
   /// Stops the threads; a video not finished is removed (its temporary only).
@@ -52,6 +53,7 @@ class FrameRecorder final : public FrameRecording {
 
   /// Records trails; queues a frame when one is due. Rethrows a failure of the
   /// render or encode thread (OutputError: disk full; RenderError) so that the run stops.
+  /// The final record waits until the scene has loaded (or failed to).
   void on_step(const StepRecord& record) override;
 
   /// Waits for every queued frame, finishes the video and renames it into place.
@@ -104,6 +106,7 @@ class FrameRecorder final : public FrameRecording {
   std::deque<Job> jobs_;          // loop -> render thread
   SinkQueue sinks_[2];            // by Sink; a sink not asked for gets no thread
   std::vector<RgbImage> spares_;  // images every sink is done with
+  bool scene_loaded_{false};      // the render thread has its renderer
   bool closing_{false};           // no more jobs will come (finish)
   bool rendering_done_{false};    // the render thread has queued its last image
   bool aborting_{false};          // the destructor runs: drop what waits

@@ -8,6 +8,7 @@ add_library(wmr_tools
   exit_codes.cc
   junit_report.cc
   merge_command.cc
+  pending_frame_recording.cc
   recorded_run.cc
   reference_command.cc
   plot_script.cc

@@ -1,8 +1,10 @@
 #include "tools/recorded_run.h"
 
+#include <future>
 #include <memory>
 #include <vector>
 
+#include "tools/pending_frame_recording.h"
 #include "tools/render_module.h"
 
 namespace wmr {
@@ -12,7 +14,9 @@ RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem:
   std::unique_ptr<FrameRecording> recorder;
   std::vector<RunObserver*> observers;
   if (outputs.frames || outputs.video) {
-    recorder = make_frame_recording(scenario, out, outputs);
+    // The render module loads while the run begins.
+    recorder = std::make_unique<PendingFrameRecording>(std::async(
+        std::launch::async, [&] { return make_frame_recording(scenario, out, outputs); }));
     observers.push_back(recorder.get());
   }
   RunOutcome outcome = execute_run(scenario, out, observers, stop);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <set>
 #include <string>
@@ -97,6 +98,33 @@ TEST_F(RenderModuleTest, AnOutputErrorInsideTheModuleKeepsItsExitCodeAndMessage)
   EXPECT_EQ(run.exit_code, 5);
   EXPECT_EQ(run.err,
             "wmrsim: error: out/frames: cannot create the output folder (Not a directory)\n");
+}
+
+// The scene loads on the render thread while the run begins: a visual mesh that assimp
+// cannot read is still bad input that stops the run before it writes its outputs, even
+// a run shorter than the load.
+TEST_F(RenderModuleTest, AnUnreadableVisualMeshStopsTheRunBeforeItWritesAnything) {
+  fs::copy(kSource / "robots/paper_wmr", dir_ / "robot", fs::copy_options::recursive);
+  std::ofstream(dir_ / "robot/meshes/heading_arrow.obj") << "not a mesh\n";
+  std::string scenario;
+  {
+    std::ifstream in(kReference / "reference_frames.yaml");
+    scenario.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  scenario.replace(scenario.find("../../../robots/paper_wmr"), 25, (dir_ / "robot").string());
+  scenario.replace(scenario.find("duration: 1.0"), 13, "duration: 0.4");
+  std::ofstream(dir_ / "bad_mesh.yaml") << scenario;
+  for (const char* outputs : {"--frames", "--video", "--frames --video"}) {
+    const CommandResult run =
+        wmrsim("run " + (dir_ / "bad_mesh.yaml").string() + " --quiet " + outputs + " --out out");
+    EXPECT_EQ(run.exit_code, 2) << outputs << ": " << run.err;
+    EXPECT_NE(run.err.find("heading_arrow.obj: cannot read the mesh (not a mesh assimp can read)"),
+              std::string::npos)
+        << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out/log.csv")) << outputs;
+    EXPECT_FALSE(fs::exists(dir_ / "out/summary.json")) << outputs;
+    EXPECT_FALSE(fs::exists(dir_ / "out/video.mp4")) << outputs;
+  }
 }
 
 TEST_F(RenderModuleTest, AMissingModuleIsABadInputErrorAndHeadlessRunsStillWork) {
