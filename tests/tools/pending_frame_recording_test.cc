@@ -51,121 +51,89 @@ class LineAlongX final : public ReferenceTrajectory {
   }
 };
 
-TEST(PendingFrameRecording, RecordsHeldWhileItIsMadeArriveInOrderWithTheirOwnState) {
-  std::vector<Seen> seen;
-  bool finished = false;
-  std::promise<std::unique_ptr<FrameRecording>> made;
-  std::vector<Seen> expected;
-  {
-    PendingFrameRecording pending(made.get_future());
-    // The run's plant state and trajectory live only as long as the run: the pending
-    // recording must keep its own copies of what it holds.
-    auto trajectory = std::make_unique<LineAlongX>();
-    PlantState plant;
-    StepRecord record;
-    for (long k = 0; k < 5; ++k) {
-      record.reset_to(k, 0.1 * static_cast<double>(k), trajectory.get());
-      plant.pose.x = 10.0 + static_cast<double>(k);
-      record.plant = &plant;
-      pending.on_step(record);
-      expected.push_back({k, 0.1 * k, 10.0 + k, 0.1 * k});
-    }
-    EXPECT_TRUE(seen.empty());  // nothing to forward to yet
-    made.set_value(std::make_unique<SeeingRecording>(&seen, &finished));
-    record.reset_to(5, 0.5, trajectory.get());
-    plant.pose.x = 15.0;
-    pending.on_step(record);  // the held five first, then this one
-    expected.push_back({5, 0.5, 15.0, 0.5});
-    trajectory.reset();
-    pending.finish();
+/// A pending recording fed with records of a run along LineAlongX; `make()` hands it the
+/// recording that collects what reaches it.
+class PendingFrameRecordingTest : public ::testing::Test {
+ protected:
+  void make() { made_.set_value(std::make_unique<SeeingRecording>(&seen_, &finished_)); }
+  void fail() { made_.set_exception(std::make_exception_ptr(InputError("no render module"))); }
+  /// One record of step k at t with the plant's x at `plant_x`.
+  void step(long k, double t, double plant_x = 0.0, bool final = false) {
+    record_.reset_to(k, t, trajectory_.get());
+    record_.final = final;
+    plant_.pose.x = plant_x;
+    record_.plant = &plant_;
+    pending_.on_step(record_);
   }
-  ASSERT_EQ(seen.size(), expected.size());
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    EXPECT_EQ(seen[i].step, expected[i].step);
-    EXPECT_DOUBLE_EQ(seen[i].t, expected[i].t);
-    EXPECT_DOUBLE_EQ(seen[i].plant_x, expected[i].plant_x);
-    EXPECT_DOUBLE_EQ(seen[i].reference_x, expected[i].reference_x);
+
+  std::vector<Seen> seen_;
+  bool finished_ = false;
+  std::promise<std::unique_ptr<FrameRecording>> made_;
+  PendingFrameRecording pending_{made_.get_future()};
+  // The run's plant state and trajectory live only as long as the run: the pending
+  // recording must keep its own copies of what it holds.
+  std::unique_ptr<LineAlongX> trajectory_ = std::make_unique<LineAlongX>();
+  PlantState plant_;
+  StepRecord record_;
+};
+
+TEST_F(PendingFrameRecordingTest, RecordsHeldWhileItIsMadeArriveInOrderWithTheirOwnState) {
+  for (long k = 0; k < 5; ++k) step(k, 0.1 * static_cast<double>(k), 10.0 + k);
+  EXPECT_TRUE(seen_.empty());  // nothing to forward to yet
+  make();
+  step(5, 0.5, 15.0);  // the held five first, then this one
+  trajectory_.reset();
+  pending_.finish();
+  ASSERT_EQ(seen_.size(), 6u);
+  for (std::size_t i = 0; i < seen_.size(); ++i) {
+    EXPECT_EQ(seen_[i].step, static_cast<long>(i));
+    EXPECT_DOUBLE_EQ(seen_[i].t, 0.1 * static_cast<double>(i));
+    EXPECT_DOUBLE_EQ(seen_[i].plant_x, 10.0 + static_cast<double>(i));
+    EXPECT_DOUBLE_EQ(seen_[i].reference_x, 0.1 * static_cast<double>(i));  // x_ref(t) = t
   }
-  EXPECT_TRUE(finished);
+  EXPECT_TRUE(finished_);
 }
 
-TEST(PendingFrameRecording, HeldRecordsReachARecordingMadeOnlyAtFinish) {
+TEST_F(PendingFrameRecordingTest, HeldRecordsReachARecordingMadeOnlyAtFinish) {
   // A run shorter than the module's load: every record is held, and finish() hands
   // them over after the run's trajectory is gone.
-  std::vector<Seen> seen;
-  bool finished = false;
-  std::promise<std::unique_ptr<FrameRecording>> made;
-  PendingFrameRecording pending(made.get_future());
-  {
-    LineAlongX trajectory;
-    PlantState plant;
-    StepRecord record;
-    record.reset_to(3, 0.3, &trajectory);
-    record.plant = &plant;
-    pending.on_step(record);
-  }
-  made.set_value(std::make_unique<SeeingRecording>(&seen, &finished));
-  pending.finish();
-  ASSERT_EQ(seen.size(), 1u);
-  EXPECT_DOUBLE_EQ(seen[0].reference_x, 0.3);
-  EXPECT_TRUE(finished);
+  step(3, 0.3);
+  trajectory_.reset();
+  make();
+  pending_.finish();
+  ASSERT_EQ(seen_.size(), 1u);
+  EXPECT_DOUBLE_EQ(seen_[0].reference_x, 0.3);
+  EXPECT_TRUE(finished_);
 }
 
-TEST(PendingFrameRecording, AFailureToMakeItIsRethrownByTheStepThatNeedsIt) {
-  std::promise<std::unique_ptr<FrameRecording>> made;
-  PendingFrameRecording pending(made.get_future());
-  LineAlongX trajectory;
-  PlantState plant;
-  StepRecord record;
-  record.reset_to(0, 0.0, &trajectory);
-  record.plant = &plant;
-  pending.on_step(record);  // held
-  made.set_exception(std::make_exception_ptr(InputError("no render module")));
-  EXPECT_THROW(pending.on_step(record), InputError);
+TEST_F(PendingFrameRecordingTest, AFailureToMakeItIsRethrownByTheStepThatNeedsIt) {
+  step(0, 0.0);  // held
+  fail();
+  EXPECT_THROW(step(1, 0.001), InputError);
 }
 
-TEST(PendingFrameRecording, TheFinalRecordWaitsForAFailureToMakeIt) {
+TEST_F(PendingFrameRecordingTest, TheFinalRecordWaitsForAFailureToMakeIt) {
   // A run shorter than a failing module load must still fail before it commits its
   // log: its final record (which execute_run sees through before committing) waits.
-  std::promise<std::unique_ptr<FrameRecording>> made;
-  PendingFrameRecording pending(made.get_future());
-  LineAlongX trajectory;
-  PlantState plant;
-  StepRecord record;
-  record.reset_to(0, 0.0, &trajectory);
-  record.plant = &plant;
-  pending.on_step(record);  // held
-  std::thread maker([&] {
+  step(0, 0.0);  // held
+  std::thread maker([this] {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    made.set_exception(std::make_exception_ptr(InputError("no render module")));
+    fail();
   });
-  record.reset_to(1, 0.001, &trajectory);
-  record.final = true;
-  EXPECT_THROW(pending.on_step(record), InputError);
+  EXPECT_THROW(step(1, 0.001, 0.0, /*final=*/true), InputError);
   maker.join();
 }
 
-TEST(PendingFrameRecording, HoldsAtMostItsLimitThenWaitsForTheRecording) {
-  std::vector<Seen> seen;
-  bool finished = false;
-  std::promise<std::unique_ptr<FrameRecording>> made;
-  PendingFrameRecording pending(made.get_future());
-  LineAlongX trajectory;
-  PlantState plant;
-  StepRecord record;
-  record.plant = &plant;
-  for (std::size_t k = 0; k < PendingFrameRecording::kMaxHeldRecords; ++k) {
-    record.reset_to(static_cast<long>(k), 0.0, &trajectory);
-    pending.on_step(record);
-  }
+TEST_F(PendingFrameRecordingTest, HoldsAtMostItsLimitThenWaitsForTheRecording) {
+  const auto limit = static_cast<long>(PendingFrameRecording::kMaxHeldRecords);
+  for (long k = 0; k < limit; ++k) step(k, 0.0);
   // The next record waits for the recording: made on another thread, it then receives
   // every held record and this one.
-  std::thread maker([&] { made.set_value(std::make_unique<SeeingRecording>(&seen, &finished)); });
-  record.reset_to(static_cast<long>(PendingFrameRecording::kMaxHeldRecords), 0.0, &trajectory);
-  pending.on_step(record);
+  std::thread maker([this] { make(); });
+  step(limit, 0.0);
   maker.join();
-  EXPECT_EQ(seen.size(), PendingFrameRecording::kMaxHeldRecords + 1);
-  EXPECT_EQ(seen.back().step, static_cast<long>(PendingFrameRecording::kMaxHeldRecords));
+  EXPECT_EQ(seen_.size(), static_cast<std::size_t>(limit) + 1);
+  EXPECT_EQ(seen_.back().step, limit);
 }
 
 }  // namespace
