@@ -130,7 +130,10 @@ MeshLocator::Result MeshLocator::locate(const std::string& uri) {
     const std::optional<fs::path> package = find_package(name);
     if (!package) {
       std::string searched;
-      for (const fs::path& root : roots_) searched += (searched.empty() ? "" : ":") + root.string();
+      for (const fs::path& root : roots_) {
+        if (!searched.empty()) searched += ':';
+        searched += root.string();
+      }
       return {
           std::nullopt,
           "no package '" + name + "' under the package roots (" +

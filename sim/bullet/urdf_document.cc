@@ -94,8 +94,8 @@ UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& 
   check_no_xacro(*root);
   std::size_t links = 0, joints = 0;
   for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
-    links += std::strcmp(e->Name(), "link") == 0 ? 1 : 0;
-    joints += std::strcmp(e->Name(), "joint") == 0 ? 1 : 0;
+    links += std::strcmp(e->Name(), "link") == 0 ? 1u : 0u;
+    joints += std::strcmp(e->Name(), "joint") == 0 ? 1u : 0u;
   }
   if (links > kMaxUrdfLinks || joints > kMaxUrdfLinks) {
     throw InputError(at_line(root->GetLineNum()) + "<robot>: " + std::to_string(links) +

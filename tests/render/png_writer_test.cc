@@ -18,14 +18,15 @@ RgbImage image_of(int width, int height, std::uint32_t seed, bool noise) {
   RgbImage image;
   image.width = width;
   image.height = height;
-  image.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+  const auto w = static_cast<std::size_t>(width);
+  image.pixels.resize(w * static_cast<std::size_t>(height) * 3);
   std::mt19937 random(seed);  // the bytes only need to differ, not to match elsewhere
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     // Noise does not compress (the packed stream is at its bound); a gradient with a
     // few flat runs is what frames look like.
-    image.pixels[i] = noise ? static_cast<unsigned char>(random())
-                            : static_cast<unsigned char>((i / 3 % width) * 255 / width +
-                                                         (i % 3) * 40 + (i / 3 / width) % 7);
+    image.pixels[i] =
+        noise ? static_cast<unsigned char>(random())
+              : static_cast<unsigned char>((i / 3 % w) * 255 / w + (i % 3) * 40 + (i / 3 / w) % 7);
   }
   return image;
 }
@@ -52,7 +53,8 @@ TEST(PngWriter, DecodesToTheSamePixelsAtEverySizeAndContent) {
   for (const auto& c : cases) {
     const std::string name = std::to_string(c.width) + "x" + std::to_string(c.height) +
                              (c.noise ? "_noise" : "_gradient");
-    const RgbImage image = image_of(c.width, c.height, 7u + c.width, c.noise);
+    const RgbImage image =
+        image_of(c.width, c.height, 7u + static_cast<std::uint32_t>(c.width), c.noise);
     const RgbImage decoded = round_trip(image, name);
     EXPECT_EQ(decoded.width, c.width) << name;
     EXPECT_EQ(decoded.height, c.height) << name;

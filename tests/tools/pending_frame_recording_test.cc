@@ -78,7 +78,9 @@ class PendingFrameRecordingTest : public ::testing::Test {
 };
 
 TEST_F(PendingFrameRecordingTest, RecordsHeldWhileItIsMadeArriveInOrderWithTheirOwnState) {
-  for (long k = 0; k < 5; ++k) step(k, 0.1 * static_cast<double>(k), 10.0 + k);
+  for (long k = 0; k < 5; ++k) {
+    step(k, 0.1 * static_cast<double>(k), 10.0 + static_cast<double>(k));
+  }
   EXPECT_TRUE(seen_.empty());  // nothing to forward to yet
   make();
   step(5, 0.5, 15.0);  // the held five first, then this one
