@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <regex>
 
 #include "render/frame_schedule.h"
@@ -169,8 +170,12 @@ void FrameRecorder::finish() {
 
 void FrameRecorder::render_loop() {
   try {
-    renderer_ = std::make_unique<SceneRenderer>(
-        scenario_, make_offscreen_gl_context(scenario_.render.width, scenario_.render.height));
+    // The meshes load on another thread while this one creates the GL context.
+    std::future<RobotVisuals> visuals =
+        std::async(std::launch::async, [this] { return RobotVisuals(scenario_.robot); });
+    std::unique_ptr<OffscreenGlContext> context =
+        make_offscreen_gl_context(scenario_.render.width, scenario_.render.height);
+    renderer_ = std::make_unique<SceneRenderer>(scenario_, std::move(context), visuals.get());
     {
       std::lock_guard lock(mutex_);
       scene_loaded_ = true;

@@ -85,9 +85,13 @@ Rgb8 friction_tint(double mu) {
 }
 
 SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<OffscreenGlContext> context)
+    : SceneRenderer(scenario, std::move(context), RobotVisuals(scenario.robot)) {}
+
+SceneRenderer::SceneRenderer(const Scenario& scenario, std::unique_ptr<OffscreenGlContext> context,
+                             RobotVisuals robot)
     : scenario_(scenario),
       context_(std::move(context)),
-      robot_(scenario.robot),
+      robot_(std::move(robot)),
       view_(wmr::view_scale(scenario.robot.track_width, robot_.rest_bounds())),
       text_(std::max(11, context_->height() / 30)) {
   // The reference path over the whole run, and the ground it covers.

@@ -64,6 +64,10 @@ class SceneRenderer {
   /// Builds the static scene in `context` (current on the calling thread). Throws
   /// RenderError when a visual mesh or the font cannot be loaded.
   SceneRenderer(const Scenario& scenario, std::unique_ptr<OffscreenGlContext> context);
+  /// The same with the robot's visuals already loaded (RobotVisuals needs no GL context:
+  /// a caller may load them on another thread while it creates the context).
+  SceneRenderer(const Scenario& scenario, std::unique_ptr<OffscreenGlContext> context,
+                RobotVisuals robot);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
