@@ -16,8 +16,8 @@ namespace {
 
 // The Sub filter alone (each byte minus the one three bytes left) turns a frame's flat
 // colours and smooth shading into runs of zeros; libdeflate's level 2 packs them about
-// 10 % tighter than zlib's level 1 in two thirds of its time, and nothing spends time on
-// an adaptive filter choice (libpng's default tries all five filters on every row).
+// 10 % tighter than zlib's level 1 in a little over half its time, and nothing spends
+// time on an adaptive filter choice (libpng's default tries all five filters a row).
 constexpr int kCompressionLevel = 2;
 constexpr unsigned char kFilterSub = 1;
 
