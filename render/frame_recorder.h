@@ -28,10 +28,10 @@ FrameState frame_state(const StepRecord& record);
 /// [0, duration)) and writes PNG frames and/or an MP4 video, each file atomically.
 ///
 /// The work overlaps on up to four threads: the loop thread only records trails and
-/// copies a small state per frame (a job); a render thread draws each frame into an image from a
-/// small pool; a PNG thread writes the frames and a video thread feeds the encoder (opened
-/// as the recorder starts, while the scene is still loading), each image going back to
-/// the pool when both are done with it. A bounded number of frames waits at each
+/// copies a small state per frame (a job); a render thread draws each frame into an
+/// image from a small pool; a PNG thread writes the frames and a video thread feeds the
+/// encoder (opened as the recorder starts, while the scene is still loading), each image
+/// going back to the pool when both are done with it. A bounded number of frames waits at each
 /// hand-over (a producer blocks when a consumer falls behind: 512 jobs of a few hundred
 /// bytes, 3 images), so memory stays bounded whatever the run's length.
 /// Old numbered frames in OUT/frames are removed when the first frame is written.
@@ -40,11 +40,11 @@ FrameState frame_state(const StepRecord& record);
 /// A run that stops early (interrupted, diverged) keeps the frames taken so far.
 class FrameRecorder final : public FrameRecording {
  public:
-  /// Starts the threads; the render thread loads the robot's visual meshes and creates
-  /// the GL context while the run begins, and a failure there (InputError: a bad mesh;
-  /// RenderError: no GL, no font) is rethrown by the next on_step() that queues a frame,
-  /// at the latest by the final record's, which waits for the scene.
-  /// Nothing is written under a final name until the first frame.
+  /// Starts the threads; the render thread creates the GL context while a helper loads
+  /// the robot's visual meshes, both while the run begins, and a failure there (InputError: a bad
+  /// mesh; RenderError: no GL, no font) is rethrown by the next on_step() that queues a frame, at
+  /// the latest by the final record's, which waits for the scene. Nothing is written under a final
+  /// name until the first frame.
   FrameRecorder(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs);
   /// Stops the threads; a video not finished is removed (its temporary only).
   ~FrameRecorder() override;
@@ -52,12 +52,13 @@ class FrameRecorder final : public FrameRecording {
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
   /// Records trails; queues a frame when one is due. Rethrows a failure of the
-  /// render or encode thread (OutputError: disk full; RenderError) so that the run stops.
+  /// render, PNG or video thread (OutputError: disk full; RenderError) so that the run
+  /// stops.
   /// The final record waits until the scene has loaded (or failed to).
   void on_step(const StepRecord& record) override;
 
   /// Waits for every queued frame, finishes the video and renames it into place.
-  /// Rethrows a failure of the render or encode thread. Call once, after the run.
+  /// Rethrows a failure of the render, PNG or video thread. Call once, after the run.
   void finish() override;
 
   long frames_written() const;                               // frames rendered and written so far
