@@ -10,8 +10,8 @@ extern "C" __attribute__((visibility("default"))) wmr::FrameRecording* wmrsim_ma
     wmr::FrameOutputs outputs) {
   if (abi != wmr::kRenderModuleAbi) return nullptr;
   // Large blocks stay in the heap once freed (glibc would hand them back and fault them
-  // in again): assimp's OBJ reader takes and frees a 16 MB buffer per mesh file, and
-  // each frame passes megabyte images between threads. A frames run only.
+  // in again): assimp's OBJ reader takes and frees a 16 MB buffer per mesh file, 4,096
+  // page faults each. A frames run only.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   return new wmr::FrameRecorder(scenario, out, outputs);

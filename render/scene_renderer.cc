@@ -296,10 +296,7 @@ void SceneRenderer::render(const FrameState& state, const GroundTrail& truth,
   const std::vector<Eigen::Isometry3d> links =
       world_.shaped
           ? robot_.link_poses(Eigen::Vector3d(state.pose.x, state.pose.y, state.z),
-                              (Eigen::AngleAxisd(state.pose.theta, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(state.pitch, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(state.roll, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix(),
+                              rotation_from_rpy(state.roll, state.pitch, state.pose.theta),
                               state.wheel_angle_l, state.wheel_angle_r)
           : robot_.link_poses(state.pose, state.wheel_angle_l, state.wheel_angle_r);
   for (std::size_t i = 0; i < robot_.parts().size(); ++i) {

@@ -7,12 +7,8 @@ namespace wmr {
 namespace {
 
 Eigen::Isometry3d box_pose(const ObstacleConfig& box) {
-  // URDF order: R = Rz(yaw) Ry(pitch) Rx(roll), as the physics places it.
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = (Eigen::AngleAxisd(box.rpy[2], Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(box.rpy[1], Eigen::Vector3d::UnitY()) *
-                   Eigen::AngleAxisd(box.rpy[0], Eigen::Vector3d::UnitX()))
-                      .toRotationMatrix();
+  pose.linear() = rotation_from_rpy(box.rpy[0], box.rpy[1], box.rpy[2]);
   pose.translation() = Eigen::Vector3d(box.position[0], box.position[1], box.position[2]);
   return pose;
 }
@@ -58,6 +54,13 @@ TriangleMesh heightfield_surface(const TerrainConfig& terrain) {
 }
 
 }  // namespace
+
+Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 
 WorldShapes world_shapes(const PhysicsConfig& physics) {
   WorldShapes shapes;

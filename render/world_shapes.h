@@ -21,6 +21,9 @@ struct WorldShapes {
   static constexpr std::size_t kMaxSurfaceSide = 256;
 };
 
+/// R = Rz(yaw) Ry(pitch) Rx(roll): URDF's rpy and REP-103's attitude, as the physics uses.
+Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw);
+
 /// What `physics` (terrain and obstacles) looks like.
 WorldShapes world_shapes(const PhysicsConfig& physics);
 

@@ -16,8 +16,9 @@ void PendingFrameRecording::on_step(const StepRecord& record) {
   // before the run commits its outputs.
   if (!recording_ && !record.final && held_.size() < kMaxHeldRecords &&
       making_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-    // Computed now, while the run's trajectory exists: a held record may reach the
-    // recording after the run (finish()), and the copy keeps what was computed.
+    // Computed now, while the run's trajectory exists: the copy keeps what was computed,
+    // so a held record stays valid even for a caller that reaches finish() without a
+    // final record (a run's final record hands everything over while the run lives).
     static_cast<void>(record.reference());
     static_cast<void>(record.error());
     held_.emplace_back(record, *record.plant);

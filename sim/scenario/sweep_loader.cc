@@ -424,8 +424,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     // changed must not mix old rows with new ones.
     for (const auto& [name, table] : scenario.trajectory.parameters.sample_entries()) {
       for (const std::vector<double>& column : table->values) {
-        for (const double value : column)
+        for (const double value : column) {
           fingerprint = fnv1a_field(fingerprint, shortest_text(value));
+        }
       }
     }
     // The robot is part of every run too: its URDF and every mesh it reads, so that a
