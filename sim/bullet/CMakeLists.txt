@@ -1,8 +1,10 @@
 # The robot in Bullet: URDF model and multibody builder, ground, DC motors, wheel-speed
 # drivers and the physics plant. No YAML.
 add_library(wmr_bullet
+  coulomb_friction_solver.cc
   dc_motor.cc
   disturbance_schedule.cc
+  friction_disk.cc
   ground_world.cc
   motor_sizing.cc
   mesh_file.cc

@@ -8,7 +8,6 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <LinearMath/btQuickprof.h>
 
@@ -18,6 +17,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "sim/bullet/coulomb_friction_solver.h"
 
 namespace wmr {
 namespace {
@@ -248,7 +249,7 @@ struct GroundWorld::Bullet {
   btDefaultCollisionConfiguration collision_config{small_pools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  CoulombFrictionSolver solver;
   std::vector<double> heights;  // the heightfield's samples, which Bullet reads in place
   std::vector<GroundBody> ground;
   std::unique_ptr<PatchFrictionWorld> world;

@@ -25,11 +25,9 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y);
 /// crossing a patch edge meets no step or seam (thin boxes on the plane would add a
 /// second, overlapping contact and an edge to climb).
 ///
-/// Friction is Bullet's pyramid: mu N along each of two directions that the multibody
-/// solver fixes to the world's x and y (btPlaneSpace1 of the ground normal; a direction set
-/// on the contact point is overwritten), so a sliding contact carries up to sqrt(2) mu N
-/// when it slides diagonally to the world axes (PhysicsPlant therefore simulates in a
-/// frame that turns with the robot, set_world_from_sim).
+/// Friction is isotropic Coulomb (CoulombFrictionSolver): at every contact the friction
+/// impulse lies in the disk |lambda| <= mu N and, while the contact slides, opposes its
+/// end-of-step slip velocity, at any heading and for any mix of rolling and lateral slip.
 ///
 /// The contact solver iterates to convergence (residual 1e-10, at most 50 sweeps).
 ///

@@ -1,0 +1,221 @@
+#include "sim/bullet/coulomb_friction_solver.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/bullet/friction_disk.h"
+
+namespace wmr {
+
+btScalar CoulombFrictionSolver::resolve_row(const btMultiBodySolverConstraint& row) {
+  const btScalar residual = resolveSingleConstraintRowGeneric(row);
+  if (row.m_multiBodyA) row.m_multiBodyA->setPosUpdated(false);
+  if (row.m_multiBodyB) row.m_multiBodyB->setPosUpdated(false);
+  return residual;
+}
+
+btScalar CoulombFrictionSolver::row_velocity_change(const btMultiBodySolverConstraint& row) {
+  btScalar change = 0.0;
+  if (row.m_multiBodyA) {
+    const int dofs = row.m_multiBodyA->getNumDofs() + 6;
+    for (int i = 0; i < dofs; ++i) {
+      change += m_data.m_jacobians[row.m_jacAindex + i] *
+                m_data.m_deltaVelocities[row.m_deltaVelAindex + i];
+    }
+  } else if (row.m_solverBodyIdA >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    change += row.m_contactNormal1.dot(body.m_deltaLinearVelocity) +
+              row.m_relpos1CrossNormal.dot(body.m_deltaAngularVelocity);
+  }
+  if (row.m_multiBodyB) {
+    const int dofs = row.m_multiBodyB->getNumDofs() + 6;
+    for (int i = 0; i < dofs; ++i) {
+      change += m_data.m_jacobians[row.m_jacBindex + i] *
+                m_data.m_deltaVelocities[row.m_deltaVelBindex + i];
+    }
+  } else if (row.m_solverBodyIdB >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    change += row.m_contactNormal2.dot(body.m_deltaLinearVelocity) +
+              row.m_relpos2CrossNormal.dot(body.m_deltaAngularVelocity);
+  }
+  return change;
+}
+
+btScalar CoulombFrictionSolver::coupling(const btMultiBodySolverConstraint& a,
+                                         const btMultiBodySolverConstraint& b) {
+  // Both rows belong to one contact, so they act on the same bodies: J_a times the
+  // velocity change a unit impulse along b makes (Bullet keeps M^-1 J_b^T per row).
+  btScalar value = 0.0;
+  if (a.m_multiBodyA) {
+    const int dofs = a.m_multiBodyA->getNumDofs() + 6;
+    for (int i = 0; i < dofs; ++i) {
+      value += m_data.m_jacobians[a.m_jacAindex + i] *
+               m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex + i];
+    }
+  } else if (a.m_solverBodyIdA >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdA];
+    if (body.m_originalBody) {
+      value += a.m_contactNormal1.dot(b.m_contactNormal1 * body.m_invMass * body.m_linearFactor) +
+               a.m_relpos1CrossNormal.dot(b.m_angularComponentA * body.m_angularFactor);
+    }
+  }
+  if (a.m_multiBodyB) {
+    const int dofs = a.m_multiBodyB->getNumDofs() + 6;
+    for (int i = 0; i < dofs; ++i) {
+      value += m_data.m_jacobians[a.m_jacBindex + i] *
+               m_data.m_deltaVelocitiesUnitImpulse[b.m_jacBindex + i];
+    }
+  } else if (a.m_solverBodyIdB >= 0) {
+    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdB];
+    if (body.m_originalBody) {
+      value += a.m_contactNormal2.dot(b.m_contactNormal2 * body.m_invMass * body.m_linearFactor) +
+               a.m_relpos2CrossNormal.dot(b.m_angularComponentB * body.m_angularFactor);
+    }
+  }
+  return value;
+}
+
+// Bullet's header defines DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS: a row's
+// impulse goes into the solver's velocity changes and into the multibody's own pending
+// change (applyDeltaVeeMultiDof2, applied after the solve), not at write-back.
+void CoulombFrictionSolver::apply_impulse(const btMultiBodySolverConstraint& row,
+                                          btScalar impulse) {
+  if (row.m_multiBodyA) {
+    btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    applyDeltaVee(unit, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(unit, impulse);
+    row.m_multiBodyA->setPosUpdated(false);
+  } else if (row.m_solverBodyIdA >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
+                              row.m_angularComponentA, impulse);
+  }
+  if (row.m_multiBodyB) {
+    btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
+    applyDeltaVee(unit, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(unit, impulse);
+    row.m_multiBodyB->setPosUpdated(false);
+  } else if (row.m_solverBodyIdB >= 0) {
+    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
+                              row.m_angularComponentB, impulse);
+  }
+}
+
+btScalar CoulombFrictionSolver::solve_contact_friction(btMultiBodySolverConstraint& first,
+                                                       btMultiBodySolverConstraint& second,
+                                                       btScalar radius) {
+  first.m_lowerLimit = second.m_lowerLimit = -radius;
+  first.m_upperLimit = second.m_upperLimit = radius;
+  if (first.m_jacDiagABInv == 0.0 || second.m_jacDiagABInv == 0.0) {
+    // Bullet disabled a singular row: nothing to couple, its own update is a no-op.
+    const btScalar a = resolve_row(first), b = resolve_row(second);
+    return a * a + b * b;
+  }
+  // Constraint-force mixing per row in velocity units per impulse (m_cfm carries a
+  // factor jacDiagABInv), then the block K and the end-of-step tangential velocities w
+  // (relative to any target motion: rhs / jacDiagABInv is target - initial velocity).
+  const btScalar mixing1 = first.m_cfm / first.m_jacDiagABInv;
+  const btScalar mixing2 = second.m_cfm / second.m_jacDiagABInv;
+  const FrictionBlock block{coupling(first, first) + mixing1, coupling(first, second),
+                            coupling(second, second) + mixing2};
+  const btScalar lambda1 = first.m_appliedImpulse, lambda2 = second.m_appliedImpulse;
+  const btScalar w1 =
+      row_velocity_change(first) - first.m_rhs / first.m_jacDiagABInv + mixing1 * lambda1;
+  const btScalar w2 =
+      row_velocity_change(second) - second.m_rhs / second.m_jacDiagABInv + mixing2 * lambda2;
+  // Without this contact's own friction impulse: g = w - K lambda.
+  const Tangent free_velocity{w1 - (block.k11 * lambda1 + block.k12 * lambda2),
+                              w2 - (block.k12 * lambda1 + block.k22 * lambda2)};
+  const Tangent next = minimise_on_friction_disk(block, free_velocity, radius);
+  const btScalar delta1 = next.first - lambda1, delta2 = next.second - lambda2;
+  first.m_appliedImpulse = next.first;
+  second.m_appliedImpulse = next.second;
+  apply_impulse(first, delta1);
+  apply_impulse(second, delta2);
+  const btScalar change1 = block.k11 * delta1 + block.k12 * delta2;
+  const btScalar change2 = block.k12 * delta1 + block.k22 * delta2;
+  return change1 * change1 + change2 * change2;
+}
+
+btScalar CoulombFrictionSolver::solveSingleIteration(
+    int iteration, btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+    int numManifolds, btTypedConstraint** constraints, int numConstraints,
+    const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+  // The order of Bullet's own sweep: rigid bodies' rows, multibody joint rows, normal
+  // contact rows, then friction.
+  btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info,
+      debugDrawer);
+  btScalar joint_residual = 0.0;
+  const int joint_rows = m_multiBodyNonContactConstraints.size();
+  for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner) {
+    joint_residual = 0.0;
+    for (int j = 0; j < joint_rows; ++j) {
+      const int index = (iteration & 1) ? j : joint_rows - 1 - j;  // alternate, as Bullet does
+      const btScalar r = resolve_row(m_multiBodyNonContactConstraints[index]);
+      joint_residual = std::max(joint_residual, r * r);
+    }
+  }
+  residual = std::max(residual, joint_residual);
+  if (iteration >= info.m_numIterations) return residual;
+
+  for (int j = 0; j < m_multiBodyNormalContactConstraints.size(); ++j) {
+    const btScalar r = resolve_row(m_multiBodyNormalContactConstraints[j]);
+    residual = std::max(residual, r * r);
+  }
+  const auto normal_impulse = [&](const btMultiBodySolverConstraint& row) {
+    return btScalar(m_multiBodyNormalContactConstraints[row.m_frictionIndex].m_appliedImpulse);
+  };
+  // Spinning and rolling friction (rows Bullet adds only for colliders that set them)
+  // as Bullet solves them.
+  for (int j = 0; j < m_multiBodySpinningFrictionContactConstraints.size(); ++j) {
+    btMultiBodySolverConstraint& row = m_multiBodySpinningFrictionContactConstraints[j];
+    const btScalar normal = normal_impulse(row);
+    if (!(normal > 0.0)) continue;
+    row.m_lowerLimit = -row.m_friction * normal;
+    row.m_upperLimit = row.m_friction * normal;
+    const btScalar r = resolve_row(row);
+    residual = std::max(residual, r * r);
+  }
+  for (int j = 0; j + 1 < m_multiBodyTorsionalFrictionContactConstraints.size(); j += 2) {
+    btMultiBodySolverConstraint& a = m_multiBodyTorsionalFrictionContactConstraints[j];
+    btMultiBodySolverConstraint& b = m_multiBodyTorsionalFrictionContactConstraints[j + 1];
+    const btScalar normal = normal_impulse(a);
+    if (!(normal > 0.0) || a.m_frictionIndex != b.m_frictionIndex) continue;
+    a.m_lowerLimit = -a.m_friction * normal;
+    a.m_upperLimit = a.m_friction * normal;
+    b.m_lowerLimit = -b.m_friction * normal;
+    b.m_upperLimit = b.m_friction * normal;
+    const btScalar r = resolveConeFrictionConstraintRows(a, b);
+    residual = std::max(residual, r * r);
+    for (btMultiBody* body : {a.m_multiBodyA, a.m_multiBodyB, b.m_multiBodyA, b.m_multiBodyB}) {
+      if (body) body->setPosUpdated(false);
+    }
+  }
+  // Contact friction: the multibody world always asks for two rows per contact
+  // (SOLVER_USE_2_FRICTION_DIRECTIONS), stored as consecutive pairs.
+  const int friction_rows = m_multiBodyFrictionContactConstraints.size();
+  for (int j = 0; j < friction_rows;) {
+    btMultiBodySolverConstraint& first = m_multiBodyFrictionContactConstraints[j];
+    const btScalar radius = first.m_friction * std::max(btScalar(0.0), normal_impulse(first));
+    if (j + 1 < friction_rows &&
+        m_multiBodyFrictionContactConstraints[j + 1].m_frictionIndex == first.m_frictionIndex) {
+      residual = std::max(
+          residual,
+          solve_contact_friction(first, m_multiBodyFrictionContactConstraints[j + 1], radius));
+      j += 2;
+    } else {  // a lone row: a segment of the disk, Bullet's update is exact
+      first.m_lowerLimit = -radius;
+      first.m_upperLimit = radius;
+      const btScalar r = resolve_row(first);
+      residual = std::max(residual, r * r);
+      j += 1;
+    }
+  }
+  return residual;
+}
+
+}  // namespace wmr

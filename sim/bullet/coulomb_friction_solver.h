@@ -1,0 +1,55 @@
+#pragma once
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+namespace wmr {
+
+/// Bullet's multibody constraint solver with isotropic Coulomb friction at every contact.
+///
+/// Bullet 3.24 gives each contact two friction rows along fixed tangent directions t1, t2
+/// and updates each with its own diagonal scaling before clamping the pair to the cone
+/// |lambda| <= mu N. A sliding contact then gets friction along -D^-1 u rather than -u
+/// (u: the slip velocity, D: the rows' diagonal effective inverse masses), so a drive wheel
+/// (mobile along its spin, stiff across) in combined slip gets friction up to 45 deg off
+/// its slip and a skid steer turns several times too stiffly.
+///
+/// Here the two rows of a contact are solved together, exactly. With K = J M^-1 J^T + C
+/// the contact's 2 x 2 Delassus block (C: the rows' constraint-force mixing, 0 unless set)
+/// and g its tangential velocity with this contact's own friction removed, the tangential
+/// impulse is the maximum-dissipation one:
+///   lambda = argmin_{|lambda| <= mu N} 1/2 lambda^T K lambda + g^T lambda,
+/// i.e. sticking (end-of-step slip u = K lambda + g = 0) when the unconstrained impulse
+/// -K^-1 g lies inside the disk, else sliding with lambda = -mu N u / |u|: friction opposes
+/// the end-of-step slip velocity exactly, with magnitude mu N, whatever the wheel's
+/// inertia, the contact's heading or the mix of longitudinal and lateral slip. On the rim
+/// lambda = -(K + rho I)^-1 g for the rho >= 0 with |lambda| = mu N, found by safeguarded
+/// Newton iteration on 1/mu N - 1/|lambda(rho)| (concave and increasing in rho, so Newton
+/// from below converges monotonically). The block solves take part in Bullet's
+/// Gauss-Seidel sweeps in place of its cone step; everything else (joint limits, normal
+/// rows, rolling and spinning friction) is Bullet's own.
+///
+/// Deterministic: the same operations in the same order for the same inputs.
+class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
+ protected:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifolds, int numManifolds,
+                                btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debugDrawer) override;
+
+ private:
+  /// Solves one contact's two friction rows on the disk of radius `radius`; returns the
+  /// squared norm of the velocity change it made (Bullet's residual measure).
+  btScalar solve_contact_friction(btMultiBodySolverConstraint& first,
+                                  btMultiBodySolverConstraint& second, btScalar radius);
+  /// J Delta v of a row: its relative velocity change so far in this solve [m/s].
+  btScalar row_velocity_change(const btMultiBodySolverConstraint& row);
+  /// J_a M^-1 J_b^T of two rows of one contact [1/kg].
+  btScalar coupling(const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b);
+  /// Adds `impulse` along `row` to the bodies' velocity changes.
+  void apply_impulse(const btMultiBodySolverConstraint& row, btScalar impulse);
+  /// Bullet's generic row update, with the multibodies' positions marked stale.
+  btScalar resolve_row(const btMultiBodySolverConstraint& row);
+};
+
+}  // namespace wmr

@@ -1,0 +1,222 @@
+// Tests that contact friction obeys Coulomb's law in combined slip (CoulombFrictionSolver
+// in GroundWorld): single-wheel probes at several headings, slip mixes and spin inertias,
+// and no creep while sticking.
+
+#include "sim/bullet/coulomb_friction_solver.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/bullet/ground_world.h"
+#include "tests/sim/bullet/physics_test_support.h"
+
+namespace wmr {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+
+/// One rigid body (a multibody without links) resting on the ground of a GroundWorld.
+class Probe {
+ public:
+  Probe(GroundWorld& world, std::unique_ptr<btCollisionShape> shape, double mass,
+        const btVector3& inertia, const btTransform& pose)
+      : world_(world), shape_(std::move(shape)) {
+    body_ = std::make_unique<btMultiBody>(0, mass, inertia, false, false);
+    body_->finalizeMultiDof();
+    body_->setBaseWorldTransform(pose);
+    body_->setLinearDamping(0.0);
+    body_->setAngularDamping(0.0);
+    body_->setCanSleep(false);
+    collider_ = std::make_unique<btMultiBodyLinkCollider>(body_.get(), -1);
+    collider_->setCollisionShape(shape_.get());
+    collider_->setWorldTransform(pose);
+    collider_->setFriction(1.0);  // mu = 1 x the ground's
+    collider_->setRestitution(0.0);
+    collider_->setActivationState(DISABLE_DEACTIVATION);
+    body_->setBaseCollider(collider_.get());
+    world_.world().addMultiBody(body_.get());
+    world_.world().addCollisionObject(collider_.get(), btBroadphaseProxy::DefaultFilter,
+                                      btBroadphaseProxy::AllFilter);
+  }
+  ~Probe() {
+    world_.world().removeCollisionObject(collider_.get());
+    world_.world().removeMultiBody(body_.get());
+  }
+  btMultiBody& body() { return *body_; }
+
+  /// The ground's total impulse on the body in the last step: normal and friction [N s].
+  void contact_impulse(btVector3* normal, btVector3* friction) const {
+    *normal = btVector3(0, 0, 0);
+    *friction = btVector3(0, 0, 0);
+    btDispatcher* dispatcher = world_.world().getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      const bool is_a = manifold->getBody0() == collider_.get();
+      if (!is_a && manifold->getBody1() != collider_.get()) continue;
+      const double sign = is_a ? 1.0 : -1.0;  // the normal points from B towards A
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& point = manifold->getContactPoint(p);
+        *normal += sign * point.m_normalWorldOnB * point.m_appliedImpulse;
+        *friction += sign * (point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                             point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2);
+      }
+    }
+  }
+
+ private:
+  GroundWorld& world_;
+  std::unique_ptr<btCollisionShape> shape_;
+  std::unique_ptr<btMultiBody> body_;
+  std::unique_ptr<btMultiBodyLinkCollider> collider_;
+};
+
+struct SlidingCase {
+  double heading;       // [rad]
+  double along;         // slip along the wheel's rolling direction [m/s]
+  double across;        // slip along its axle [m/s]
+  double spin_inertia;  // about the axle [kg m^2]
+};
+
+/// A sphere wheel of the paper robot's radius (0.085 m) carrying 17 kg (half the robot),
+/// stiff about its other axes (2 kg m^2), spinning about its body y axis, turned to
+/// `heading` and sliding at (along, across) in its own frame, not spinning. Returns the
+/// angle [rad] between the friction impulse of one step and minus the end-of-step slip
+/// velocity of the contact point, and |friction| / (mu |normal|).
+void slide_once(const SlidingCase& c, double* angle, double* ratio) {
+  constexpr double kRadius = 0.085, kMass = 17.0, kMu = 0.9;
+  PhysicsConfig physics;
+  physics.ground_friction = kMu;
+  GroundWorld world(physics);
+  const btQuaternion turn(btVector3(0, 0, 1), c.heading);
+  Probe wheel(world, std::make_unique<btSphereShape>(kRadius), kMass,
+              btVector3(2.0, c.spin_inertia, 2.0), btTransform(turn, btVector3(0, 0, kRadius)));
+  for (int i = 0; i < 20; ++i) world.step();  // settle onto the contact
+  const btMatrix3x3 basis(turn);
+  wheel.body().setBaseVel(basis * btVector3(c.along, c.across, 0.0));
+  wheel.body().setBaseOmega(btVector3(0, 0, 0));
+  world.step();
+  // Contact point 0.085 m below the centre: u = v + omega x (0, 0, -r), tangential part.
+  const btVector3 slip =
+      wheel.body().getBaseVel() + wheel.body().getBaseOmega().cross(btVector3(0, 0, -kRadius));
+  const btVector3 tangential_slip(slip.x(), slip.y(), 0.0);
+  btVector3 normal, friction;
+  wheel.contact_impulse(&normal, &friction);
+  *angle = friction.angle(-tangential_slip);
+  *ratio = friction.length() / (kMu * normal.length());
+}
+
+// Coulomb's law: the friction of a sliding contact opposes its slip velocity (within
+// 1 deg) with magnitude mu N (within 0.5 %), at any heading, slip mix and wheel inertia.
+// The slip stays far from 0 over the step (mu g dt = 9 mm/s of a 0.3-0.7 m/s slip).
+// Bullet's own two-row cone is off by up to 27 deg at J = 0.08 kg m^2 and 45 deg at 0.008
+// (its rows along the world's x and y, each scaled by its own effective mass).
+TEST(CoulombFrictionSolverTest, SlidingFrictionOpposesSlipAtEveryHeadingMixAndInertia) {
+  for (const double heading : {0.0, 30.0, 45.0, 90.0, 137.0}) {
+    for (const auto& [along, across] :
+         {std::pair{0.5, 0.5}, {0.5, 0.0}, {0.0, 0.5}, {0.6, -0.2}, {-0.3, 0.4}}) {
+      for (const double inertia : {0.008, 0.08, 1000.0}) {
+        SCOPED_TRACE(testing::Message() << "heading " << heading << " deg, slip (" << along << ", "
+                                        << across << ") m/s, J " << inertia);
+        double angle = 0.0, ratio = 0.0;
+        slide_once({heading * kDegree, along, across, inertia}, &angle, &ratio);
+        EXPECT_LT(angle, 1.0 * kDegree);
+        EXPECT_NEAR(ratio, 1.0, 0.005);
+      }
+    }
+  }
+}
+
+// Sticking: a 10 kg box on a 20 deg slope with mu = 0.5 > tan 20 deg = 0.364 stays put.
+// Any creep would show as a drift; over 2 s of 1 kHz steps the box must move less than
+// 1e-6 m along the slope.
+TEST(CoulombFrictionSolverTest, ABoxBelowTheFrictionAngleDoesNotCreep) {
+  PhysicsConfig physics;
+  physics.ground_friction = 0.5;
+  physics.terrain.type = TerrainConfig::Type::kSlope;
+  physics.terrain.angle = 20.0 * kDegree;
+  physics.terrain.uphill = 0.0;
+  GroundWorld world(physics);
+  // The slope rises along +x: the box sits on it, its base parallel to the surface.
+  const double a = 20.0 * kDegree, half = 0.1;
+  const btQuaternion tilt(btVector3(0, 1, 0), -a);
+  const btVector3 normal(-std::sin(a), 0.0, std::cos(a));
+  const btVector3 centre = normal * half;
+  const double mass = 10.0, side = 2 * half;
+  const double inertia = mass * (side * side + side * side) / 12.0;
+  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
+            btVector3(inertia, inertia, inertia), btTransform(tilt, centre));
+  for (int i = 0; i < 200; ++i) world.step();  // settle
+  const btVector3 start = box.body().getBasePos();
+  for (int i = 0; i < 2000; ++i) world.step();
+  const btVector3 moved = box.body().getBasePos() - start;
+  const btVector3 downhill(-std::cos(a), 0.0, -std::sin(a));
+  EXPECT_LT(std::abs(moved.dot(downhill)), 1e-6);
+  EXPECT_LT(moved.length(), 1e-6);
+}
+
+// Above the friction angle the same box slides straight down at g (sin a - mu cos a):
+// with mu = 0.2 on 20 deg, 9.81 (0.342 - 0.188) = 1.511 m/s^2, and no sideways drift.
+TEST(CoulombFrictionSolverTest, ABoxAboveTheFrictionAngleSlidesAtTheCoulombRate) {
+  PhysicsConfig physics;
+  physics.ground_friction = 0.2;
+  physics.terrain.type = TerrainConfig::Type::kSlope;
+  physics.terrain.angle = 20.0 * kDegree;
+  physics.terrain.uphill = 0.0;
+  GroundWorld world(physics);
+  const double a = 20.0 * kDegree, half = 0.1;
+  const btQuaternion tilt(btVector3(0, 1, 0), -a);
+  const btVector3 normal(-std::sin(a), 0.0, std::cos(a));
+  const double mass = 10.0, inertia = mass * 8.0 * half * half / 12.0;
+  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
+            btVector3(inertia, inertia, inertia), btTransform(tilt, normal * half));
+  for (int i = 0; i < 100; ++i) world.step();
+  const btVector3 v0 = box.body().getBaseVel();
+  for (int i = 0; i < 1000; ++i) world.step();
+  const btVector3 v1 = box.body().getBaseVel();
+  const btVector3 downhill(-std::cos(a), 0.0, -std::sin(a));
+  const double expected = physics_test::kGravity * (std::sin(a) - 0.2 * std::cos(a));
+  EXPECT_NEAR((v1 - v0).dot(downhill), expected, 0.005 * expected);  // over 1 s
+  // Sideways: only the Gauss-Seidel order of the four corner contacts breaks the symmetry,
+  // within the solver's residual (1e-5 m/s a sweep); measured 2e-5 m/s after 1 s.
+  EXPECT_LT(std::abs(v1.y()), 1e-4);
+}
+
+// On level ground a box thrown at 1 m/s decelerates at mu g = 4.905 m/s^2 (mu = 0.5) along
+// its own direction, which barely turns (30 deg, box turned 17 deg: off its axes), stops
+// after v0 / (mu g) = 0.204 s, and then stays put.
+TEST(CoulombFrictionSolverTest, AThrownBoxStopsAtTheCoulombRateAndStays) {
+  PhysicsConfig physics;
+  physics.ground_friction = 0.5;
+  GroundWorld world(physics);
+  const double half = 0.1, mass = 10.0, inertia = mass * 8.0 * half * half / 12.0;
+  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
+            btVector3(inertia, inertia, inertia),
+            btTransform(btQuaternion(btVector3(0, 0, 1), 17.0 * kDegree), btVector3(0, 0, half)));
+  for (int i = 0; i < 100; ++i) world.step();
+  const btVector3 direction(std::cos(30.0 * kDegree), std::sin(30.0 * kDegree), 0.0);
+  box.body().setBaseVel(direction);
+  for (int i = 0; i < 100; ++i) world.step();  // 0.1 s
+  const btVector3 v = box.body().getBaseVel();
+  const double deceleration = 0.5 * physics_test::kGravity;
+  EXPECT_NEAR(v.length(), 1.0 - 0.1 * deceleration, 0.005 * 0.1 * deceleration);
+  // Pure translation gets no yaw moment from Coulomb friction (the centre of pressure
+  // moves along the slip); the four corners' loads carry the solver's residual, which
+  // turned the path by 0.21 deg in 0.1 s when measured.
+  EXPECT_LT(v.angle(direction), 0.5 * kDegree);
+  for (int i = 0; i < 150; ++i) world.step();  // past the stop at 0.204 s
+  const btVector3 stopped = box.body().getBasePos();
+  for (int i = 0; i < 1000; ++i) world.step();
+  EXPECT_LT((box.body().getBasePos() - stopped).length(), 1e-6);
+  EXPECT_LT(box.body().getBaseVel().length(), 1e-6);
+}
+
+}  // namespace
+}  // namespace wmr
