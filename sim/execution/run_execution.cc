@@ -49,7 +49,8 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   const auto started = std::chrono::steady_clock::now();
   std::optional<LogWriter> log;
   MetricsObserver metrics(scenario.metrics.settling_tolerance);
-  PathProgressObserver progress(scenario.metrics.settling_tolerance);
+  PathProgressObserver progress(scenario.metrics.settling_tolerance,
+                                declares_large_position_error(scenario.expect));
   std::vector<RunObserver*> observers{&metrics, &progress};
   if (writes) observers.push_back(&log.emplace(out / "log.csv", scenario.log.rate));
   observers.insert(observers.end(), extra_observers.begin(), extra_observers.end());

@@ -27,4 +27,12 @@ bool all_passed(const std::vector<ExpectationResult>& results) {
   return std::all_of(results.begin(), results.end(), [](const auto& r) { return r.passed; });
 }
 
+bool declares_large_position_error(const std::vector<MetricExpectation>& expectations) {
+  return std::any_of(expectations.begin(), expectations.end(), [](const MetricExpectation& e) {
+    return e.min.has_value() &&
+           (e.metric == "rms_position_error_m" || e.metric == "max_position_error_m" ||
+            e.metric == "final_position_error_m");
+  });
+}
+
 }  // namespace wmr

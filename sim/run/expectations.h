@@ -31,4 +31,9 @@ std::vector<ExpectationResult> evaluate_expectations(
 
 bool all_passed(const std::vector<ExpectationResult>& results);
 
+/// Whether the expectations declare a large tracking error: a `min` on
+/// rms_position_error_m, max_position_error_m or final_position_error_m (a skid scenario
+/// whose robot is meant to leave its path).
+bool declares_large_position_error(const std::vector<MetricExpectation>& expectations);
+
 }  // namespace wmr

@@ -7,7 +7,8 @@
 
 namespace wmr {
 
-PathProgressObserver::PathProgressObserver(double tolerance) : tolerance_(tolerance) {}
+PathProgressObserver::PathProgressObserver(double tolerance, bool expects_large_error)
+    : tolerance_(tolerance), expects_large_error_(expects_large_error) {}
 
 void PathProgressObserver::on_step(const StepRecord& record) {
   if (!record.control_tick && !record.final && started_) return;
@@ -17,11 +18,18 @@ void PathProgressObserver::on_step(const StepRecord& record) {
   if (!started_) {
     started_ = true;
     initial_error_ = closest_error_ = error;
+    min_x_ = max_x_ = reference.x;
+    min_y_ = max_y_ = reference.y;
   } else {
     reference_travel_ += std::hypot(reference.x - reference_x_, reference.y - reference_y_);
     robot_travel_ += std::hypot(robot.x - robot_x_, robot.y - robot_y_);
     closest_error_ = std::min(closest_error_, error);
+    min_x_ = std::min(min_x_, reference.x);
+    max_x_ = std::max(max_x_, reference.x);
+    min_y_ = std::min(min_y_, reference.y);
+    max_y_ = std::max(max_y_, reference.y);
   }
+  errors_.emplace_back(record.t, error);
   reference_x_ = reference.x;
   reference_y_ = reference.y;
   robot_x_ = robot.x;
@@ -41,6 +49,36 @@ std::optional<std::string> PathProgressObserver::problem() const {
     return "the robot never reached its path: its position error stayed above " +
            readable_text(near) + " m (closest " + readable_text(closest_error_) +
            " m, at the start " + readable_text(initial_error_) + " m)";
+  }
+  if (expects_large_error_ || errors_.empty()) return std::nullopt;
+  const double extent = std::hypot(max_x_ - min_x_, max_y_ - min_y_);
+  const double far = std::max(kFarShareOfPath * std::min(extent, kFarPathScale),
+                              kFarStartMultiple * initial_error_ + tolerance_);
+  const std::string bound = readable_text(far) + " m (the larger of half the path's extent " +
+                            readable_text(extent) + " m, at most " +
+                            readable_text(kFarShareOfPath * kFarPathScale) +
+                            " m, and twice the start error " + readable_text(initial_error_) +
+                            " m plus " + readable_text(tolerance_) + " m)";
+  if (errors_.back().second > far) {
+    return "the robot ended far from its path: its final position error " +
+           readable_text(errors_.back().second) + " m is above " + bound;
+  }
+  // The longest stretch of samples above `far`, from its first sample to the first below.
+  double longest = 0.0, peak = 0.0;
+  std::optional<double> left_at;
+  for (const auto& [t, e] : errors_) {
+    if (e > far) {
+      if (!left_at) left_at = t;
+      longest = std::max(longest, t - *left_at);
+      peak = std::max(peak, e);
+    } else if (left_at) {
+      longest = std::max(longest, t - *left_at);
+      left_at.reset();
+    }
+  }
+  if (longest > kFarHoldTime) {
+    return "the robot left its path for " + readable_text(longest) +
+           " s: its position error stayed above " + bound + ", peak " + readable_text(peak) + " m";
   }
   return std::nullopt;
 }

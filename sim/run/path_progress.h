@@ -2,6 +2,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/run/step_record.h"
 
@@ -17,11 +19,18 @@ namespace wmr {
 ///   though the reference moved kReachTravel e_0 (a robot that never came near its path:
 ///   one that drives away, or far too slowly; the paper's law on its circle closes 0.5 m
 ///   to 5 cm within 3 m of travel).
+/// - it ended far from its path, or stayed far from it for longer than kFarHoldTime: far
+///   is an error above max(kFarShareOfPath min(S, kFarPathScale), kFarStartMultiple e_0 +
+///   tolerance), S the diagonal of the box around the whole reference path: half the
+///   path's size, at most 2 m, or twice the start error (a robot that starts on its path
+///   and drifts off it, or skids out and stays out, whatever its start error), unless the
+///   scenario declares such an error (a `min` on a position-error metric in `expect:`).
 /// Such a run's tracking figures describe no tracking; it must not end ok.
 class PathProgressObserver final : public RunObserver {
  public:
   /// tolerance: the position error that counts as on the path [m] (metrics.settling_tolerance).
-  explicit PathProgressObserver(double tolerance);
+  /// expects_large_error: the scenario declares a large position error (no far check).
+  PathProgressObserver(double tolerance, bool expects_large_error);
 
   void on_step(const StepRecord& record) override;
 
@@ -32,6 +41,10 @@ class PathProgressObserver final : public RunObserver {
   static constexpr double kMinReferenceTravel = 0.1;  // [m]
   static constexpr double kMinTravelShare = 0.05;     // [-]
   static constexpr double kReachTravel = 10.0;        // [-]
+  static constexpr double kFarShareOfPath = 0.5;      // [-]
+  static constexpr double kFarPathScale = 4.0;        // [m]
+  static constexpr double kFarStartMultiple = 2.0;    // [-]
+  static constexpr double kFarHoldTime = 2.0;         // [s]
 
  private:
   double tolerance_;
@@ -42,6 +55,9 @@ class PathProgressObserver final : public RunObserver {
   double robot_travel_{0.0};
   double initial_error_{0.0};  // e_0 [m]
   double closest_error_{0.0};  // min e_p over the samples [m]
+  bool expects_large_error_;
+  double min_x_{0.0}, max_x_{0.0}, min_y_{0.0}, max_y_{0.0};  // the reference's box [m]
+  std::vector<std::pair<double, double>> errors_;             // (t [s], e_p [m]) at each sample
 };
 
 }  // namespace wmr
