@@ -35,13 +35,15 @@
     </collision>
   </link>
 
-  <!-- Drive wheels: I_w = 0.08 kg m^2 about the axle (rotor and gearbox reflected),
+  <!-- Drive wheels: the paper's I_w = 0.08 kg m^2 about the axle holds the drive train; the
+       wheel link holds 0.072 and the motor's rotor adds N^2 J_r = 0.0082 (the sized motors,
+       sim/bullet/motor_sizing.h), 0.080 in all;
        0.36 kg m^2 about a diameter (the paper's k, read as I_m). -->
   <link name="left_wheel">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="2.0"/>
-      <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.08" iyz="0" izz="0.36"/>
+      <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.072" iyz="0" izz="0.36"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -74,7 +76,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="2.0"/>
-      <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.08" iyz="0" izz="0.36"/>
+      <inertia ixx="0.36" ixy="0" ixz="0" iyy="0.072" iyz="0" izz="0.36"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

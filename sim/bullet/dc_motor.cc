@@ -29,6 +29,7 @@ DcMotor::DcMotor(const MotorConfig& config) : config_(config) {
   require(config.viscous_friction >= 0.0, "viscous_friction", ">= 0", config.viscous_friction);
   require(config.coulomb_friction >= 0.0, "coulomb_friction", ">= 0", config.coulomb_friction);
   require(config.dead_band >= 0.0, "dead_band", ">= 0", config.dead_band);
+  require(config.rotor_inertia >= 0.0, "rotor_inertia", ">= 0", config.rotor_inertia);
 }
 
 double DcMotor::step(double commanded_voltage, double wheel_speed, double dt) {

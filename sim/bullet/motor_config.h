@@ -22,6 +22,8 @@ namespace wmr {
 ///   J / (B + kp N k_t / R) ~ 0.017 s, well inside the paper's 0.1 s
 ///   control period; at 1 kHz the fastest pole (a wheel in the air, J = 0.08) stays at
 ///   0.14 rad per sample.
+/// - Rotor inertia 2.5e-5 kg m^2: a mechanical time constant J_r R / (k_t k_e) of 5 ms, as
+///   brushed gearmotors of this size have; reflected to the wheel N^2 J_r = 0.01 kg m^2.
 struct MotorConfig {
   double resistance{0.5};          // armature resistance R [ohm], > 0
   double inductance{0.0};          // armature inductance L [H], >= 0 (0: current is static)
@@ -36,6 +38,9 @@ struct MotorConfig {
   double driver_kp{5.0};           // proportional gain [V / (rad/s) of wheel speed], >= 0
   double driver_ki{50.0};          // integral gain [V / rad of wheel angle], >= 0
   double dead_band{0.0};           // |V| below it gives 0 V at the armature [V], >= 0
+  double rotor_inertia{2.5e-5};    // rotor about the motor shaft J_r [kg m^2], >= 0; each
+                                   // drive wheel carries N^2 J_r more about its axle
+                                   // (reflected through the gears, as MuJoCo's armature)
 };
 
 }  // namespace wmr

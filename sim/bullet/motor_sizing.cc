@@ -21,6 +21,7 @@ constexpr double kCoulombSlopeFraction = 8.0;  // tau_c / w_s <= J_w / (8 dt)
 constexpr double kClosedLoopTime = 0.02;       // T_cl target [s]
 constexpr double kOpenToClosedLoop = 1.5;      // T_cl <= T_ol / 1.5
 constexpr double kDriverRate = 1000.0;         // [Hz]
+constexpr double kMechanicalTime = 0.005;      // J_r R / (k_t k_e) [s]
 
 void require(bool ok, const char* field, const char* rule, double value) {
   if (ok) return;
@@ -72,14 +73,20 @@ MotorConfig size_motors(const MotorSizingInput& robot) {
   // 3. Resistance from the stall current.
   motors.resistance = kSupplyVoltage / (kStallToLimit * motors.current_limit);
 
+  // Rotor inertia from the mechanical time constant; the wheel's axle carries N^2 J_r more.
+  motors.rotor_inertia =
+      kMechanicalTime * motors.torque_constant * motors.back_emf_constant / motors.resistance;
+  const double axle_inertia =
+      robot.wheel_inertia + motors.gear_ratio * motors.gear_ratio * motors.rotor_inertia;
+
   // 4. Friction, the Coulomb ramp kept well under J_w / dt.
   motors.viscous_friction = kFrictionShare * peak_torque / robot.max_wheel_speed;
   motors.coulomb_friction =
-      std::min(kFrictionShare * peak_torque, robot.wheel_inertia * DcMotor::kCoulombSmoothingSpeed /
-                                                 (kCoulombSlopeFraction * robot.dt));
+      std::min(kFrictionShare * peak_torque,
+               axle_inertia * DcMotor::kCoulombSmoothingSpeed / (kCoulombSlopeFraction * robot.dt));
 
   // 5. PI driver: zero on the open-loop pole, closed loop T_cl.
-  const double loaded_inertia = robot.wheel_inertia + robot.mass * r * r / n;  // J_eff
+  const double loaded_inertia = axle_inertia + robot.mass * r * r / n;  // J_eff
   const double damping = speed_constant * speed_constant / motors.resistance +
                          motors.viscous_friction;  // B [N m s/rad]
   const double open_loop_time = loaded_inertia / damping;

@@ -39,11 +39,13 @@ struct MotorSizingInput {
 ///    takes V / 1.35 = 74 % of the supply and R I_max = V / 4.8 = 21 % stays below the
 ///    26 % left, so the full current-limited torque is there up to
 ///    (1 - 1 / 4.8) w_nl = 1.07 w_max. Sets R; the motor's own damping is then
-///    B_m = N^2 k_t k_e / R = 4.8 tau_pk / w_nl.
+///    B_m = N^2 k_t k_e / R = 4.8 tau_pk / w_nl. The rotor: a mechanical time constant
+///    J_r R / (k_t k_e) of 5 ms, so its inertia at the wheel is N^2 J_r = 5 ms * B_m, and
+///    the wheel's axle carries J_a = J_w + N^2 J_r.
 /// 4. Friction: viscous b = 0.01 tau_pk / w_max (1 % of the peak torque at w_max);
 ///    Coulomb tau_c = 0.01 tau_pk, capped so that its regularisation slope
-///    tau_c / w_s <= J_w / (8 dt) (DcMotor header; the default's 10 against 80).
-/// 5. Driver: the wheel carries J_eff = J_w + m r^2 / n, so J_eff w' = (N k_t / R) V - B w
+///    tau_c / w_s <= J_a / (8 dt) (DcMotor header; the default's 10 against 80).
+/// 5. Driver: the wheel carries J_eff = J_a + m r^2 / n, so J_eff w' = (N k_t / R) V - B w
 ///    with B = B_m + b has the open-loop time constant T_ol = J_eff / B. The PI zero
 ///    k_i / k_p = B / J_eff sits on that pole (as in the default), which leaves a first-order
 ///    closed loop T_cl = J_eff / (B + k_p N k_t / R), and
@@ -53,23 +55,26 @@ struct MotorSizingInput {
 ///    motor is already faster than 30 ms; it keeps k_p > 0.
 ///
 /// Worked through (mu = 0.8, dt = 1 ms):
-/// - The paper robot (m = 34 kg, r = 0.085 m, J_w = 0.08 kg m^2, b = 0.504 m, 1.5 m/s and
+/// - The paper robot (m = 34 kg, r = 0.085 m, J_w = 0.072 kg m^2, b = 0.504 m, 1.5 m/s and
 ///   1.5 rad/s): w_max = (1.5 + 1.5 * 0.252) / 0.085 = 22.09 rad/s, w_nl = 29.83 rad/s,
-///   N = 16.09; tau_pk = 0.9 * 0.8 * 34 * 9.81 * 0.085 / 2 = 10.21 N m, I_max = 12.68 A;
-///   R = 0.394 ohm, B = 1.647 N m s/rad; J_eff = 0.2028 kg m^2, T_ol = 0.123 s,
-///   T_cl = 20 ms: k_p = 4.16 V s/rad, k_i = 33.8 V/rad (the default: N = 20, 10 A, 5, 50);
-///   b = 0.0046 N m s/rad, tau_c = 0.1 N m (slope 10 N m s/rad against J_w / dt = 80).
+///   N = 16.10; tau_pk = 0.9 * 0.8 * 34 * 9.81 * 0.085 / 2 = 10.21 N m, I_max = 12.68 A;
+///   R = 0.394 ohm, B = 1.647 N m s/rad; J_r = 3.17e-5 kg m^2, N^2 J_r = 0.0082, J_a =
+///   0.0802 (the paper's I_w = 0.08); J_eff = 0.2030 kg m^2, T_ol = 0.123 s, T_cl = 20 ms:
+///   k_p = 4.17 V s/rad, k_i = 33.8 V/rad (the default: N = 20, 10 A, 5, 50);
+///   b = 0.0046 N m s/rad, tau_c = 0.100 N m (the cap J_a w_s / (8 dt), just under 1 %).
 /// - A 1 kg robot (r = 0.033 m, J_w = 2e-5 kg m^2, b = 0.16 m, 0.5 m/s and 2 rad/s):
 ///   w_max = 20 rad/s, w_nl = 27 rad/s, N = 17.78; tau_pk = 0.1165 N m, I_max = 0.131 A;
-///   R = 38.1 ohm, B = 0.0208 N m s/rad; J_eff = 5.645e-4 kg m^2, T_ol = 27.2 ms,
-///   T_cl = 18.1 ms: k_p = 0.446 V s/rad, k_i = 16.4 V/rad; tau_c = 2.5e-5 N m (the cap;
-///   1 % would be 1.2e-3). A full step to w_max is current limited at
-///   tau_pk / J_eff = 206 rad/s^2: 90 % in ~0.09 s.
+///   R = 38.1 ohm, B = 0.0208 N m s/rad; J_r = 3.3e-7 kg m^2, N^2 J_r = 1.04e-4 (a small
+///   gearmotor's rotor outweighs its wheel five times); J_eff = 6.68e-4 kg m^2,
+///   T_ol = 32.2 ms, T_cl = 20 ms: k_p = 0.542 V s/rad, k_i = 16.8 V/rad;
+///   tau_c = 1.5e-4 N m (the cap; 1 % would be 1.2e-3). A full step to w_max is current
+///   limited at tau_pk / J_eff = 174 rad/s^2: 90 % in ~0.1 s.
 ///
 /// Explicit stepping: the closed loop removes J_eff / T_cl of torque per rad/s; applied
-/// to a wheel in the air (J_w alone) over one step that is (J_eff / J_w) dt / T_cl: 0.13
-/// for the paper robot but 1.6 for the 1 kg robot, whose lifted wheel would ring step to
-/// step unless the plant couples the motor implicitly (DcMotor::torque_speed_slope).
+/// to a wheel in the air (J_a alone) over one step that is (J_eff / J_a) dt / T_cl: 0.13
+/// for the paper robot and 0.32 for the 1 kg robot; a light wheel on a stiff motor (1.6 for
+/// the 1 kg robot without its rotor) would ring step to step unless the plant couples the
+/// motor implicitly (DcMotor::torque_speed_slope), as it does.
 ///
 /// Throws std::invalid_argument naming the field and its value when an input is out of
 /// the range MotorSizingInput states (NaN and infinity included).

@@ -143,9 +143,12 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
     throw InputError(config.robot.source.string() + ": wheel radius must be > 0 (got " +
                      std::to_string(wheel_radius) + ")");
   }
+  make_motor(config.motors);  // its checks first: the build below uses its rotor inertia
   MultibodyBuildOptions build = options;
   for (const auto& [link, mu] : config.physics.link_friction) build.link_friction[link] = mu;
   build.uncertainty = config.uncertainty;
+  build.drive_wheel_armature =
+      config.motors.gear_ratio * config.motors.gear_ratio * config.motors.rotor_inertia;
   robot = std::make_unique<UrdfMultibody>(config.robot, config.payload, btTransform::getIdentity(),
                                           build, world.world());
   const btMultiBody& body = robot->body();

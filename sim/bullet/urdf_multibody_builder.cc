@@ -111,6 +111,17 @@ class Planner {
           {scale * in.mass, inertial_in_body.translation(), scale * (r * local * r.transpose())});
     }
     const bool drive_wheel = link_is_drive_wheel(link);
+    if (drive_wheel && options_.drive_wheel_armature > 0.0) {
+      const urdf::Vector3& a = link.parent_joint->axis;
+      const Vector3d axis = link_in_body.linear() * Vector3d(a.x, a.y, a.z).normalized();
+      // A disc's inertia (a about its axis, a / 2 across it), so that the wheel's tensor
+      // keeps the triangle inequality: iyy alone would make a body no rigid body can be,
+      // whose gyroscopic term Bullet's integrator cannot hold steady.
+      const double armature = options_.drive_wheel_armature;
+      plans_[index].masses.push_back(
+          {0.0, link_in_body.translation(),
+           0.5 * armature * (Matrix3d::Identity() + axis * axis.transpose())});
+    }
     double friction = options_.collider_friction;
     // A caster fixed to the chassis stands for a ball or skid caster that rolls or swivels
     // freely: frictionless unless the URDF or the scenario gives it a coefficient.

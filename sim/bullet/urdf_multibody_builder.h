@@ -43,6 +43,8 @@ struct MultibodyBuildOptions {
   double wheel_contact_damping{4e3};       // [N s/m], soft cylinder only (3e3-5e3 works)
   double collider_friction{1.0};           // robot side of mu = mu_robot * mu_ground [-]
   double max_coordinate_velocity{1000.0};  // joint speed clamp [rad/s] (Bullet: 100)
+  double drive_wheel_armature{0.0};        // added to each drive wheel's inertia about its
+                                           // axle [kg m^2] (the motor's N^2 J_rotor)
   double collision_margin{0.001};          // box and cylinder margin [m] (Bullet's 0.04 exceeds the
                                            // paper wheel's 0.02 m half-width)
   std::map<std::string, double> link_friction;  // robot-side coefficient per link, overriding
@@ -72,6 +74,12 @@ struct DriveWheelLink {
 /// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
 ///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
 /// - an optional payload adds a point-like rigid mass to the base (same merge rule);
+/// - options.drive_wheel_armature J_a is the motor's rotor spinning N times faster than
+///   its wheel, N^2 J_r: each drive wheel gets a disc's inertia of it, J_a about its axle
+///   and J_a / 2 across (a rigid body's tensor must keep the triangle inequality). Against
+///   a joint armature (MuJoCo's) the gyroscopic moment is N times too large, J_a w Omega
+///   (0.2 N m on the paper robot at 22 rad/s turning at 1.5 rad/s, against ~80 N m of weight
+///   moment on a wheel), and the robot's yaw inertia grows by J_a (0.2 % on the paper robot);
 /// - options.uncertainty scales the drive wheels' contact radius per side, the drive
 ///   joints' lateral distance from the axle centre, and every URDF mass and inertia;
 /// - boxes, cylinders and spheres become colliders, meshes their convex hull (at most 100

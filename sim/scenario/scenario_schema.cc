@@ -515,7 +515,10 @@ const StructSchema<MotorConfig>& motors_schema() {
                   "driver integral gain on the wheel-angle error")
           .number("dead_band", &M::dead_band, Bound::kNonNegative, "V",
                   "armature voltages below this in magnitude give none (an H-bridge's least "
-                  "duty); larger ones pass as they are");
+                  "duty); larger ones pass as they are")
+          .number("rotor_inertia", &M::rotor_inertia, Bound::kNonNegative, "kg m^2",
+                  "rotor inertia J_r about the motor shaft; each drive wheel carries N^2 J_r "
+                  "more about its axle");
   return schema;
 }
 

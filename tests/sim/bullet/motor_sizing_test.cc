@@ -76,9 +76,15 @@ TEST(MotorSizingTest, PaperRobotReachesItsTopSpeedWithinTraction) {
   const DcMotor motor(motors);
   // k_e N w_max + R I_max = 17.8 + 5.0 = 22.8 V < 24 V.
   EXPECT_LT(motor.usable_voltage(robot.max_wheel_speed).second, motors.supply_voltage);
+  // The rotor: a 5 ms mechanical time constant J_r R / (k_t k_e).
+  EXPECT_NEAR(motors.rotor_inertia * motors.resistance /
+                  (motors.torque_constant * motors.back_emf_constant),
+              0.005, 1e-12);
   // The closed-loop time constant J_eff / (B + kp N k_t / R) is the 20 ms target
-  // (header rule 5; T_ol = 0.123 s does not bind).
-  const double loaded = robot.wheel_inertia + robot.mass * 0.085 * 0.085 / 2.0;
+  // (header rule 5; T_ol = 0.128 s does not bind), J_eff = J_w + N^2 J_r + m r^2 / n.
+  const double loaded = robot.wheel_inertia +
+                        motors.gear_ratio * motors.gear_ratio * motors.rotor_inertia +
+                        robot.mass * 0.085 * 0.085 / 2.0;
   const double closed_loop =
       loaded / (motor.speed_damping() + motors.driver_kp * motor.torque_per_volt());
   EXPECT_NEAR(closed_loop, 0.02, 1e-9);
@@ -146,20 +152,27 @@ TEST(MotorSizingTest, HonoursTheUrdfEffortAndVelocityLimits) {
   EXPECT_NEAR(no_load_wheel_speed(size_motors(robot)), 1.35 * w_max, 1e-9 * w_max);
 }
 
-// The Coulomb ramp slope tau_c / w_s stays under J_w / (8 dt): for the small robot at 1 ms
-// that is 2e-5 / 8e-3 = 2.5e-3 N m s/rad, i.e. tau_c <= 2.5e-5 N m (1 % of tau_pk would
-// be 1.17e-3 N m); dt = 0.1 ms allows 2.5e-4 N m; at dt = 10 us the cap (2.5e-3) is above
-// the 1 % and the 1 % rules. The paper robot: 1 % of 10.21 N m against the cap
-// 0.08 * 0.01 / 8e-3 = 0.1 N m. Exact products, so 1e-12 relative.
+// The Coulomb ramp slope tau_c / w_s stays under J_a / (8 dt), J_a = J_w + N^2 J_r the
+// wheel's axle inertia with the rotor's: for the small robot (J_w = 2e-5 kg m^2, and its
+// sized rotor reflected) at 1 ms the cap binds below 1 % of tau_pk (1.17e-3 N m); at
+// dt = 10 us the cap is above the 1 % rule. The paper robot: 1 % of 10.21 N m against the
+// cap (0.08 + 0.0082) * 0.01 / 8e-3 = 0.11 N m. Exact products, so 1e-12 relative.
 TEST(MotorSizingTest, CoulombRampStaysStiffnessSafe) {
+  const auto cap = [](const MotorSizingInput& robot, const MotorConfig& motors) {
+    const double axle =
+        robot.wheel_inertia + motors.gear_ratio * motors.gear_ratio * motors.rotor_inertia;
+    return axle * DcMotor::kCoulombSmoothingSpeed / (8.0 * robot.dt);
+  };
   MotorSizingInput robot = small_robot();
-  EXPECT_NEAR(size_motors(robot).coulomb_friction, 2.5e-5, 1e-12 * 2.5e-5);
-  robot.dt = 1e-4;
-  EXPECT_NEAR(size_motors(robot).coulomb_friction, 2.5e-4, 1e-12 * 2.5e-4);
+  const MotorConfig coarse = size_motors(robot);
+  EXPECT_LT(cap(robot, coarse), 0.01 * peak_torque(coarse));
+  EXPECT_NEAR(coarse.coulomb_friction, cap(robot, coarse), 1e-12 * cap(robot, coarse));
   robot.dt = 1e-5;
   const MotorConfig fine = size_motors(robot);
   EXPECT_NEAR(fine.coulomb_friction, 0.01 * peak_torque(fine), 1e-12 * 1e-3);
-  EXPECT_NEAR(size_motors(paper_robot()).coulomb_friction, 0.1, 1e-12);
+  const MotorConfig paper = size_motors(paper_robot());
+  EXPECT_NEAR(paper.coulomb_friction, 0.01 * peak_torque(paper), 1e-12);
+  EXPECT_LT(paper.coulomb_friction, cap(paper_robot(), paper));
 }
 
 void expect_rejected(const MotorSizingInput& robot, const std::string& message) {
