@@ -38,7 +38,7 @@ RobotModel mini_robot() {
       RobotLoadOptions{{{"wheel_left_joint"}, {"wheel_right_joint"}}, {kRobots}});
 }
 
-/// robots/skid_steer: 15.2 kg, r = 0.1 m, wheels at x = +-0.12, y = +-0.22.
+/// robots/skid_steer: 15.2 kg, r = 0.1 m, wheels at x = +-0.15, y = +-0.18.
 RobotModel skid_robot() {
   return load_robot_model(kRobots / "skid_steer/urdf/skid_steer.urdf",
                           RobotLoadOptions{{{"front_left_wheel_joint", "rear_left_wheel_joint"},
@@ -140,7 +140,12 @@ void expect_smooth_settled_step(const StepResponse& r) {
 }
 
 TEST(PhysicsSmallRobotTest, WheelSpeedStepWithThePaperMotorsIsSmoothAndSettles) {
-  const StepResponse r = wheel_speed_step(MotorConfig{}, kStepSetpoint);
+  // The stiff motor on a light wheel is the point, so the paper motor's rotor stays out:
+  // reflected, N^2 J_r = 0.01 kg m^2 is 500 times this wheel, and spinning it up at the
+  // current limit rears the 1 kg robot onto its back (wheels and caster off the ground).
+  MotorConfig paper_motors;
+  paper_motors.rotor_inertia = 0.0;
+  const StepResponse r = wheel_speed_step(paper_motors, kStepSetpoint);
   RecordProperty("last_reversal", static_cast<int>(r.last_reversal));
   RecordProperty("settled_mean", std::to_string(r.settled_mean));
   RecordProperty("settled_worst", std::to_string(r.settled_worst));
@@ -338,8 +343,8 @@ constexpr double kSkidSetpoint = 8.0;  // [rad/s]
 
 TEST(PhysicsSmallRobotTest, SkidSteerWithEqualRampedSetpointsDrivesStraight) {
   // Ramped over 1 s (0.8 m/s^2, a tenth of what the sized motors can do): no wheel slips
-  // (measured 0.002) and the heading changes 0.002 deg over 2 m, its sideways offset
-  // 0.05 mm; bounds 10x those.
+  // (measured 0.0005) and the heading changes 0.001 deg over 2 m, its sideways offset
+  // 0.03 mm; bounds 10x or more.
   const StraightRun run = skid_straight(kSkidSetpoint, 1.0);
   RecordProperty("heading_change_deg", std::to_string(run.heading_deg));
   RecordProperty("lateral_m", std::to_string(run.lateral_m));
@@ -350,14 +355,14 @@ TEST(PhysicsSmallRobotTest, SkidSteerWithEqualRampedSetpointsDrivesStraight) {
 }
 
 TEST(PhysicsSmallRobotTest, SkidSteerWithAnEqualSetpointStepDrivesStraight) {
-  // A step to 8 rad/s spins the front wheels for the first 0.14 s (slip ratio 0.4): the
-  // sized motors' 2.7 N m per wheel is 90 % of mu m g r / 4, but accelerating at
-  // ~6 m/s^2 moves m a h / L = 15.2 * 6.4 * 0.124 / 0.24 = 50 N of the front axle's 75 N
-  // onto the rear. While they spin, the rigid four-contact solve splits the load
-  // unevenly between left and right, which turns the robot by 0.15 deg; once they grip
-  // the heading holds (0.0014 deg from 0.5 s to 2 m). Bounds: 0.5 deg at 2 m (the paper
-  // robot's straight-line test allows 0.5 deg over 5 m), 0.01 deg after the spin, and
-  // the offset that 0.5 deg makes over 2 m, 2 sin(0.5 deg) = 17 mm.
+  // A step to 8 rad/s spins the front wheels at first: the sized motors' torque is 90 % of
+  // mu m g r / 4, but accelerating at ~6 m/s^2 moves m a h / L = 15.2 * 6.4 * 0.124 / 0.30
+  // = 40 N of the front axle's 75 N onto the rear. While they spin, the rigid four-contact
+  // solve splits the load unevenly between left and right, which turns the robot a little
+  // (measured 0.076 deg); once they grip the heading holds (0.0008 deg from 0.5 s to 2 m).
+  // Bounds: 0.5 deg at 2 m (the paper robot's straight-line test allows 0.5 deg over 5 m),
+  // 0.01 deg after the spin, and the offset that 0.5 deg makes over 2 m,
+  // 2 sin(0.5 deg) = 17 mm (measured 2.8 mm).
   const StraightRun run = skid_straight(kSkidSetpoint, 0.0);
   RecordProperty("heading_change_deg", std::to_string(run.heading_deg));
   RecordProperty("late_heading_change_deg", std::to_string(run.late_heading_deg));
@@ -372,12 +377,12 @@ enum class GrippingAxle { kFront, kRear };
 
 class SkidSteerTractionTest : public ::testing::TestWithParam<GrippingAxle> {};
 
-// The skid steer's wheels touch the ground at x = +-0.12 m. With the ground frictionless
+// The skid steer's wheels touch the ground at x = +-0.15 m. With the ground frictionless
 // on one side of x = 0, only the other axle can push: if the robot moves, that axle's
 // wheels carry torque; if the icy axle's wheels spin at the set-point, theirs do too (a
 // wheel on ice turns only under its own motor, and reaches the set-point within 0.01 s:
 // J = 0.004 kg m^2 against 2.7 N m). Set-point 3 rad/s = 0.3 m/s: in 0.3 s the robot
-// covers about 0.08 m, short of the 0.12 m that would bring the rear wheels across
+// covers about 0.08 m, short of the 0.15 m that would bring the rear wheels across
 // x = 0. A pushing axle gives up to 2 x 2.7 N m / 0.1 m = 54 N against 15.2 kg, so the
 // robot reaches 0.3 m/s in about 0.1 s: over 0.04 m by 0.3 s.
 TEST_P(SkidSteerTractionTest, EachAxleCarriesTorque) {
@@ -393,7 +398,7 @@ TEST_P(SkidSteerTractionTest, EachAxleCarriesTorque) {
   physics_test::run_for(plant, 0.3);
   const PlantState& s = plant.state();
   RecordProperty("advance_m", std::to_string(s.pose.x));
-  ASSERT_LT(s.pose.x, 0.12) << "the rear wheels left their patch: the test no longer isolates";
+  ASSERT_LT(s.pose.x, 0.15) << "the rear wheels left their patch: the test no longer isolates";
   EXPECT_GT(s.pose.x, 0.04);
   // Half the wheels push twice the mass the sizing assumed, so the gripping wheels spin
   // at first and the rigid contact split turns the robot a little (measured 0.36 deg with
