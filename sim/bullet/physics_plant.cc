@@ -125,6 +125,10 @@ struct PhysicsPlant::Impl {
   double torque_cmd_l{0.0};  // [N m] per wheel
   double torque_cmd_r{0.0};
   double previous_yaw{0.0};  // wrapped [rad]
+  // The base link and the base's centre of mass in the world as the last step began: the
+  // configuration whose contact Jacobians the solver used (see update_state).
+  std::optional<btTransform> step_start_base_link;
+  btVector3 step_start_com{0, 0, 0};
   // The world pose of the simulation's frame, which turns with the robot (see
   // align_with_heading); everything reported is mapped through it.
   btTransform world_from_sim{btTransform::getIdentity()};
@@ -445,17 +449,24 @@ void PhysicsPlant::Impl::update_state() {
   state.pitch = std::asin(std::clamp(-x_axis.z(), -1.0, 1.0));
   state.roll = std::atan2(y_axis.z(), z_axis.z());
 
+  // Velocities are those at the end of the step, taken in the configuration at its start:
+  // the step's contact rows (no slip while sticking) were built there, and the positions
+  // then moved with the new velocities (semi-implicit Euler). Measured in the end pose
+  // instead, a robot rolling without slip showed a lateral velocity of |v w| dt, a turn of
+  // the frame, not a slip (paper circle: 2.3 mm/s at 1 ms, 11 mm/s at 5 ms).
   const btMatrix3x3& to_world = world_from_sim.getBasis();
   const btVector3 omega = to_world * body.getBaseOmega();
-  const btVector3 com = world_from_sim * body.getBasePos();
   const btVector3 com_velocity = to_world * body.getBaseVel();
+  const btTransform& solved = step_start_base_link.value_or(base_link);
+  const btVector3 com = step_start_base_link ? step_start_com : world_from_sim * body.getBasePos();
+  const btVector3 solved_x = solved.getBasis().getColumn(0);
   const auto velocity_of = [&](const btVector3& point_in_base) {
-    return com_velocity + omega.cross(base_link * point_in_base - com);
+    return com_velocity + omega.cross(solved * point_in_base - com);
   };
   const btVector3 axle_velocity = velocity_of(axle_centre);
-  state.v = axle_velocity.dot(x_axis);
-  state.v_lat = axle_velocity.dot(y_axis);
-  state.w = omega.dot(z_axis);
+  state.v = axle_velocity.dot(solved_x);
+  state.v_lat = axle_velocity.dot(solved.getBasis().getColumn(1));
+  state.w = omega.dot(solved.getBasis().getColumn(2));
 
   // Per side: mean angle, speed, slip, current and voltage; summed torque and normal force.
   struct Side {
@@ -467,7 +478,7 @@ void PhysicsPlant::Impl::update_state() {
     Side& side = wheel.link.left ? left : right;
     const double speed = forward_speed(wheel);
     const double rolling = true_radius[wheel.link.left ? 0 : 1] * speed;
-    const double ground = velocity_of(robot->joint_pivot_in_base(wheel.link.link)).dot(x_axis);
+    const double ground = velocity_of(robot->joint_pivot_in_base(wheel.link.link)).dot(solved_x);
     side.angle += wheel.link.sign * body.getJointPos(wheel.link.link);
     side.speed += speed;
     side.slip +=
@@ -553,6 +564,8 @@ void PhysicsPlant::set_joint_torques(double left, double right) {
 }
 
 void PhysicsPlant::step() {
+  impl_->step_start_base_link = impl_->world_from_sim * impl_->robot->base_link_world_transform();
+  impl_->step_start_com = impl_->world_from_sim * impl_->robot->body().getBasePos();
   impl_->apply_actuation();
   impl_->apply_disturbances();
   impl_->world.step();

@@ -57,6 +57,10 @@ struct PhysicsPlantConfig {
 /// joined by fixed joints belongs to its parent's body). The state reports their sum in
 /// the world frame.
 ///
+/// Velocities (v, v_lat, w, each wheel's ground speed for its slip): at the end of the step,
+/// in the body frame as the step began, where its contacts were solved (semi-implicit Euler
+/// moves the pose with the new velocities afterwards; measured in the end pose a robot that
+/// rolls without slip would show a lateral velocity of |v w| dt).
 /// Pose: of the axle centre (RobotModel::axle_centre) with the root link's heading, i.e.
 /// its projection on the ground plane; z, roll and pitch (REP-103: R = Rz Ry Rx, a nose-up
 /// pitch is negative) are reported besides.

@@ -19,6 +19,7 @@ std::vector<std::pair<std::string_view, double>> metric_values(const Metrics& m)
           {"max_slip_ratio", m.max_slip_ratio},
           {"odometry_drift_m", m.odometry_drift_m},
           {"max_odometry_drift_m", m.max_odometry_drift_m},
+          {"odometry_drift_floor_m", m.odometry_drift_floor_m},
           {"control_total_variation", m.control_total_variation},
           {"saturated_steps", m.saturated_steps},
           {"guarded_denominator_steps", m.guarded_denominator_steps},
@@ -38,8 +39,29 @@ const std::vector<std::string>& metric_names() {
 MetricsAccumulator::MetricsAccumulator(double settling_tolerance)
     : settling_tolerance_(settling_tolerance) {}
 
-void MetricsAccumulator::add_physics_step(const PlantState& s) {
+void MetricsAccumulator::add_physics_step(double t, const PlantState& s) {
   Metrics& m = metrics_;
+  if (!has_step_) {
+    has_step_ = true;
+    floor_heading_ = s.pose.theta;
+    stepped_x_ = arc_x_ = s.pose.x;
+    stepped_y_ = arc_y_ = s.pose.y;
+  } else {
+    const double dt = t - last_step_t_, turn = s.w * dt;
+    const double c = std::cos(floor_heading_), sn = std::sin(floor_heading_);
+    stepped_x_ += s.v * dt * c;
+    stepped_y_ += s.v * dt * sn;
+    if (std::abs(turn) > 1e-9) {
+      arc_x_ += s.v / s.w * (std::sin(floor_heading_ + turn) - sn);
+      arc_y_ += s.v / s.w * (c - std::cos(floor_heading_ + turn));
+    } else {  // the chord of a straight arc, to second order
+      arc_x_ += s.v * dt * std::cos(floor_heading_ + 0.5 * turn);
+      arc_y_ += s.v * dt * std::sin(floor_heading_ + 0.5 * turn);
+    }
+    floor_heading_ += turn;
+    m.odometry_drift_floor_m = std::hypot(stepped_x_ - arc_x_, stepped_y_ - arc_y_);
+  }
+  last_step_t_ = t;
   m.max_lateral_velocity_mps = std::max(m.max_lateral_velocity_mps, std::abs(s.v_lat));
   m.max_slip_ratio = std::max({m.max_slip_ratio, std::abs(s.slip_l), std::abs(s.slip_r)});
   m.max_motor_current_a =

@@ -34,6 +34,12 @@ struct Metrics {
   double max_slip_ratio{0.0};            // max |slip| of either drive wheel, every step
   double odometry_drift_m{0.0};          // |p_odom - p| at the end of the run
   double max_odometry_drift_m{0.0};      // max |p_odom - p| over the samples
+  // The share of odometry_drift_m that the time step alone makes: the end distance between
+  // the true body velocities (v, w) of every physics step integrated as the plant steps
+  // them (straight along the step's initial heading, semi-implicit Euler) and as exact arcs
+  // (as odometry integrates encoder counts). About |v w| dt^2 / 2 a step; a drift well above
+  // it is slip or encoder error, not numerics.
+  double odometry_drift_floor_m{0.0};
   // Sum over control steps k >= 1 of |v[k] - v[k-1]| + |w[k] - w[k-1]| of the command
   // sent to the wheels (after limits): how much the law chatters.
   double control_total_variation{0.0};
@@ -54,8 +60,8 @@ class MetricsAccumulator {
   /// settling_tolerance [m] > 0 (default 0.05 m).
   explicit MetricsAccumulator(double settling_tolerance);
 
-  /// Every physics step: the contact and motor measures.
-  void add_physics_step(const PlantState& state);
+  /// Every physics step, at time t [s] after it: the contact and motor measures.
+  void add_physics_step(double t, const PlantState& state);
   /// Every control step: the command sent (after limits) and what the law reported.
   void add_command(const BodyVelocity& command, bool saturated, bool denominator_guarded);
   /// Every control step and the end of the run: the pose errors at time t [s].
@@ -71,6 +77,12 @@ class MetricsAccumulator {
   long pose_samples_{0};
   bool has_previous_command_{false};
   BodyVelocity previous_command_;
+  // The two integrations of the true velocities behind odometry_drift_floor_m.
+  bool has_step_{false};
+  double last_step_t_{0.0};                 // [s]
+  double floor_heading_{0.0};               // [rad], the same for both
+  double stepped_x_{0.0}, stepped_y_{0.0};  // straight along the step's initial heading [m]
+  double arc_x_{0.0}, arc_y_{0.0};          // exact arcs [m]
 };
 
 }  // namespace wmr

@@ -10,7 +10,7 @@ void MetricsObserver::on_step(const StepRecord& record) {
   if (record.control_tick || record.final) {
     metrics_.add_pose_sample(record.t, record.reference().pose, state.pose, record.odometry);
   }
-  metrics_.add_physics_step(state);
+  metrics_.add_physics_step(record.t, state);
 }
 
 }  // namespace wmr

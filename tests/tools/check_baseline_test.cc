@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sim/run/metrics.h"
 #include "tests/tools/cli_test_support.h"
 
 namespace wmr {
@@ -79,7 +80,7 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
       EXPECT_NE(std::string(p->Attribute("value")).find("+100 %, worse"), std::string::npos);
     }
   }
-  EXPECT_EQ(properties, 16);  // every metric of sim/run/metrics.h
+  EXPECT_EQ(properties, static_cast<int>(metric_names().size()));  // every metric
   EXPECT_NE(std::string(c->FirstChildElement("system-out")->GetText()).find("REGRESSION"),
             std::string::npos);
 

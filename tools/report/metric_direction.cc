@@ -22,6 +22,7 @@ MetricJudgement metric_judgement(std::string_view metric) {
       {"max_slip_ratio", {kLowerIsBetter, 1e-4}},
       {"odometry_drift_m", {kLowerIsBetter, 1e-4}},
       {"max_odometry_drift_m", {kLowerIsBetter, 1e-4}},
+      {"odometry_drift_floor_m", {kLowerIsBetter, 1e-4}},
       {"control_total_variation", {kLowerIsBetter, 1e-3}},
       {"saturated_steps", {kLowerIsBetter, 0.5}},
       {"guarded_denominator_steps", {kLowerIsBetter, 0.5}},

@@ -125,8 +125,8 @@ TEST(MetricsAccumulator, PhysicsMaximaTakeMagnitudesOfEitherWheel) {
   b.slip_l = 0.3;
   b.motor_current_r = 1.5;
   b.torque_l = -0.6;
-  acc.add_physics_step(a);
-  acc.add_physics_step(b);
+  acc.add_physics_step(0.0, a);
+  acc.add_physics_step(0.001, b);
   const Metrics m = acc.finish();
   EXPECT_EQ(m.max_lateral_velocity_mps, 0.3);
   EXPECT_EQ(m.max_slip_ratio, 0.4);
@@ -153,19 +153,20 @@ TEST(Metrics, NamesFollowTheValuesInOrder) {
   m.max_slip_ratio = 9;
   m.odometry_drift_m = 10;
   m.max_odometry_drift_m = 11;
-  m.control_total_variation = 12;
-  m.saturated_steps = 13;
-  m.guarded_denominator_steps = 14;
-  m.max_motor_current_a = 15;
-  m.max_wheel_torque_nm = 16;
+  m.odometry_drift_floor_m = 12;
+  m.control_total_variation = 13;
+  m.saturated_steps = 14;
+  m.guarded_denominator_steps = 15;
+  m.max_motor_current_a = 16;
+  m.max_wheel_torque_nm = 17;
   const auto values = metric_values(m);
   const std::vector<std::string> expected_names = {
-      "rms_position_error_m",  "max_position_error_m",      "final_position_error_m",
-      "rms_heading_error_rad", "max_heading_error_rad",     "final_heading_error_rad",
-      "settling_time_s",       "max_lateral_velocity_mps",  "max_slip_ratio",
-      "odometry_drift_m",      "max_odometry_drift_m",      "control_total_variation",
-      "saturated_steps",       "guarded_denominator_steps", "max_motor_current_a",
-      "max_wheel_torque_nm"};
+      "rms_position_error_m",    "max_position_error_m",     "final_position_error_m",
+      "rms_heading_error_rad",   "max_heading_error_rad",    "final_heading_error_rad",
+      "settling_time_s",         "max_lateral_velocity_mps", "max_slip_ratio",
+      "odometry_drift_m",        "max_odometry_drift_m",     "odometry_drift_floor_m",
+      "control_total_variation", "saturated_steps",          "guarded_denominator_steps",
+      "max_motor_current_a",     "max_wheel_torque_nm"};
   ASSERT_EQ(values.size(), expected_names.size());
   ASSERT_EQ(metric_names().size(), values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -175,6 +176,32 @@ TEST(Metrics, NamesFollowTheValuesInOrder) {
   }
   const std::set<std::string> unique(metric_names().begin(), metric_names().end());
   EXPECT_EQ(unique.size(), metric_names().size());
+}
+
+// The time step's share of odometry drift, on a circle at v = 1 m/s, w = 1 rad/s (R = 1 m)
+// from the origin heading +x. Stepped straight along each step's initial heading, the path
+// is a regular polygon of side v dt and turn w dt; its first side is a chord of its
+// circumcircle, whose centre is c = (v dt / 2, (v dt / 2) cot(w dt / 2)). After half a turn
+// (k w dt = pi) the polygon stands at 2c while the exact arc stands at (0, 2R), so the floor
+// is |2c - (0, 2R)| = hypot(v dt, v dt cot(w dt / 2) - 2R) ~ v dt: first order in dt.
+TEST(MetricsAccumulator, OdometryDriftFloorIsTheStepsChordError) {
+  constexpr double kPi = 3.14159265358979323846;
+  double previous = 0.0;
+  for (const int half_turn_steps : {400, 800}) {
+    const double dt = kPi / half_turn_steps;  // [s], w = 1 rad/s
+    MetricsAccumulator acc(0.05);
+    PlantState s;  // pose at the origin, heading 0
+    s.v = 1.0;
+    s.w = 1.0;
+    for (int k = 0; k <= half_turn_steps; ++k) acc.add_physics_step(k * dt, s);
+    const double expected = std::hypot(dt, dt / std::tan(dt / 2.0) - 2.0);
+    const double floor = acc.finish().odometry_drift_floor_m;
+    EXPECT_NEAR(floor, expected, 1e-9) << dt;
+    if (previous > 0.0) {
+      EXPECT_NEAR(floor / previous, 0.5, 0.01);  // halves with dt
+    }
+    previous = floor;
+  }
 }
 
 // A record of the run that a line along +x at 1 m/s drives: the reference at t is (t, 0).
