@@ -16,6 +16,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(robustness)
 add_subdirectory(tools)
+add_subdirectory(validation)
 add_subdirectory(bench)
 
 # The Python module's tests (pytest under Debian's python3), when it is built.
