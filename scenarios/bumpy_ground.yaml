@@ -18,5 +18,5 @@ controller:
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
   limits: {v: 1.5, w: 1.5}
 expect:
-  rms_position_error_m: {max: 0.04}    # measured 0.021
-  final_position_error_m: {max: 0.08}  # measured 0.044, nearly all odometry drift
+  rms_position_error_m: {max: 0.04}    # measured 0.023
+  final_position_error_m: {max: 0.08}  # measured 0.048, nearly all odometry drift

@@ -16,7 +16,7 @@ controller:
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
   limits: {v: 1.5, w: 1.5}
 expect:
-  rms_position_error_m: {max: 0.17}     # measured 0.122
-  final_position_error_m: {max: 0.03}   # measured 0.004
-  settling_time_s: {max: 6.5}           # measured 4.3
-  control_total_variation: {max: 35.0}  # measured 22.1
+  rms_position_error_m: {max: 0.17}     # measured 0.117
+  final_position_error_m: {max: 0.03}   # measured 0.0034
+  settling_time_s: {max: 6.5}           # measured 4.4
+  control_total_variation: {max: 35.0}  # measured 22.0

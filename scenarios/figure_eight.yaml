@@ -14,5 +14,5 @@ controller:
   period: 0.1
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
 expect:
-  rms_position_error_m: {max: 0.15}    # measured 0.081
-  final_position_error_m: {max: 0.03}  # measured 0.007
+  rms_position_error_m: {max: 0.15}    # measured 0.078
+  final_position_error_m: {max: 0.03}  # measured 0.0066

@@ -17,5 +17,5 @@ controller:
   period: 0.1
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
 expect:
-  max_lateral_velocity_mps: {min: 0.05}  # measured 0.09 (kinematic twin: 0)
-  rms_position_error_m: {min: 0.5}       # measured 2.00 (kinematic twin: 0.002)
+  max_lateral_velocity_mps: {min: 0.15}  # measured 0.234 (kinematic twin: 0)
+  rms_position_error_m: {min: 0.5}       # measured 1.94 (kinematic twin: 0.002)

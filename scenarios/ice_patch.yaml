@@ -22,4 +22,4 @@ controller:
   gains: {c: 1.5, k: 1.5, eps1: 1.5, eps2: 1.5, h1: 1.5, h2: 1.5}
 expect:
   final_position_error_m: {max: 0.3}   # measured 0.258, nearly all odometry drift
-  max_slip_ratio: {min: 0.2}           # measured 0.63 on the ice
+  max_slip_ratio: {min: 0.2}           # measured 0.64 on the ice

@@ -23,6 +23,6 @@ controller:
 disturbances:
   - {type: force, start: 4.0, duration: 0.2, force: [0.0, 300.0, 0.0]}
 expect:
-  max_lateral_velocity_mps: {min: 0.2}  # measured 0.53: it slides (unpushed: 0.002)
-  max_position_error_m: {min: 0.1}      # measured 0.218: knocked off the line
-  final_position_error_m: {max: 0.03}   # measured 0.0071: and back on it
+  max_lateral_velocity_mps: {min: 0.2}  # measured 0.59: it slides (unpushed: 0.002)
+  max_position_error_m: {min: 0.1}      # measured 0.207: knocked off the line
+  final_position_error_m: {max: 0.03}   # measured 0.0066: and back on it

@@ -21,7 +21,7 @@ controller:
   limits: {v: 0.5, w: 2.0}
 render: {camera: follow}
 expect:
-  rms_position_error_m: {max: 0.045}       # measured 0.0391 (0.1 m initial offset included)
-  final_position_error_m: {max: 0.02}      # measured 0.0057
-  odometry_drift_m: {max: 0.008}           # measured 0.0058
-  max_lateral_velocity_mps: {max: 0.002}   # measured 0.0002: no skid
+  rms_position_error_m: {max: 0.045}       # measured 0.0402 (0.1 m initial offset included)
+  final_position_error_m: {max: 0.02}      # measured 0.0066
+  odometry_drift_m: {max: 0.008}           # measured 0.0066
+  max_lateral_velocity_mps: {max: 0.001}   # measured 9e-6: no skid

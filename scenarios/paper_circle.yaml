@@ -17,6 +17,6 @@ controller:
   limits: {v: 1.5, w: 1.5}
 expect:
   rms_position_error_m: {max: 0.25}     # measured 0.158
-  final_position_error_m: {max: 0.02}   # measured 0.0009
+  final_position_error_m: {max: 0.02}   # measured 0.0008
   odometry_drift_m: {max: 0.01}         # measured 0.001
-  max_lateral_velocity_mps: {max: 0.02}  # measured 0.0023: no skid at 1 m/s on mu 0.9
+  max_lateral_velocity_mps: {max: 0.001}  # measured 2e-9: no skid at 1 m/s on mu 0.9

@@ -19,6 +19,6 @@ controller:
   limits: {v: 1.5, w: 1.5}
 expect:
   rms_position_error_m: {max: 0.25}     # measured 0.155
-  final_position_error_m: {max: 0.05}   # measured 0.022, mostly odometry drift
-  odometry_drift_m: {max: 0.05}         # measured 0.021: start-up wheel slip
+  final_position_error_m: {max: 0.05}   # measured 0.026, mostly odometry drift
+  odometry_drift_m: {max: 0.05}         # measured 0.025: start-up wheel slip
   max_lateral_velocity_mps: {max: 0.05}

@@ -18,4 +18,4 @@ controller:
   gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
 expect:
   rms_position_error_m: {max: 0.3}     # measured 0.147
-  final_position_error_m: {max: 0.05}  # measured 0.002
+  final_position_error_m: {max: 0.05}  # measured 0.0035

@@ -22,4 +22,4 @@ controller:
 expect:
   odometry_drift_m: {min: 0.070, max: 0.082}  # geometry: 5 m (1 - cos a) = 0.076; measured 0.0758
   final_position_error_m: {max: 0.1}          # measured 0.0758, all of it the odometry's
-  max_lateral_velocity_mps: {max: 0.01}       # measured 0.0000: no skid
+  max_lateral_velocity_mps: {max: 0.01}       # measured 4e-14: no skid

@@ -25,5 +25,5 @@ feedback: odometry
 expect:
   rms_position_error_m: {max: 0.12}      # measured 0.097
   final_position_error_m: {max: 0.0022}  # measured 0.0014
-  settling_time_s: {max: 4.0}            # measured 3.2
+  settling_time_s: {max: 4.0}            # measured 3.3
   odometry_drift_m: {max: 0.0027}        # measured 0.0017

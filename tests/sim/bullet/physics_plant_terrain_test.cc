@@ -97,13 +97,18 @@ TEST(PhysicsPlantTerrain, ParkedRobotSlidesOnlyOnASlopeSteeperThanAtanMu) {
   // to mu m g cos(a) against m g sin(a): it stays for tan(a) < mu and slides for
   // tan(a) > mu with acceleration g (sin a - mu cos a). mu = 0.3: atan(mu) = 0.2915 rad.
   // At 0.25 rad it holds (under 5 mm in 1 s: settling and contact creep); at 0.35 rad it
-  // slides 0.5 g (sin a - mu cos a) t^2 = 0.300 m in t = 1 s (tolerance 20 %: the friction
-  // pyramid's extra grip along two directions and the break-away at the start).
+  // slides 0.5 g (sin a - mu cos a) t^2 = 0.300 m in t = 1 s (Coulomb friction on the
+  // four sliding wheels; measured 0.309 m, tolerance 5 %: the wheels' small spin under
+  // their motors' hold and the break-away at the start).
   const double mu = 0.3;
-  EXPECT_LT(parked_slide(0.25, mu), 0.005);
+  const double held = parked_slide(0.25, mu);
+  RecordProperty("held_m", std::to_string(held));
+  EXPECT_LT(held, 0.005);
   const double angle = 0.35;
   const double expected = 0.5 * kGravity * (std::sin(angle) - mu * std::cos(angle));
-  EXPECT_NEAR(parked_slide(angle, mu), expected, 0.2 * expected);
+  const double slid = parked_slide(angle, mu);
+  RecordProperty("slid_m", std::to_string(slid));
+  EXPECT_NEAR(slid, expected, 0.05 * expected);
 }
 
 TEST(PhysicsPlantTerrain, PoseOnASlopeIsItsGroundProjectionWithRollAndPitch) {
