@@ -3,6 +3,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sim/bullet/friction_disk.h"
@@ -16,29 +17,43 @@ btScalar CoulombFrictionSolver::resolve_row(const btMultiBodySolverConstraint& r
   return residual;
 }
 
+namespace {
+
+/// One body's side of a solver row: Bullet keeps the two in parallel fields, a multibody's
+/// as indices into the solver's Jacobian arrays, a rigid body's as the row's vectors.
+struct RowSide {
+  btMultiBody* multibody;                // null for a rigid body (or none)
+  int jacobian;                          // J and M^-1 J^T of the row in the arrays
+  int velocity;                          // the multibody's velocity change
+  int solver_body;                       // the rigid body in the solver's pool, -1: none
+  const btVector3* normal;               // rigid body: the row's direction
+  const btVector3* relpos_cross_normal;  // rigid body: r x n
+  const btVector3* angular_component;    // rigid body: I^-1 (r x n)
+};
+
+std::array<RowSide, 2> sides(const btMultiBodySolverConstraint& row) {
+  return {{{row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA,
+            &row.m_contactNormal1, &row.m_relpos1CrossNormal, &row.m_angularComponentA},
+           {row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex, row.m_solverBodyIdB,
+            &row.m_contactNormal2, &row.m_relpos2CrossNormal, &row.m_angularComponentB}}};
+}
+
+}  // namespace
+
 btScalar CoulombFrictionSolver::row_velocity_change(const btMultiBodySolverConstraint& row) {
   btScalar change = 0.0;
-  if (row.m_multiBodyA) {
-    const int dofs = row.m_multiBodyA->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) {
-      change += m_data.m_jacobians[row.m_jacAindex + i] *
-                m_data.m_deltaVelocities[row.m_deltaVelAindex + i];
+  for (const RowSide& side : sides(row)) {
+    if (side.multibody) {
+      const int dofs = side.multibody->getNumDofs() + 6;
+      for (int i = 0; i < dofs; ++i) {
+        change +=
+            m_data.m_jacobians[side.jacobian + i] * m_data.m_deltaVelocities[side.velocity + i];
+      }
+    } else if (side.solver_body >= 0) {
+      const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+      change += side.normal->dot(body.m_deltaLinearVelocity) +
+                side.relpos_cross_normal->dot(body.m_deltaAngularVelocity);
     }
-  } else if (row.m_solverBodyIdA >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    change += row.m_contactNormal1.dot(body.m_deltaLinearVelocity) +
-              row.m_relpos1CrossNormal.dot(body.m_deltaAngularVelocity);
-  }
-  if (row.m_multiBodyB) {
-    const int dofs = row.m_multiBodyB->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) {
-      change += m_data.m_jacobians[row.m_jacBindex + i] *
-                m_data.m_deltaVelocities[row.m_deltaVelBindex + i];
-    }
-  } else if (row.m_solverBodyIdB >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    change += row.m_contactNormal2.dot(body.m_deltaLinearVelocity) +
-              row.m_relpos2CrossNormal.dot(body.m_deltaAngularVelocity);
   }
   return change;
 }
@@ -48,30 +63,21 @@ btScalar CoulombFrictionSolver::coupling(const btMultiBodySolverConstraint& a,
   // Both rows belong to one contact, so they act on the same bodies: J_a times the
   // velocity change a unit impulse along b makes (Bullet keeps M^-1 J_b^T per row).
   btScalar value = 0.0;
-  if (a.m_multiBodyA) {
-    const int dofs = a.m_multiBodyA->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) {
-      value += m_data.m_jacobians[a.m_jacAindex + i] *
-               m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex + i];
-    }
-  } else if (a.m_solverBodyIdA >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdA];
-    if (body.m_originalBody) {
-      value += a.m_contactNormal1.dot(b.m_contactNormal1 * body.m_invMass * body.m_linearFactor) +
-               a.m_relpos1CrossNormal.dot(b.m_angularComponentA * body.m_angularFactor);
-    }
-  }
-  if (a.m_multiBodyB) {
-    const int dofs = a.m_multiBodyB->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) {
-      value += m_data.m_jacobians[a.m_jacBindex + i] *
-               m_data.m_deltaVelocitiesUnitImpulse[b.m_jacBindex + i];
-    }
-  } else if (a.m_solverBodyIdB >= 0) {
-    const btSolverBody& body = m_tmpSolverBodyPool[a.m_solverBodyIdB];
-    if (body.m_originalBody) {
-      value += a.m_contactNormal2.dot(b.m_contactNormal2 * body.m_invMass * body.m_linearFactor) +
-               a.m_relpos2CrossNormal.dot(b.m_angularComponentB * body.m_angularFactor);
+  const std::array<RowSide, 2> of_a = sides(a), of_b = sides(b);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const RowSide& side = of_a[k];
+    if (side.multibody) {
+      const int dofs = side.multibody->getNumDofs() + 6;
+      for (int i = 0; i < dofs; ++i) {
+        value += m_data.m_jacobians[side.jacobian + i] *
+                 m_data.m_deltaVelocitiesUnitImpulse[of_b[k].jacobian + i];
+      }
+    } else if (side.solver_body >= 0) {
+      const btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+      if (body.m_originalBody) {
+        value += side.normal->dot(*of_b[k].normal * body.m_invMass * body.m_linearFactor) +
+                 side.relpos_cross_normal->dot(*of_b[k].angular_component * body.m_angularFactor);
+      }
     }
   }
   return value;
@@ -82,25 +88,17 @@ btScalar CoulombFrictionSolver::coupling(const btMultiBodySolverConstraint& a,
 // change (applyDeltaVeeMultiDof2, applied after the solve), not at write-back.
 void CoulombFrictionSolver::apply_impulse(const btMultiBodySolverConstraint& row,
                                           btScalar impulse) {
-  if (row.m_multiBodyA) {
-    btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    applyDeltaVee(unit, impulse, row.m_deltaVelAindex, row.m_multiBodyA->getNumDofs() + 6);
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(unit, impulse);
-    row.m_multiBodyA->setPosUpdated(false);
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
-                              row.m_angularComponentA, impulse);
-  }
-  if (row.m_multiBodyB) {
-    btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    applyDeltaVee(unit, impulse, row.m_deltaVelBindex, row.m_multiBodyB->getNumDofs() + 6);
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(unit, impulse);
-    row.m_multiBodyB->setPosUpdated(false);
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),
-                              row.m_angularComponentB, impulse);
+  for (const RowSide& side : sides(row)) {
+    if (side.multibody) {
+      btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[side.jacobian];
+      applyDeltaVee(unit, impulse, side.velocity, side.multibody->getNumDofs() + 6);
+      side.multibody->applyDeltaVeeMultiDof2(unit, impulse);
+      side.multibody->setPosUpdated(false);
+    } else if (side.solver_body >= 0) {
+      btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
+      body.internalApplyImpulse(*side.normal * body.internalGetInvMass(), *side.angular_component,
+                                impulse);
+    }
   }
 }
 

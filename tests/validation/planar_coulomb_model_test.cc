@@ -29,7 +29,7 @@ constexpr double kCreepTolerance = 1e-7;        // [m] over 1 s (eps = 1e-8 m/s 
 constexpr double kConvergenceTolerance = 1e-3;  // [m] change of the final position
 
 // The paper robot (robots/paper_wmr): axle centre as reference, COM 0.14 m ahead of it
-// and 0.171 m above the ground, caster contact 0.32 m ahead. See planar_replay.cc for the
+// and 0.171 m above the ground, caster contact 0.32 m ahead. See planar_robots.cc for the
 // arithmetic.
 PlanarRobot paper_robot(double mu) {
   PlanarRobot robot;

@@ -134,56 +134,56 @@ TEST(CoulombFrictionSolverTest, SlidingFrictionOpposesSlipAtEveryHeadingMixAndIn
   }
 }
 
-// Sticking: a 10 kg box on a 20 deg slope with mu = 0.5 > tan 20 deg = 0.364 stays put.
-// Any creep would show as a drift; over 2 s of 1 kHz steps the box must move less than
-// 1e-6 m along the slope.
-TEST(CoulombFrictionSolverTest, ABoxBelowTheFrictionAngleDoesNotCreep) {
+constexpr double kSlope = 20.0 * kDegree;  // [rad], rising along +x
+constexpr double kBoxHalf = 0.1;           // [m]
+constexpr double kBoxMass = 10.0;          // [kg]
+// A solid cube's inertia about its centre: m (2 h)^2 / 6 [kg m^2].
+constexpr double kBoxInertia = kBoxMass * 4.0 * kBoxHalf * kBoxHalf / 6.0;
+
+/// The 20 deg slope of ground friction `mu`.
+PhysicsConfig slope_ground(double mu) {
   PhysicsConfig physics;
-  physics.ground_friction = 0.5;
+  physics.ground_friction = mu;
   physics.terrain.type = TerrainConfig::Type::kSlope;
-  physics.terrain.angle = 20.0 * kDegree;
+  physics.terrain.angle = kSlope;
   physics.terrain.uphill = 0.0;
-  GroundWorld world(physics);
-  // The slope rises along +x: the box sits on it, its base parallel to the surface.
-  const double a = 20.0 * kDegree, half = 0.1;
-  const btQuaternion tilt(btVector3(0, 1, 0), -a);
-  const btVector3 normal(-std::sin(a), 0.0, std::cos(a));
-  const btVector3 centre = normal * half;
-  const double mass = 10.0, side = 2 * half;
-  const double inertia = mass * (side * side + side * side) / 12.0;
-  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
-            btVector3(inertia, inertia, inertia), btTransform(tilt, centre));
+  return physics;
+}
+
+/// The 10 kg box resting on the slope, its base parallel to the surface.
+Probe box_on_slope(GroundWorld& world) {
+  const btVector3 normal(-std::sin(kSlope), 0.0, std::cos(kSlope));
+  return Probe(world, std::make_unique<btBoxShape>(btVector3(kBoxHalf, kBoxHalf, kBoxHalf)),
+               kBoxMass, btVector3(kBoxInertia, kBoxInertia, kBoxInertia),
+               btTransform(btQuaternion(btVector3(0, 1, 0), -kSlope), normal * kBoxHalf));
+}
+
+const btVector3 kDownhill(-std::cos(kSlope), 0.0, -std::sin(kSlope));
+
+// Sticking: the box on the 20 deg slope with mu = 0.5 > tan 20 deg = 0.364 stays put. Any
+// creep would show as a drift; over 2 s of 1 kHz steps it must move less than 1e-6 m.
+TEST(CoulombFrictionSolverTest, ABoxBelowTheFrictionAngleDoesNotCreep) {
+  GroundWorld world(slope_ground(0.5));
+  Probe box = box_on_slope(world);
   for (int i = 0; i < 200; ++i) world.step();  // settle
   const btVector3 start = box.body().getBasePos();
   for (int i = 0; i < 2000; ++i) world.step();
   const btVector3 moved = box.body().getBasePos() - start;
-  const btVector3 downhill(-std::cos(a), 0.0, -std::sin(a));
-  EXPECT_LT(std::abs(moved.dot(downhill)), 1e-6);
+  EXPECT_LT(std::abs(moved.dot(kDownhill)), 1e-6);
   EXPECT_LT(moved.length(), 1e-6);
 }
 
 // Above the friction angle the same box slides straight down at g (sin a - mu cos a):
 // with mu = 0.2 on 20 deg, 9.81 (0.342 - 0.188) = 1.511 m/s^2, and no sideways drift.
 TEST(CoulombFrictionSolverTest, ABoxAboveTheFrictionAngleSlidesAtTheCoulombRate) {
-  PhysicsConfig physics;
-  physics.ground_friction = 0.2;
-  physics.terrain.type = TerrainConfig::Type::kSlope;
-  physics.terrain.angle = 20.0 * kDegree;
-  physics.terrain.uphill = 0.0;
-  GroundWorld world(physics);
-  const double a = 20.0 * kDegree, half = 0.1;
-  const btQuaternion tilt(btVector3(0, 1, 0), -a);
-  const btVector3 normal(-std::sin(a), 0.0, std::cos(a));
-  const double mass = 10.0, inertia = mass * 8.0 * half * half / 12.0;
-  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
-            btVector3(inertia, inertia, inertia), btTransform(tilt, normal * half));
+  GroundWorld world(slope_ground(0.2));
+  Probe box = box_on_slope(world);
   for (int i = 0; i < 100; ++i) world.step();
   const btVector3 v0 = box.body().getBaseVel();
   for (int i = 0; i < 1000; ++i) world.step();
   const btVector3 v1 = box.body().getBaseVel();
-  const btVector3 downhill(-std::cos(a), 0.0, -std::sin(a));
-  const double expected = physics_test::kGravity * (std::sin(a) - 0.2 * std::cos(a));
-  EXPECT_NEAR((v1 - v0).dot(downhill), expected, 0.005 * expected);  // over 1 s
+  const double expected = physics_test::kGravity * (std::sin(kSlope) - 0.2 * std::cos(kSlope));
+  EXPECT_NEAR((v1 - v0).dot(kDownhill), expected, 0.005 * expected);  // over 1 s
   // Sideways: only the Gauss-Seidel order of the four corner contacts breaks the symmetry,
   // within the solver's residual (1e-5 m/s a sweep); measured 2e-5 m/s after 1 s.
   EXPECT_LT(std::abs(v1.y()), 1e-4);
@@ -196,10 +196,10 @@ TEST(CoulombFrictionSolverTest, AThrownBoxStopsAtTheCoulombRateAndStays) {
   PhysicsConfig physics;
   physics.ground_friction = 0.5;
   GroundWorld world(physics);
-  const double half = 0.1, mass = 10.0, inertia = mass * 8.0 * half * half / 12.0;
-  Probe box(world, std::make_unique<btBoxShape>(btVector3(half, half, half)), mass,
-            btVector3(inertia, inertia, inertia),
-            btTransform(btQuaternion(btVector3(0, 0, 1), 17.0 * kDegree), btVector3(0, 0, half)));
+  Probe box(
+      world, std::make_unique<btBoxShape>(btVector3(kBoxHalf, kBoxHalf, kBoxHalf)), kBoxMass,
+      btVector3(kBoxInertia, kBoxInertia, kBoxInertia),
+      btTransform(btQuaternion(btVector3(0, 0, 1), 17.0 * kDegree), btVector3(0, 0, kBoxHalf)));
   for (int i = 0; i < 100; ++i) world.step();
   const btVector3 direction(std::cos(30.0 * kDegree), std::sin(30.0 * kDegree), 0.0);
   box.body().setBaseVel(direction);
