@@ -54,14 +54,16 @@ std::optional<std::string> PathProgressObserver::problem() const {
   const double extent = std::hypot(max_x_ - min_x_, max_y_ - min_y_);
   const double far = std::max(kFarShareOfPath * std::min(extent, kFarPathScale),
                               kFarStartMultiple * initial_error_ + tolerance_);
-  const std::string bound = readable_text(far) + " m (the larger of half the path's extent " +
-                            readable_text(extent) + " m, at most " +
-                            readable_text(kFarShareOfPath * kFarPathScale) +
-                            " m, and twice the start error " + readable_text(initial_error_) +
-                            " m plus " + readable_text(tolerance_) + " m)";
+  // Millimetres are enough here: the bound is a judgement, not a measurement.
+  const auto metres = [](double value) { return readable_text(std::round(value * 1e3) / 1e3); };
+  const std::string bound = metres(far) + " m (the larger of half the path's extent " +
+                            metres(extent) + " m, capped at " +
+                            metres(kFarShareOfPath * kFarPathScale) +
+                            " m, and twice the start error " + metres(initial_error_) + " m plus " +
+                            metres(tolerance_) + " m)";
   if (errors_.back().second > far) {
     return "the robot ended far from its path: its final position error " +
-           readable_text(errors_.back().second) + " m is above " + bound;
+           metres(errors_.back().second) + " m is above " + bound;
   }
   // The longest stretch of samples above `far`, from its first sample to the first below.
   double longest = 0.0, peak = 0.0;
@@ -78,7 +80,7 @@ std::optional<std::string> PathProgressObserver::problem() const {
   }
   if (longest > kFarHoldTime) {
     return "the robot left its path for " + readable_text(longest) +
-           " s: its position error stayed above " + bound + ", peak " + readable_text(peak) + " m";
+           " s: its position error stayed above " + bound + ", peak " + metres(peak) + " m";
   }
   return std::nullopt;
 }
