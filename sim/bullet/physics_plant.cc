@@ -266,14 +266,15 @@ void PhysicsPlant::Impl::settle(const Pose2& pose) {
 }
 
 void PhysicsPlant::Impl::align_with_heading() {
-  // Bullet's multibody solver fixes the two friction directions of a ground contact to the
-  // world's x and y (ground_world.h): a friction box that turns relative to the robot as it
-  // turns, so that a skidding robot's resistance would depend on its heading. The physics
-  // of a level, uniform ground is the same in any frame turned about z, so the simulation
-  // runs in one that keeps the robot heading along x: after every step the whole robot is
-  // turned back about the vertical through its root link by its heading there, and the
-  // turn is added to world_from_sim (friction patches, and every reported quantity, go
-  // through it). Rolling wheels, which stay inside the box, are unaffected.
+  // Bullet's multibody solver fixes the two friction rows of a ground contact to the
+  // world's x and y. Friction is isotropic (CoulombFrictionSolver), so a result does not
+  // depend on them beyond round-off; the simulation still runs in a frame that keeps the
+  // robot heading along x, so that it does not depend on the heading even to the bit (the
+  // rows' directions and the solver's order would otherwise round differently at every
+  // heading). The physics of a level, uniform ground is the same in any frame turned about
+  // z: after every step the whole robot is turned back about the vertical through its root
+  // link by its heading there, and the turn is added to world_from_sim (friction patches,
+  // and every reported quantity, go through it).
   btMultiBody& body = robot->body();
   const btTransform root = robot->base_link_world_transform();
   const btVector3 forward = root.getBasis().getColumn(0);
