@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "render/render_error.h"
-#include "sim/bullet/mesh_file.h"
+#include "sim/robot/mesh_file.h"
 
 namespace wmr {
 namespace {

@@ -9,7 +9,7 @@
 #include "controller/pose.h"
 #include "render/texture_image.h"
 #include "render/triangle_mesh.h"
-#include "sim/bullet/robot_model.h"
+#include "sim/robot/robot_model.h"
 
 namespace wmr {
 

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "render/triangle_mesh.h"
-#include "sim/bullet/physics_config.h"
+#include "sim/world/physics_config.h"
 
 namespace wmr {
 

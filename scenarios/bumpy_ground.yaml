@@ -1,5 +1,5 @@
 # Bumpy ground: the paper robot on its 1 m circle at 0.5 m/s over a field of 5 cm bumps
-# (scenarios/terrain/bumps.png, written by tools/make_terrain_heightmap.py: 1.6 m apart,
+# (scenarios/terrain/bumps.png, written by tools/dev/make_terrain_heightmap.py: 1.6 m apart,
 # level within 2 m of the origin). The wheels ride over the bumps, the caster bounces and the
 # drive wheels' loads swing, and the encoders count the distance over the bumps rather than
 # its projection on the ground.

@@ -4,7 +4,7 @@
 # turned 0.5 rad away. Kinematic model (eq. 7) with ideal feedback, so the table
 # compares the laws alone; compare_controllers_physics.yaml is its physics twin.
 # The improved SMC runs with the paper's gains (all 1); the other controllers take
-# the defaults of `wmrsim compare` (tools/compare_command.h).
+# the defaults of `wmrsim compare` (tools/cli/compare_command.h).
 # Guards (wmrsim check): the improved SMC converges and stays on the path.
 name: compare_controllers
 robot: ../robots/paper_wmr/paper_wmr.urdf

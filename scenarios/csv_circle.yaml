@@ -1,5 +1,5 @@
 # Bring your own path: the paper's circle (1 m/s, 1 rad/s, radius 1 m) as samples in a
-# CSV file (t,x,y,theta at 10 Hz, written by tools/make_circle_csv.py), joined by a
+# CSV file (t,x,y,theta at 10 Hz, written by tools/dev/make_circle_csv.py), joined by a
 # cubic spline. Otherwise paper_circle.yaml: physics mode, encoder odometry feedback,
 # the robot 0.5 m outside the circle. Guards: a path read from a file tracks like the
 # analytic one (tests/sim/execution compares the two).

@@ -1,7 +1,7 @@
 # A 1 kg, 0.2 m differential-drive robot (robots/mini_diff_drive, a ROS-style package:
 # massless base_footprint, package:// STL meshes, a mesh collision chassis, a ball caster
 # on a fixed joint) on a 0.5 m circle at 0.3 m/s. No motors: block, so the motors are
-# sized from the robot (sim/bullet/motor_sizing.h); the package is found through
+# sized from the robot (sim/drive/motor_sizing.h); the package is found through
 # package_paths (ROS_PACKAGE_PATH works the same). Odometry feedback.
 # Guards: a light robot with 2e-5 kg m^2 wheels at dt 1 ms keeps a stable motor loop and
 # tracks within centimetres; its ball caster does not drag (frictionless fixed caster).

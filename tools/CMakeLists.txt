@@ -1,18 +1,18 @@
-# The wmrsim command line: one file per subcommand.
+# The wmrsim command line (cli/: one file per subcommand) and its reports (report/).
 add_library(wmr_tools
-  check_command.cc
-  command_guard.cc
-  compare_command.cc
-  comparison_table.cc
-  mode_option.cc
-  exit_codes.cc
-  junit_report.cc
-  merge_command.cc
-  pending_frame_recording.cc
-  recorded_run.cc
-  reference_command.cc
-  plot_script.cc
-  render_module.cc
+  cli/check_command.cc
+  cli/command_guard.cc
+  cli/compare_command.cc
+  cli/comparison_table.cc
+  cli/mode_option.cc
+  cli/exit_codes.cc
+  cli/junit_report.cc
+  cli/merge_command.cc
+  cli/pending_frame_recording.cc
+  cli/recorded_run.cc
+  cli/reference_command.cc
+  cli/plot_script.cc
+  cli/render_module.cc
   report/check_record.cc
   report/check_report.cc
   report/check_report_html.cc
@@ -29,24 +29,24 @@ add_library(wmr_tools
   report/path_svg.cc
   report/svg_number.cc
   report/sweep_report_html.cc
-  run_command.cc
-  run_folder.cc
-  run_report.cc
-  shard_selection.cc
-  stop_on_signal.cc
-  sweep_command.cc
-  sweep_progress.cc)
+  cli/run_command.cc
+  cli/run_folder.cc
+  cli/run_report.cc
+  cli/shard_selection.cc
+  cli/stop_on_signal.cc
+  cli/sweep_command.cc
+  cli/sweep_progress.cc)
 add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
-# Rendering is not linked: tools/render_module.h loads it (render/CMakeLists.txt).
+# Rendering is not linked: tools/cli/render_module.h loads it (render/CMakeLists.txt).
 target_link_libraries(wmr_tools
   PUBLIC wmr::sim CLI11::CLI11
   PRIVATE PkgConfig::TINYXML2 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} wmrsim_warnings)
 # The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
-set_source_files_properties(plot_script.cc PROPERTIES COMPILE_DEFINITIONS
-  "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_run.py\"")
+set_source_files_properties(cli/plot_script.cc PROPERTIES COMPILE_DEFINITIONS
+  "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py\"")
 
-add_executable(wmrsim wmrsim_main.cc)
+add_executable(wmrsim cli/wmrsim_main.cc)
 target_link_libraries(wmrsim PRIVATE wmr::tools wmrsim_warnings)
 add_dependencies(wmrsim wmrsim_render_module)  # `--target wmrsim` builds what --frames loads
 install(TARGETS wmrsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -37,7 +37,7 @@
 
   <!-- Drive wheels: the paper's I_w = 0.08 kg m^2 about the axle holds the drive train; the
        wheel link holds 0.072 and the motor's rotor adds N^2 J_r = 0.0082 (motors sized for
-       the default floor, mu 0.8, sim/bullet/motor_sizing.h), 0.080 in all;
+       the default floor, mu 0.8, sim/drive/motor_sizing.h), 0.080 in all;
        0.36 kg m^2 about a diameter (the paper's k, read as I_m). -->
   <link name="left_wheel">
     <inertial>

@@ -2,7 +2,7 @@
 # tools/examples/feedback_linearization_plugin (input-output linearisation about a point
 # 0.3 m ahead of the axle), on the physics figure eight of compare_controllers_physics.yaml
 # (robot 0.5 m off the path and turned 0.5 rad; encoder odometry in the loop).
-# Needs the plugin built first: tools/plugin_example builds it against an installed
+# Needs the plugin built first: tools/dev/plugin_example builds it against an installed
 # wmrsim and checks this file. It lives in a sub-folder so that `wmrsim check scenarios/`
 # does not need the plugin.
 # Guards: the plugin loads from an install, runs in the loop and tracks the path

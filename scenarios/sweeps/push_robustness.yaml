@@ -4,7 +4,7 @@
 # force); a run succeeds when it ends within 5 cm of the reference without diverging.
 # 3 laws x 5 forces x 4 draws = 60 runs of 12 s:
 #   tools/wmrsim sweep scenarios/sweeps/push_robustness.yaml
-#   /usr/bin/python3 tools/robustness_table.py out/push_robustness/results.csv \
+#   /usr/bin/python3 tools/plots/robustness_table.py out/push_robustness/results.csv \
 #       --level disturbances.0.force.1 --tolerance 0.05
 # prints the success rate and RMS error per law and force, and plots the success rate
 # against the force (out/push_robustness/plots/success_rate.png). Add a plugin law as one

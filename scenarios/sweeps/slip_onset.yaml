@@ -6,7 +6,7 @@
 # circle at rest, so the start-up acceleration loads the wheels too.
 # 6 frictions x 6 speeds = 36 runs of 10 s:
 #   tools/wmrsim sweep scenarios/sweeps/slip_onset.yaml
-#   /usr/bin/python3 tools/plot_sweep.py out/slip_onset/results.csv \
+#   /usr/bin/python3 tools/plots/plot_sweep.py out/slip_onset/results.csv \
 #       --x physics.ground_friction --y trajectory.speed --metric max_lateral_velocity_mps
 name: slip_onset
 base: ../paper_circle.yaml

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "sim/bullet/physics_config.h"
+#include "sim/world/physics_config.h"
 
 class btCollisionObject;
 class btMultiBodyDynamicsWorld;

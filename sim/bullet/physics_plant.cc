@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "controller/angle.h"
-#include "sim/bullet/disturbance_schedule.h"
-#include "sim/bullet/terrain_surface.h"
-#include "sim/bullet/wheel_speed_driver.h"
+#include "sim/drive/wheel_speed_driver.h"
 #include "sim/io/input_error.h"
+#include "sim/run/disturbance_schedule.h"
+#include "sim/world/terrain_surface.h"
 
 namespace wmr {
 namespace {

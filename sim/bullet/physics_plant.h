@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "controller/pose.h"
-#include "sim/bullet/dc_motor.h"
-#include "sim/bullet/disturbance_config.h"
 #include "sim/bullet/ground_world.h"
-#include "sim/bullet/robot_model.h"
 #include "sim/bullet/urdf_multibody_builder.h"
+#include "sim/drive/dc_motor.h"
 #include "sim/plant/plant.h"
+#include "sim/robot/robot_model.h"
+#include "sim/run/disturbance_config.h"
 
 namespace wmr {
 

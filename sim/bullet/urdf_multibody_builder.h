@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "sim/bullet/payload_config.h"
-#include "sim/bullet/robot_model.h"
-#include "sim/bullet/uncertainty_config.h"
+#include "sim/robot/payload_config.h"
+#include "sim/robot/robot_model.h"
+#include "sim/robot/uncertainty_config.h"
 
 class btCollisionObject;
 class btCollisionShape;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/bullet/motor_sizing.h"
+#include "sim/drive/motor_sizing.h"
 #include "sim/io/input_error.h"
 #include "sim/plant/kinematic_plant.h"
 

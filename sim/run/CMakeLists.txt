@@ -1,7 +1,8 @@
-# The stepping loop and what it feeds: encoders, odometry, divergence, metrics and
-# expectations. No YAML, no Bullet.
+# The stepping loop and what it feeds: encoders, odometry, the disturbances' schedule,
+# divergence, metrics and expectations. No YAML, no Bullet.
 add_library(wmr_run
   command_channel.cc
+  disturbance_schedule.cc
   divergence_monitor.cc
   encoder_model.cc
   expectations.cc

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/bullet/terrain_config.h"
+#include "sim/world/terrain_config.h"
 
 namespace wmr {
 

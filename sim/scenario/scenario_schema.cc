@@ -489,7 +489,7 @@ const StructSchema<MotorConfig>& motors_schema() {
   static const auto schema =
       StructSchema<M>("motors",
                       "each drive wheel's DC motor with gearbox and its PI wheel-speed driver "
-                      "(physics mode; equations in sim/bullet/dc_motor.h and "
+                      "(physics mode; equations in sim/drive/dc_motor.h and "
                       "wheel_speed_driver.h)")
           .number("resistance", &M::resistance, Bound::kPositive, "ohm", "armature resistance R")
           .number("inductance", &M::inductance, Bound::kNonNegative, "H",
@@ -690,7 +690,7 @@ const StructSchema<Scenario>& scenario_root_schema() {
           .section(section_key("physics", "physics", "the physics step and the ground"),
                    &Scenario::physics, &physics_schema, true)
           .custom(section_key("motors", "motors", "drive motors and drivers", "map",
-                              "sized from the robot (sim/bullet/motor_sizing.h)"),
+                              "sized from the robot (sim/drive/motor_sizing.h)"),
                   [](const YAML::Node& node, const std::string&, const std::filesystem::path& file,
                      Scenario& s) {
                     MotorConfig motors;  // a given block starts from the paper robot's motors

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/bullet/robot_model_cache.h"
+#include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/scenario.h"
 
 namespace wmr {

@@ -9,11 +9,11 @@
 #include <set>
 #include <system_error>
 
-#include "sim/bullet/robot_model_cache.h"
 #include "sim/io/fnv1a.h"
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
+#include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/key_path.h"
 #include "sim/scenario/scenario_loader.h"
 #include "sim/scenario/schema.h"

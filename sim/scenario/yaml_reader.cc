@@ -132,7 +132,7 @@ YAML::Node parse_yaml(const std::string& text, const std::filesystem::path& file
   }
   try {
     // Not YAML::LoadAll: yaml-cpp 0.7's LoadAll never returns on a stray ',' at the start
-    // of a document (found by tools/fuzz); a second document is refused above instead.
+    // of a document (found by tools/dev/fuzz); a second document is refused above instead.
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(located(file, e.mark, "yaml", e.msg));

@@ -12,8 +12,8 @@ target_compile_definitions(render_benchmark PRIVATE WMRSIM_SOURCE_DIR="${PROJECT
 pkg_check_modules(BENCH_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavutil)
 target_link_libraries(render_benchmark PRIVATE PkgConfig::BENCH_FFMPEG)
 
-# The MuJoCo baseline of tools/bench (Debian libmujoco-dev), a benchmark-only dependency:
-# without it the build goes on and tools/bench skips the MuJoCo figures.
+# The MuJoCo baseline of tools/dev/bench (Debian libmujoco-dev), a benchmark-only dependency:
+# without it the build goes on and tools/dev/bench skips the MuJoCo figures.
 # (Found by file: Debian 12's mujocoConfig.cmake names include folders it does not ship.)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
@@ -22,5 +22,5 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_include_directories(mujoco_steps SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(mujoco_steps PRIVATE ${MUJOCO_LIBRARY} wmrsim_warnings)
 else()
-  message(STATUS "wmrsim: no MuJoCo (libmujoco-dev): tools/bench skips its MuJoCo figures")
+  message(STATUS "wmrsim: no MuJoCo (libmujoco-dev): tools/dev/bench skips its MuJoCo figures")
 endif()

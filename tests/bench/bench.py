@@ -2,7 +2,7 @@
 """wmrsim's performance figures (README "Performance"), each a ratio against a baseline
 measured in the same run, side by side, so that the machine's load hurts both alike.
 
-    tools/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000]
+    tools/dev/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000]
 
 Each figure times whole processes (what a user or CI waits for) and keeps the best of
 several interleaved repeats; it prints wall time and CPU time (user + system, which a

@@ -1,4 +1,4 @@
-# Stepping benchmark (tools/bench stepping): 60 s of scenarios/paper_circle.yaml in
+# Stepping benchmark (tools/dev/bench stepping): 60 s of scenarios/paper_circle.yaml in
 # physics mode, 60,000 steps at 1 kHz with motors, drivers, encoders, odometry, the
 # improved SMC and the log, as a whole `wmrsim run` process. Compared with MuJoCo
 # loading paper_wmr.xml and taking 60,000 steps (mujoco_steps).

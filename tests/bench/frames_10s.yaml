@@ -1,4 +1,4 @@
-# Frames benchmark (tools/bench frames): 10 s of scenarios/paper_circle.yaml in physics
+# Frames benchmark (tools/dev/bench frames): 10 s of scenarios/paper_circle.yaml in physics
 # mode with `--frames --video`, 300 frames at 640x480 and 30 fps, as a whole process.
 # Compared with the serial limit render_benchmark --serial-limit measures: the same 300
 # frames rendered bare, x264 veryfast encoding 300 frames, FFmpeg writing 300 PNGs at

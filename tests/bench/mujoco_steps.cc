@@ -1,6 +1,6 @@
-// The MuJoCo baseline of tools/bench (a benchmark program, not a test): loads an MJCF
+// The MuJoCo baseline of tools/dev/bench (a benchmark program, not a test): loads an MJCF
 // model, holds each actuator's control at the value given and takes STEPS steps, as
-// one process, so that tools/bench can time it whole against a wmrsim run. Prints the
+// one process, so that tools/dev/bench can time it whole against a wmrsim run. Prints the
 // steps taken, the steps per second of the loop alone and where the root body ended
 // (a check that the model drove as asked, not a figure).
 // Usage: mujoco_steps MODEL.xml STEPS [CTRL...]

@@ -6,7 +6,7 @@
 // Usage: render_benchmark [SCENARIO.yaml] [--mode kinematic|physics] [--frames N]
 //
 // With --serial-limit SCENARIO.yaml it prints instead the serial limit of that
-// scenario's `--frames --video` (tools/bench frames): its frames rendered bare, one
+// scenario's `--frames --video` (tools/dev/bench frames): its frames rendered bare, one
 // after another (SceneRenderer into images, llvmpipe with its default threads, as
 // `wmrsim run` has it), then x264 veryfast encoding them (VideoEncoder), then FFmpeg's
 // PNG encoder at compression level 1 writing them to files, each stage timed alone.

@@ -1,4 +1,4 @@
-# Start-up benchmark (tools/bench startup): 0.1 s of the paper circle on the kinematic
+# Start-up benchmark (tools/dev/bench startup): 0.1 s of the paper circle on the kinematic
 # model, 100 steps at 1 kHz, a whole `wmrsim run` process: load the scenario and URDF,
 # step, write log.csv and summary.json. Compared with MuJoCo loading paper_wmr.xml and
 # taking 100 steps (mujoco_steps).

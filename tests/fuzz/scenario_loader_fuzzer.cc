@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/bullet/robot_model_cache.h"
 #include "sim/io/input_error.h"
+#include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/scenario_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "sim/bullet/robot_model_cache.h"
 #include "sim/io/input_error.h"
+#include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/sweep_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

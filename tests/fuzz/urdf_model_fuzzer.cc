@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/bullet/robot_model.h"
 #include "sim/io/input_error.h"
+#include "sim/robot/robot_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);

@@ -1,4 +1,4 @@
-"""Tests tools/robustness_table.py on a results.csv written here: success rates and mean
+"""Tests tools/plots/robustness_table.py on a results.csv written here: success rates and mean
 RMS errors per law and level are counted as defined (ran to the end, final error within
 the tolerance), and bad input exits 2."""
 
@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 SOURCE = pathlib.Path(os.environ["WMRSIM_SOURCE_DIR"])
-TOOL = SOURCE / "tools" / "robustness_table.py"
+TOOL = SOURCE / "tools" / "plots" / "robustness_table.py"
 
 HEADER = ["index", "seed", "controller.type", "disturbances.0.force.1",
           "final_position_error_m", "rms_position_error_m", "status"]

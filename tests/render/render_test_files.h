@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/bullet/robot_model.h"
+#include "sim/robot/robot_model.h"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION

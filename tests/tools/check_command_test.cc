@@ -1,6 +1,6 @@
 // Tests the CI gate: expect: evaluation, the exit-code precedence of `wmrsim check`,
 // and its run end to end (lines, JUnit read back with tinyxml2, folder expansion).
-#include "tools/check_command.h"
+#include "tools/cli/check_command.h"
 
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
@@ -13,7 +13,7 @@
 #include "sim/io/input_error.h"
 #include "sim/run/expectations.h"
 #include "tests/tools/cli_test_support.h"
-#include "tools/exit_codes.h"
+#include "tools/cli/exit_codes.h"
 
 namespace wmr {
 namespace {

@@ -1,6 +1,6 @@
 // Tests `wmrsim compare`: one row per controller in the order asked, the CSV and
 // markdown tables, the overlaid plots, default gains, and bad --controllers.
-#include "tools/compare_command.h"
+#include "tools/cli/compare_command.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tests/tools/cli_test_support.h"
-#include "tools/comparison_table.h"
+#include "tools/cli/comparison_table.h"
 
 namespace wmr {
 namespace {

@@ -1,6 +1,6 @@
 // Tests tools/junit_report: the XML parses back (tinyxml2) with the right counts,
 // attributes, failure and error elements, and escapes what XML cannot carry raw.
-#include "tools/junit_report.h"
+#include "tools/cli/junit_report.h"
 
 #include <gtest/gtest.h>
 #include <tinyxml2.h>

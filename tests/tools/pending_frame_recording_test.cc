@@ -1,7 +1,7 @@
-// Tests tools/pending_frame_recording.h: records that come while the recording is being
+// Tests tools/cli/pending_frame_recording.h: records that come while the recording is being
 // made reach it later, in order, each with its own plant state and reference; a failure
 // to make it stops the run at the next record; memory held is bounded.
-#include "tools/pending_frame_recording.h"
+#include "tools/cli/pending_frame_recording.h"
 
 #include <gtest/gtest.h>
 

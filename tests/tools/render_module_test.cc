@@ -1,4 +1,4 @@
-// Tests tools/render_module.h through the wmrsim binary: a headless run maps no
+// Tests tools/cli/render_module.h through the wmrsim binary: a headless run maps no
 // rendering library, --frames loads wmrsim-render.so from beside the executable and
 // draws the reference pixels, and a missing module is a one-line error (exit 2).
 #include <gtest/gtest.h>

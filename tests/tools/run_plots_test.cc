@@ -6,7 +6,7 @@
 #include <string>
 
 #include "tests/tools/cli_test_support.h"
-#include "tools/plot_script.h"
+#include "tools/cli/plot_script.h"
 
 namespace wmr {
 namespace {
@@ -15,7 +15,7 @@ using wmr::testing::CliTest;
 using wmr::testing::png_size;
 using wmr::testing::slurp;
 
-// tools/plot_run.py FIG_WIDTH_PX x FIG_HEIGHT_PX.
+// tools/plots/plot_run.py FIG_WIDTH_PX x FIG_HEIGHT_PX.
 constexpr std::uint32_t kPlotWidth = 1200;
 constexpr std::uint32_t kPlotHeight = 750;
 

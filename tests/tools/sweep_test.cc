@@ -21,7 +21,7 @@
 #include "sim/io/input_error.h"
 #include "sim/scenario/sweep_seed.h"
 #include "tests/tools/cli_test_support.h"
-#include "tools/shard_selection.h"
+#include "tools/cli/shard_selection.h"
 
 namespace {
 

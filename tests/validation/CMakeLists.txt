@@ -15,5 +15,5 @@ target_link_libraries(planar_replay PRIVATE wmr_planar_reference wmrsim_warnings
 # wmrsim against the planar model, in process: the validation cases of the physics.
 wmr_add_test(physics_validation_test physics_validation_test.cc wmr_planar_reference wmr::execution)
 
-# The MuJoCo second opinion (tools/validate), when libmujoco-dev is installed.
+# The MuJoCo second opinion (tools/dev/validate), when libmujoco-dev is installed.
 add_subdirectory(mujoco)

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "sim/bullet/physics_plant.h"
-#include "sim/bullet/robot_model.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/execution/run_execution.h"
+#include "sim/robot/robot_model.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tests/validation/planar_coulomb_model.h"
 #include "tests/validation/planar_robots.h"

@@ -5,11 +5,11 @@
 #include <optional>
 
 #include "sim/io/atomic_file.h"
-#include "tools/plot_script.h"
+#include "tools/cli/plot_script.h"
 #include "tools/report/html_page.h"
 #include "tools/report/html_text.h"
 #include "tools/report/path_svg.h"
-#include "tools/run_report.h"
+#include "tools/cli/run_report.h"
 
 namespace wmr {
 namespace {

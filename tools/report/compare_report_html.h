@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "tools/comparison_table.h"
+#include "tools/cli/comparison_table.h"
 
 namespace wmr {
 

@@ -8,10 +8,10 @@
 #include <numbers>
 #include <vector>
 
-#include "sim/bullet/disturbance_schedule.h"
 #include "sim/bullet/physics_plant.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/io/input_error.h"
+#include "sim/run/disturbance_schedule.h"
 #include "sim/scenario/scenario.h"
 #include "tests/sim/bullet/physics_test_support.h"
 

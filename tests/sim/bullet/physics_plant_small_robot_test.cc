@@ -14,8 +14,8 @@
 #include <optional>
 #include <string>
 
-#include "sim/bullet/motor_sizing.h"
 #include "sim/bullet/physics_plant.h"
+#include "sim/drive/motor_sizing.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/run/divergence_monitor.h"
 #include "tests/sim/bullet/physics_test_support.h"

@@ -9,9 +9,9 @@
 #include <numbers>
 
 #include "sim/bullet/physics_plant.h"
-#include "sim/bullet/terrain_surface.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/scenario/scenario.h"
+#include "sim/world/terrain_surface.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
 namespace wmr {

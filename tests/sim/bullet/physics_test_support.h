@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sim/bullet/physics_plant.h"
-#include "sim/bullet/robot_model.h"
+#include "sim/robot/robot_model.h"
 
 namespace wmr::physics_test {
 

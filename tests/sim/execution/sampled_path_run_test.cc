@@ -19,7 +19,7 @@ const std::filesystem::path kScenarios = std::filesystem::path(WMRSIM_SOURCE_DIR
 constexpr double kTrackingTolerance = 1e-3;  // [m] and [rad]
 
 /// The shipped CSV circle scenario, and the same scenario on the analytic circle
-/// scenarios/paths/circle_10hz.csv was sampled from (tools/make_circle_csv.py: 1 m/s,
+/// scenarios/paths/circle_10hz.csv was sampled from (tools/dev/make_circle_csv.py: 1 m/s,
 /// 1 rad/s from the origin heading +x).
 struct CirclePair {
   Scenario sampled;

@@ -1,5 +1,5 @@
 // A MuJoCo second opinion on wmrsim's wheel-ground physics (a validation program, not a
-// test; tools/validate runs it): replays the drive-wheel speeds of a wmrsim log, written
+// test; tools/dev/validate runs it): replays the drive-wheel speeds of a wmrsim log, written
 // per physics step, on an MJCF twin of the robot (paper_wmr.xml, skid_steer.xml) and
 // writes the trajectory MuJoCo gives, or holds constant wheel speeds and prints the steady
 // turn rate and the skid-steer turn ratio chi = r (w_r - w_l) / (B yaw_rate).
@@ -286,7 +286,7 @@ RobotLayout inspect(const mjModel* m, mjData* d, const std::string& model_path) 
 /// joint gets an armature A = kArmatureScale m r^2 (m the robot's mass): inside the step's
 /// contact solve the wheel's spin then weighs as much as kArmatureScale robots, so ground
 /// friction changes it by about tau dt / A ~ mu g dt / (kArmatureScale r) ~ 1e-6 rad/s
-/// and the contact sees the wheel speed as given (measured on tools/validate's cases: the
+/// and the contact sees the wheel speed as given (measured on tools/dev/validate's cases: the
 /// realised speeds stay within 1e-4 rad/s, 0.01 %, of the log's). Armature is inertia about
 /// the joint axis alone, with no gyroscopic effect, and the wheel's own inertia no longer
 /// matters: wmrsim's motors set the speeds, the log holds their outcome. Why not a velocity

@@ -1,5 +1,5 @@
 <!-- The paper robot (robots/paper_wmr/paper_wmr.urdf) as MuJoCo MJCF, for the slip-physics
-     validation (mujoco_replay.cc, tools/validate): the URDF's masses, inertias and joint
+     validation (mujoco_replay.cc, tools/dev/validate): the URDF's masses, inertias and joint
      layout, colliding as wmrsim's Bullet world collides it.
      Where it differs from the URDF, and why:
      - Drive wheels collide as spheres of the wheel radius (r = 0.085 m), not the URDF's

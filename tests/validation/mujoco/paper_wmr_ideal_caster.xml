@@ -1,5 +1,5 @@
 <!-- The paper robot with its caster fixed (tests/data/robots/paper_wmr_ideal_caster.urdf)
-     as MuJoCo MJCF, for tools/validate's high_speed_circle_ideal_caster case: paper_wmr.xml
+     as MuJoCo MJCF, for tools/dev/validate's high_speed_circle_ideal_caster case: paper_wmr.xml
      (whose comment says how it differs from its URDF, and why) with the caster's swivel
      and wheel joints welded, the same masses, inertias and places, so that its ball of
      radius 0.04 m touches the ground at (0.32, 0), the trailing position, as an ideal

@@ -1,5 +1,5 @@
 <!-- The four-wheel skid steer (robots/skid_steer/urdf/skid_steer.urdf) as MuJoCo MJCF, for
-     the slip-physics validation (mujoco_replay.cc, tools/validate): the URDF's masses,
+     the slip-physics validation (mujoco_replay.cc, tools/dev/validate): the URDF's masses,
      inertias and joint layout (wheelbase L = 0.30 m, track B = 0.36 m, r = 0.1 m),
      colliding as wmrsim's Bullet world collides it.
      Where it differs from the URDF, and why:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Prints tools/validate's side-by-side table: per case, how far wmrsim's trajectory,
+"""Prints tools/dev/validate's side-by-side table: per case, how far wmrsim's trajectory,
 the planar Coulomb model's and MuJoCo's replays of it lie apart, their peak lateral
 velocities and, for a skid steer, their turn ratios chi against the closed form.
 

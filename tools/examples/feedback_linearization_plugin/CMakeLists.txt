@@ -1,6 +1,6 @@
 # An example controller plugin, built out of tree against an installed wmrsim:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<wmrsim prefix> && cmake --build build
-# tools/plugin_example does exactly that and checks scenarios/plugins/feedback_linearization.yaml.
+# tools/dev/plugin_example does exactly that and checks scenarios/plugins/feedback_linearization.yaml.
 cmake_minimum_required(VERSION 3.22)
 project(feedback_linearization_plugin LANGUAGES CXX)
 

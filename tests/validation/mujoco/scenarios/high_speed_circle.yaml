@@ -1,4 +1,4 @@
-# scenarios/high_speed_circle.yaml, logged every physics step for tools/validate: the
+# scenarios/high_speed_circle.yaml, logged every physics step for tools/dev/validate: the
 # paper's limits (1.5 m/s, 1.5 rad/s) on a 1 m circle on mu = 0.3, where the robot skids
 # out. This run is replayed, not checked: its expect: only declares the skid (the shipped
 # scenario's min on the position error), without which wmrsim calls a robot that leaves

@@ -1,4 +1,4 @@
-# scenarios/paper_circle.yaml, logged every physics step for tools/validate: the paper's
+# scenarios/paper_circle.yaml, logged every physics step for tools/dev/validate: the paper's
 # 1 m circle at 1 m/s on mu = 0.9, where the wheels should barely slip. Its expect:
 # thresholds are left out: this run is replayed, not checked.
 name: validate_paper_circle

@@ -1,4 +1,4 @@
-# A skid-steer turn on the spot for tools/validate, logged every physics step: the
+# A skid-steer turn on the spot for tools/dev/validate, logged every physics step: the
 # four-wheel skid steer (robots/skid_steer, L = 0.30 m, B = 0.36 m, r = 0.1 m) with
 # constant wheel set-points -+ w_cmd (B / 2) / r = -+1.8 rad/s. Kanayama's law with zero
 # gains is open loop: it sends the reference's (v_r cos e_theta, w_r) = (~0, 1 rad/s)

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <urdf_model/model.h>
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/robot/mesh_file.h"
+
+namespace wmr {
+
+/// The driven wheel joints of each side. Differential drive names one joint a side;
+/// skid steer names every driven joint of a side, and each gets the side's set-point.
+struct DriveJointNames {
+  std::vector<std::string> left{"left_wheel_joint"};
+  std::vector<std::string> right{"right_wheel_joint"};
+};
+
+/// How a URDF is read.
+struct RobotLoadOptions {
+  DriveJointNames drive_joints;
+  std::vector<std::filesystem::path> package_paths;  // searched for package:// before
+                                                     // $ROS_PACKAGE_PATH
+};
+
+/// A mesh a link uses, resolved and read at load.
+struct RobotMesh {
+  std::string link;
+  int line{0};                               // of its <mesh> element in the URDF
+  std::string uri;                           // as written
+  std::filesystem::path file;                // what it resolved to
+  bool collision{false};                     // a <collision> (else a <visual>)
+  std::shared_ptr<const MeshPoints> points;  // a collision mesh's points, read with assimp
+                                             // at load; null for a visual (the renderer
+                                             // parses it; at load its bytes are read)
+};
+
+/// A differential-drive or skid-steer robot read from a URDF: the numbers the kinematic
+/// model needs, and the parsed model itself for the physics builder and the renderer.
+///
+/// Geometry comes from the drive joints and the wheels' collision geometry, in the root
+/// link's frame (x forward, y left, z up as REP 103 has it):
+/// - wheel_radius: of each drive wheel's first collider (cylinder, sphere, or a mesh's
+///   farthest point from the joint axis); all drive wheels must share it;
+/// - axle_centre: x and y the mean of the two sides' mean joint positions, z the mean
+///   joint height less the wheel radius (the ground under the axle): the point whose
+///   pose the run tracks;
+/// - track_width: lateral (y) distance between the two sides' mean joint positions.
+struct RobotModel {
+  std::string name;              // the URDF's robot name
+  std::filesystem::path source;  // the URDF file it came from
+  DriveJointNames drive_joints;
+  double wheel_radius{0.0};   // [m]
+  double track_width{0.0};    // [m]
+  double wheel_inertia{0.0};  // [kg m^2], the least of the drive wheels' about their axles
+  Eigen::Vector3d axle_centre{Eigen::Vector3d::Zero()};     // [m], in the root link frame
+  double total_mass{0.0};                                   // [kg], sum over all links
+  Eigen::Vector3d centre_of_mass{Eigen::Vector3d::Zero()};  // [m], in the root link frame
+  std::vector<RobotMesh> meshes;                            // every <mesh>, in file order
+  std::map<std::string, double> link_friction;              // link -> robot-side coefficient, from
+                                                // <gazebo reference><mu1>/<mu2> (the smaller)
+  std::vector<std::string> fixed_casters;  // links fixed to the root's body whose colliders
+                                           // reach within max(3 mm, r / 10) of the ground: ball or
+                                           // skid casters drawn as a box, cylinder or sphere
+  std::map<std::string, double> joint_effort_limit;    // drive joint -> <limit effort> [N m]
+  std::map<std::string, double> joint_velocity_limit;  // drive joint -> <limit velocity> [rad/s]
+  std::shared_ptr<const urdf::ModelInterface> urdf;    // the whole parsed model
+
+  /// A <mesh filename> of `link`'s collisions or visuals, as resolved (and for a
+  /// collision, read). REQUIRES: it is in `meshes`.
+  const RobotMesh& mesh(const std::string& link, const std::string& uri, bool collision) const;
+  /// Every drive joint, left side first.
+  std::vector<std::string> all_drive_joints() const;
+};
+
+/// Parses and validates `urdf_file`. Throws InputError naming the file, line and link or
+/// joint for: a missing, unreadable or invalid file; leftover xacro; a drive joint that is
+/// missing, not continuous/revolute, named twice, or on the other side (a left joint whose
+/// origin lies right of the axle centre); drive wheels of different radii or axes not
+/// along the robot's y axis; a link with invalid inertia; a body (a link and the links
+/// fixed to it) without mass; a mesh that cannot be resolved or read.
+RobotModel load_robot_model(const std::filesystem::path& urdf_file,
+                            const RobotLoadOptions& options);
+
+/// The same from URDF text already read; `urdf_file` names it in messages and anchors
+/// relative mesh paths.
+RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path& urdf_file,
+                             const RobotLoadOptions& options);
+
+}  // namespace wmr

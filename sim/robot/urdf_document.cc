@@ -1,0 +1,292 @@
+#include "sim/robot/urdf_document.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+
+#include "sim/io/input_error.h"
+#include "sim/io/number_text.h"
+
+namespace wmr {
+namespace {
+
+constexpr const char* kExpandHint =
+    ": leftover xacro; expand the file first (xacro robot.urdf.xacro > robot.urdf)";
+
+/// `${` or `$(` in text: a xacro property or substitution arg that was never expanded.
+bool has_xacro_expression(const char* text) {
+  return text != nullptr &&
+         (std::strstr(text, "${") != nullptr || std::strstr(text, "$(") != nullptr);
+}
+
+/// The link named by the single <tag link="..."/> child of a <joint>.
+std::string joint_link(const std::string& where, const tinyxml2::XMLElement& joint,
+                       const char* tag) {
+  const tinyxml2::XMLElement* element = joint.FirstChildElement(tag);
+  if (element == nullptr || element->Attribute("link") == nullptr) {
+    throw InputError(where + tag + ": missing <" + tag + " link=\"...\"/>");
+  }
+  if (element->NextSiblingElement(tag) != nullptr) {
+    throw InputError(where + tag + ": more than one <" + tag + ">");
+  }
+  return element->Attribute("link");
+}
+
+/// What a numeric attribute must hold: `count` numbers, finite, and with `positive`
+/// each > 0 (a size) or with `non_zero` each != 0 (a scale).
+struct NumberRule {
+  const char* element;
+  const char* attribute;
+  int count;
+  bool positive;
+  bool non_zero;
+};
+
+// The numbers urdfdom reads (it takes "abc" as 0 and "nan" as NaN without a word).
+constexpr NumberRule kNumberRules[] = {
+    {"origin", "xyz", 3, false, false},        {"origin", "rpy", 3, false, false},
+    {"axis", "xyz", 3, false, false},          {"mass", "value", 1, false, false},
+    {"inertia", "ixx", 1, false, false},       {"inertia", "ixy", 1, false, false},
+    {"inertia", "ixz", 1, false, false},       {"inertia", "iyy", 1, false, false},
+    {"inertia", "iyz", 1, false, false},       {"inertia", "izz", 1, false, false},
+    {"box", "size", 3, true, false},           {"cylinder", "radius", 1, true, false},
+    {"cylinder", "length", 1, true, false},    {"sphere", "radius", 1, true, false},
+    {"mesh", "scale", 3, false, true},         {"limit", "lower", 1, false, false},
+    {"limit", "upper", 1, false, false},       {"limit", "effort", 1, false, false},
+    {"limit", "velocity", 1, false, false},    {"dynamics", "damping", 1, false, false},
+    {"dynamics", "friction", 1, false, false},
+};
+
+/// The numbers of `text` separated by blanks, or nothing when one is not a number.
+std::optional<std::vector<double>> numbers_of(const char* text) {
+  std::vector<double> values;
+  const char* at = text;
+  while (true) {
+    while (*at != '\0' && std::isspace(static_cast<unsigned char>(*at))) ++at;
+    if (*at == '\0') return values;
+    char* end = nullptr;
+    const double value = std::strtod(at, &end);
+    if (end == at || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
+      return std::nullopt;
+    }
+    values.push_back(value);
+    at = end;
+  }
+}
+
+}  // namespace
+
+UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& file)
+    : file_(file) {
+  if (document_.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw InputError(file.string() + ":" + std::to_string(document_.ErrorLineNum()) +
+                     ": invalid XML: " + document_.ErrorName());
+  }
+  const tinyxml2::XMLElement* root = document_.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "robot") {
+    throw InputError(file.string() + ":" + std::to_string(root ? root->GetLineNum() : 1) +
+                     ": expected a <robot> root element (got " +
+                     (root ? "<" + std::string(root->Name()) + ">" : std::string("no element")) +
+                     ")");
+  }
+  check_no_xacro(*root);
+  std::size_t links = 0, joints = 0;
+  for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    links += std::strcmp(e->Name(), "link") == 0 ? 1u : 0u;
+    joints += std::strcmp(e->Name(), "joint") == 0 ? 1u : 0u;
+  }
+  if (links > kMaxUrdfLinks || joints > kMaxUrdfLinks) {
+    throw InputError(at_line(root->GetLineNum()) + "<robot>: " + std::to_string(links) +
+                     " links and " + std::to_string(joints) + " joints, more than " +
+                     std::to_string(kMaxUrdfLinks) + " (a wheeled robot has a few dozen)");
+  }
+  for (const auto* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const char* name = e->Attribute("name");
+    if (name != nullptr) lines_.emplace(std::string(e->Name()) + ":" + name, e->GetLineNum());
+  }
+  check_numbers(*root);
+  check_joint_tree();
+  read_meshes();
+  read_gazebo_friction();
+}
+
+std::string UrdfDocument::at(const std::string& tag, const std::string& name) const {
+  const auto found = lines_.find(tag + ":" + name);
+  if (found == lines_.end()) return file_.string() + ": ";
+  return at_line(found->second);
+}
+
+std::string UrdfDocument::at_line(int line) const {
+  return file_.string() + ":" + std::to_string(line) + ": ";
+}
+
+void UrdfDocument::check_no_xacro(const tinyxml2::XMLElement& element) const {
+  // Iterative depth-first walk: a deeply nested (hostile) file must not exhaust the stack.
+  std::vector<const tinyxml2::XMLElement*> pending{&element};
+  while (!pending.empty()) {
+    const tinyxml2::XMLElement* e = pending.back();
+    pending.pop_back();
+    const std::string name = e->Name();
+    if (name.starts_with("xacro:")) {
+      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + kExpandHint);
+    }
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+      if (has_xacro_expression(a->Value())) {
+        throw InputError(at_line(e->GetLineNum()) + "<" + name + " " + a->Name() + "=\"" +
+                         a->Value() + "\">" + kExpandHint);
+      }
+    }
+    if (has_xacro_expression(e->GetText())) {
+      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + e->GetText() + kExpandHint);
+    }
+    for (const auto* child = e->LastChildElement(); child != nullptr;
+         child = child->PreviousSiblingElement()) {
+      pending.push_back(child);
+    }
+  }
+}
+
+void UrdfDocument::check_numbers(const tinyxml2::XMLElement& root) const {
+  std::vector<const tinyxml2::XMLElement*> pending{&root};
+  while (!pending.empty()) {
+    const tinyxml2::XMLElement* e = pending.back();
+    pending.pop_back();
+    for (const NumberRule& rule : kNumberRules) {
+      if (std::strcmp(e->Name(), rule.element) != 0) continue;
+      const char* text = e->Attribute(rule.attribute);
+      if (text == nullptr) continue;
+      const std::optional<std::vector<double>> values = numbers_of(text);
+      const auto bad = [&](const std::string& what) {
+        return InputError(at_line(e->GetLineNum()) + "<" + rule.element + " " + rule.attribute +
+                          ">: " + what + " (got '" + text + "')");
+      };
+      const std::string expected =
+          rule.count == 1 ? std::string("a number") : std::to_string(rule.count) + " numbers";
+      if (!values || static_cast<int>(values->size()) != rule.count) {
+        throw bad("expected " + expected);
+      }
+      for (const double v : *values) {
+        if (!std::isfinite(v)) throw bad("expected finite numbers");
+        if (rule.positive && !(v > 0.0)) throw bad("must be > 0");
+        if (rule.non_zero && v == 0.0) throw bad("must not be 0");
+      }
+    }
+    for (const auto* child = e->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      pending.push_back(child);
+    }
+  }
+}
+
+/// The joints must form a tree: each link the child of at most one joint, no joint
+/// joining a link to itself, no cycle. Checked before urdfdom sees the model, whose
+/// links would otherwise keep each other alive (and whose parents could be walked
+/// forever).
+void UrdfDocument::check_joint_tree() const {
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  const tinyxml2::XMLElement* robot = document_.RootElement();
+  for (const auto* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const std::string where = at_line(joint->GetLineNum()) + "joint '" +
+                              (joint->Attribute("name") ? joint->Attribute("name") : "") + "': ";
+    const std::string parent = joint_link(where, *joint, "parent");
+    const std::string child = joint_link(where, *joint, "child");
+    if (parent == child) throw InputError(where + "joins link '" + child + "' to itself");
+    if (!parent_of.emplace(child, parent).second) {
+      throw InputError(where + "link '" + child + "' already has a parent joint");
+    }
+  }
+  // Each link is walked towards the root once: a walk stops at a link already known to
+  // reach the root, and meeting a link of the current walk is a cycle. Linear in links.
+  enum class Mark { kOnWalk, kReachesRoot };
+  std::map<std::string, Mark> marks;
+  for (const auto& [child, first_parent] : parent_of) {
+    std::vector<const std::string*> walk;
+    const std::string* link = &child;
+    while (true) {
+      const auto mark = marks.find(*link);
+      if (mark != marks.end()) {
+        if (mark->second == Mark::kOnWalk) {
+          throw InputError(file_.string() + ": joints form a cycle through link '" + *link + "'");
+        }
+        break;
+      }
+      marks.emplace(*link, Mark::kOnWalk);
+      walk.push_back(link);
+      const auto parent = parent_of.find(*link);
+      if (parent == parent_of.end()) break;
+      link = &parent->second;
+    }
+    for (const std::string* done : walk) marks[*done] = Mark::kReachesRoot;
+  }
+}
+
+void UrdfDocument::read_meshes() {
+  const tinyxml2::XMLElement* robot = document_.RootElement();
+  for (const auto* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const char* link_name = link->Attribute("name");
+    for (const char* kind : {"visual", "collision"}) {
+      for (const auto* part = link->FirstChildElement(kind); part != nullptr;
+           part = part->NextSiblingElement(kind)) {
+        const auto* geometry = part->FirstChildElement("geometry");
+        const auto* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
+        if (mesh == nullptr) continue;
+        const char* uri = mesh->Attribute("filename");
+        if (uri == nullptr || *uri == '\0') {
+          throw InputError(at_line(mesh->GetLineNum()) + "link '" + (link_name ? link_name : "") +
+                           "': <mesh>: missing filename");
+        }
+        meshes_.push_back({link_name ? link_name : "", mesh->GetLineNum(), uri,
+                           std::strcmp(kind, "collision") == 0});
+      }
+    }
+  }
+}
+
+void UrdfDocument::read_gazebo_friction() {
+  const tinyxml2::XMLElement* robot = document_.RootElement();
+  for (const auto* gazebo = robot->FirstChildElement("gazebo"); gazebo != nullptr;
+       gazebo = gazebo->NextSiblingElement("gazebo")) {
+    const char* reference = gazebo->Attribute("reference");
+    if (reference == nullptr) continue;  // a plugin block for the whole robot
+    // Gazebo classic writes <mu1> directly under <gazebo>; an SDF-style block nests it
+    // as <collision><surface><friction><ode><mu> (and <mu2>).
+    const auto sdf_ode = [&]() -> const tinyxml2::XMLElement* {
+      const tinyxml2::XMLElement* e = gazebo->FirstChildElement("collision");
+      for (const char* tag : {"surface", "friction", "ode"}) {
+        if (e != nullptr) e = e->FirstChildElement(tag);
+      }
+      return e;
+    }();
+    const auto coefficient = [&](const char* tag) -> std::optional<double> {
+      const tinyxml2::XMLElement* e = gazebo->FirstChildElement(tag);
+      if (e == nullptr && sdf_ode != nullptr) {
+        e = sdf_ode->FirstChildElement(std::string(tag) == "mu1" ? "mu" : tag);
+      }
+      if (e == nullptr) return std::nullopt;
+      // Older files write <mu1 value="..."/>.
+      const char* text = e->GetText() ? e->GetText() : e->Attribute("value");
+      char* end = nullptr;
+      const double value = text ? std::strtod(text, &end) : std::nan("");
+      while (end != nullptr && std::isspace(static_cast<unsigned char>(*end))) ++end;
+      if (text == nullptr || end == text || *end != '\0' || !std::isfinite(value) || value < 0.0) {
+        throw InputError(at_line(e->GetLineNum()) + "<gazebo reference=\"" + reference + "\">: <" +
+                         tag + ">: must be a number >= 0 (got '" + (text ? text : "") + "')");
+      }
+      return value;
+    };
+    const std::optional<double> mu1 = coefficient("mu1");
+    const std::optional<double> mu2 = coefficient("mu2");
+    if (!mu1 && !mu2) continue;
+    GazeboFriction friction;
+    friction.mu1 = mu1 ? *mu1 : *mu2;
+    friction.mu2 = mu2 ? *mu2 : *mu1;
+    friction.line = gazebo->GetLineNum();
+    friction_[reference] = friction;
+  }
+}
+
+}  // namespace wmr

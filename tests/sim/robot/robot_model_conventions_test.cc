@@ -1,0 +1,324 @@
+// Tests what load_robot_model makes of URDFs written the way ROS description packages
+// publish them (tests/data/robots): the numbers a user reads off the file, and the one-line
+// message each common mistake gets.
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include "sim/bullet/ground_world.h"
+#include "sim/bullet/urdf_multibody_builder.h"
+#include "sim/io/input_error.h"
+#include "sim/robot/robot_model.h"
+
+namespace wmr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(WMRSIM_SOURCE_DIR) / "tests/data/robots";
+const fs::path kWorkspace = kData / "ws";
+const fs::path kPackage = kWorkspace / "src/wmr_test_description";
+const fs::path kRobotsFolder = fs::path(WMRSIM_SOURCE_DIR) / "robots";
+
+/// 1-based line of the first line of `file` containing `text`, 0 when none: messages name
+/// the line of the element at fault, and the test data states where that element is.
+int line_of(const fs::path& file, const std::string& text) {
+  std::ifstream in(file);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find(text) != std::string::npos) return number;
+  }
+  return 0;
+}
+
+class RobotModelConventions : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // No package roots from the machine running the tests: messages list the roots.
+    for (const char* name : {"ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH"}) {
+      if (const char* value = std::getenv(name)) saved_.emplace_back(name, value);
+      ::unsetenv(name);
+    }
+  }
+  void TearDown() override {
+    for (const auto& [name, value] : saved_) ::setenv(name.c_str(), value.c_str(), 1);
+  }
+
+  static fs::path urdf(const std::string& name) { return kPackage / "urdf" / name; }
+  static RobotModel load(const std::string& name, const DriveJointNames& joints = {}) {
+    return load_robot_model(urdf(name), RobotLoadOptions{joints, {kWorkspace}});
+  }
+  static std::string error_of(const fs::path& file, const DriveJointNames& joints = {},
+                              const std::vector<fs::path>& roots = {kWorkspace}) {
+    try {
+      load_robot_model(file, RobotLoadOptions{joints, roots});
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  /// "FILE:LINE: " of the first line of `name` holding `text`.
+  static std::string at(const std::string& name, const std::string& text) {
+    const int line = line_of(urdf(name), text);
+    EXPECT_GT(line, 0) << text << " not in " << name;
+    return urdf(name).string() + ":" + std::to_string(line) + ": ";
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> saved_;
+};
+
+// footprint_robot.urdf, all in base_footprint's frame (base_link at z = 0.05):
+//   base_link  2.0 kg  at (-0.05, 0, 0.08)
+//   battery    0.5 kg  at ( 0.04, 0, 0.07)
+//   left_rim   0.2 kg  at ( 0.02, 0.164, 0.05)   wheel frame z (the axle) is +y: rpy -pi/2
+//   right_rim  0.2 kg  at ( 0.02, -0.136, 0.05)  the same 4 mm along +y
+//   caster     0.05 kg at (-0.2, 0, 0.015)
+// M = 2.95 kg; COM = sum m p / M = (-0.082, 0.0056, 0.21575) / 2.95.
+// 1e-6 m: rpy="-1.5708" is pi/2 to 3.7e-6 rad, which moves the rims by 1.5e-8 m.
+TEST_F(RobotModelConventions, MasslessFootprintRootLoadsWithTheMergedMassAndCentreOfMass) {
+  const RobotModel model = load("footprint_robot.urdf");
+  EXPECT_EQ(model.urdf->getRoot()->name, "base_footprint");
+  EXPECT_NEAR(model.total_mass, 2.95, 1e-12);
+  EXPECT_NEAR(model.centre_of_mass.x(), -0.082 / 2.95, 1e-6);
+  EXPECT_NEAR(model.centre_of_mass.y(), 0.0056 / 2.95, 1e-6);
+  EXPECT_NEAR(model.centre_of_mass.z(), 0.21575 / 2.95, 1e-6);
+}
+
+TEST_F(RobotModelConventions, MasslessFootprintAndMasslessWheelLinksBuildInBullet) {
+  // Fixed links merge into the body they hang from: the base carries base_link, the
+  // battery and the caster (2.55 kg), each wheel its rim (0.2 kg).
+  const RobotModel model = load("footprint_robot.urdf");
+  GroundWorld world(PhysicsConfig{});
+  const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
+                            MultibodyBuildOptions{}, world.world());
+  EXPECT_NEAR(built.total_mass(), 2.95, 1e-12);
+  EXPECT_NEAR(built.body().getBaseMass(), 2.55, 1e-12);
+  for (const char* joint : {"left_wheel_joint", "right_wheel_joint"}) {
+    const std::optional<int> link = built.link_of_joint(joint);
+    ASSERT_TRUE(link) << joint;
+    EXPECT_NEAR(built.body().getLinkMass(*link), 0.2, 1e-12) << joint;
+  }
+}
+
+TEST_F(RobotModelConventions, WheelInertiaComesFromTheLinkFixedToTheWheel) {
+  // The rim's izz = 2.5e-4 kg m^2 about the axle; it sits 4 mm along the axle, which adds
+  // no moment about it (an offset |d|^2 would add m d^2 = 3.2e-6).
+  const RobotModel model = load("footprint_robot.urdf");
+  EXPECT_NEAR(model.wheel_inertia, 2.5e-4, 1e-12);
+}
+
+TEST_F(RobotModelConventions, AxleCentreAndTrackWidthComeFromTheDriveJoints) {
+  // Joints at (0.02, 0.16, 0.05) and (0.02, -0.14, 0.05) in base_footprint's frame, wheel
+  // radius 0.05: track = 0.16 - (-0.14) = 0.30 m; axle centre = their midpoint
+  // (0.02, 0.01) on the ground under it, z = 0.05 - 0.05 = 0.
+  const RobotModel model = load("footprint_robot.urdf");
+  EXPECT_NEAR(model.wheel_radius, 0.05, 1e-12);
+  EXPECT_NEAR(model.track_width, 0.30, 1e-12);
+  EXPECT_NEAR(model.axle_centre.x(), 0.02, 1e-12);
+  EXPECT_NEAR(model.axle_centre.y(), 0.01, 1e-12);
+  EXPECT_NEAR(model.axle_centre.z(), 0.0, 1e-12);
+  EXPECT_EQ(model.joint_effort_limit.at("left_wheel_joint"), 1.5);
+  EXPECT_EQ(model.joint_velocity_limit.at("right_wheel_joint"), 12.0);
+}
+
+TEST_F(RobotModelConventions, BallCasterOnAFixedJointIsAFixedCaster) {
+  // The caster ball's bottom: 0.05 - 0.035 - 0.015 = 0, the ground under the axle. The
+  // chassis box's bottom is 0.05 m up, over max(3 mm, r / 10) = 5 mm: not a caster.
+  EXPECT_EQ(load("footprint_robot.urdf").fixed_casters, std::vector<std::string>{"caster_link"});
+  // The mesh robot's wedge reaches 0.01 m above the ground, over r / 10 = 4 mm.
+  EXPECT_TRUE(load("mesh_robot.urdf").fixed_casters.empty());
+}
+
+TEST_F(RobotModelConventions, WheelRadiusOfAMeshWheelIsItsFarthestPointFromTheAxle) {
+  // wheel_octagon.stl: an octagon of circumradius 40 mm, turned 22.5 deg, 60 mm wide,
+  // scaled by 0.001. Its farthest point from the axle is a corner, 0.04 m; its bounding
+  // box would say 0.04 cos(22.5 deg) = 0.03696 m and its farthest point from the centre
+  // hypot(0.04, 0.03) = 0.05 m. 1e-6 m: the ASCII file holds 4 decimals of a millimetre.
+  const RobotModel model = load("mesh_robot.urdf");
+  EXPECT_NEAR(model.wheel_radius, 0.04, 1e-6);
+  EXPECT_NEAR(model.track_width, 0.2, 1e-12);
+  EXPECT_NEAR(model.axle_centre.z(), -0.04, 1e-6);
+}
+
+TEST_F(RobotModelConventions, PackageMeshesAreResolvedAndReadInBinaryAndAsciiStl) {
+  const RobotModel model = load("mesh_robot.urdf");
+  const std::string box_binary = "package://wmr_test_description/meshes/box_binary.stl";
+  const std::string wedge = "package://wmr_test_description/meshes/chassis_wedge.stl";
+  const std::string wheel = "package://wmr_test_description/meshes/wheel_octagon.stl";
+  const std::string box_ascii = "package://wmr_test_description/meshes/box_ascii.stl";
+  struct Expected {
+    std::string link, uri;
+    bool collision;
+  };
+  // File order; a link's visuals before its collisions.
+  const std::vector<Expected> expected = {
+      {"base_link", box_binary, false}, {"base_link", wedge, true},    {"left_wheel", wheel, false},
+      {"left_wheel", wheel, true},      {"right_wheel", wheel, false}, {"right_wheel", wheel, true},
+      {"sensor_link", box_ascii, false}};
+  ASSERT_EQ(model.meshes.size(), expected.size());
+  int previous_line = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const RobotMesh& mesh = model.meshes[i];
+    EXPECT_EQ(mesh.link, expected[i].link) << i;
+    EXPECT_EQ(mesh.uri, expected[i].uri) << i;
+    EXPECT_EQ(mesh.collision, expected[i].collision) << i;
+    const std::string file = expected[i].uri.substr(expected[i].uri.rfind('/') + 1);
+    EXPECT_EQ(mesh.file, kPackage / "meshes" / file) << i;
+    EXPECT_GT(mesh.line, previous_line) << i;
+    previous_line = mesh.line;
+    // Collision meshes are read into points at load; visuals are only checked readable.
+    EXPECT_EQ(mesh.points != nullptr, expected[i].collision) << i;
+  }
+  EXPECT_EQ(model.meshes[0].line,
+            line_of(urdf("mesh_robot.urdf"), "<mesh filename=\"" + box_binary));
+  // One file read once, shared by every link that uses it.
+  EXPECT_EQ(model.meshes[3].points, model.meshes[5].points);
+  // box_binary.stl and box_ascii.stl hold the same 200 x 120 x 60 mm box, 12 triangles.
+  for (const std::string& uri : {box_binary, box_ascii}) {
+    const RobotMesh& mesh = model.mesh(uri == box_binary ? "base_link" : "sensor_link", uri, false);
+    const std::shared_ptr<const MeshPoints> points = read_mesh_points(mesh.file);
+    EXPECT_EQ(points->triangles, 12) << uri;
+    Eigen::Vector3d low = points->points.front(), high = low;
+    for (const Eigen::Vector3d& p : points->points) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+    EXPECT_NEAR((high - low - Eigen::Vector3d(200, 120, 60)).norm(), 0.0, 1e-4) << uri;
+  }
+}
+
+TEST_F(RobotModelConventions, PackageMeshesResolveThroughRosPackagePathWithoutPackagePaths) {
+  ::setenv("ROS_PACKAGE_PATH", kWorkspace.string().c_str(), 1);
+  const RobotModel model = load_robot_model(urdf("mesh_robot.urdf"), RobotLoadOptions{});
+  EXPECT_EQ(model.meshes.front().file, kPackage / "meshes/box_binary.stl");
+}
+
+TEST_F(RobotModelConventions, SkidSteerHasFourDriveWheelsAndTheTrackOfTheSidesMeans) {
+  // Left joints (0.2, 0.2) and (-0.1, 0.22), right (0.2, -0.21) and (-0.1, -0.21), 0.02 m
+  // below base_link, r = 0.08: side means (0.05, 0.21) and (0.05, -0.21), so track 0.42 m
+  // (the front joints alone would give 0.41) and axle centre (0.05, 0, -0.02 - 0.08).
+  const DriveJointNames joints{{"front_left_wheel_joint", "rear_left_wheel_joint"},
+                               {"front_right_wheel_joint", "rear_right_wheel_joint"}};
+  const RobotModel model = load("skid_steer_4wd.urdf", joints);
+  EXPECT_EQ(model.all_drive_joints().size(), 4u);
+  EXPECT_NEAR(model.track_width, 0.42, 1e-12);
+  EXPECT_NEAR(model.axle_centre.x(), 0.05, 1e-12);
+  EXPECT_NEAR(model.axle_centre.y(), 0.0, 1e-12);
+  EXPECT_NEAR(model.axle_centre.z(), -0.1, 1e-12);
+  EXPECT_NEAR(model.wheel_radius, 0.08, 1e-12);
+  EXPECT_NEAR(model.wheel_inertia, 0.003, 1e-12);  // the least: the rear wheels'
+  EXPECT_NEAR(model.total_mass, 13.5, 1e-12);
+
+  GroundWorld world(PhysicsConfig{});
+  const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
+                            MultibodyBuildOptions{}, world.world());
+  ASSERT_EQ(built.drive_wheels().size(), 4u);
+  EXPECT_EQ(std::count_if(built.drive_wheels().begin(), built.drive_wheels().end(),
+                          [](const DriveWheelLink& wheel) { return wheel.left; }),
+            2);
+}
+
+TEST_F(RobotModelConventions, SwappedDriveJointsAreRefusedNamingTheJointAndTheSwap) {
+  // swapped_joints.urdf: left_wheel_joint at y = -0.15, right_wheel_joint at +0.15; the
+  // axle centre is at y = 0, so the left joint is 0.15 m to the right.
+  EXPECT_EQ(error_of(urdf("swapped_joints.urdf")),
+            at("swapped_joints.urdf", "joint name=\"left_wheel_joint\"") +
+                "joint 'left_wheel_joint' is listed in drive_joints.left but its origin is on "
+                "the robot's right (y = -0.15 m from the axle centre; +y is left): swap "
+                "drive_joints.left and .right");
+  // A correct URDF with the names given the wrong way round: right_wheel_joint (y = -0.14)
+  // is 0.15 m right of the axle centre (y = 0.01).
+  EXPECT_EQ(error_of(urdf("footprint_robot.urdf"), {{"right_wheel_joint"}, {"left_wheel_joint"}}),
+            at("footprint_robot.urdf", "joint name=\"right_wheel_joint\"") +
+                "joint 'right_wheel_joint' is listed in drive_joints.left but its origin is on "
+                "the robot's right (y = -0.15 m from the axle centre; +y is left): swap "
+                "drive_joints.left and .right");
+}
+
+TEST_F(RobotModelConventions, LeftoverXacroIsRefusedNamingTheLine) {
+  const std::string hint =
+      ": leftover xacro; expand the file first (xacro robot.urdf.xacro > "
+      "robot.urdf)";
+  EXPECT_EQ(error_of(urdf("xacro_name.urdf")),
+            at("xacro_name.urdf", "<link name=\"${prefix}base_link\">") +
+                "<link name=\"${prefix}base_link\">" + hint);
+  EXPECT_EQ(error_of(urdf("xacro_property.urdf")),
+            at("xacro_property.urdf", "<xacro:property name=") + "<xacro:property>" + hint);
+}
+
+TEST_F(RobotModelConventions, AMissingMeshFileNamesTheLineTheLinkAndTheFile) {
+  EXPECT_EQ(error_of(urdf("missing_mesh.urdf")),
+            at("missing_mesh.urdf", "chassis_v2.stl") +
+                "link 'base_link': mesh 'package://wmr_test_description/meshes/chassis_v2.stl': "
+                "no such file: " +
+                (kPackage / "meshes/chassis_v2.stl").string());
+}
+
+TEST_F(RobotModelConventions, AnUnknownPackageIsNamedWithTheRootsSearched) {
+  const std::string where = at("unknown_package.urdf", "wmr_absent_description") +
+                            "link 'base_link': mesh "
+                            "'package://wmr_absent_description/meshes/chassis.dae': ";
+  EXPECT_EQ(error_of(urdf("unknown_package.urdf")),
+            where + "no package 'wmr_absent_description' under the package roots (" +
+                kWorkspace.string() + ")");
+  EXPECT_EQ(error_of(urdf("unknown_package.urdf"), {}, {}),
+            where +
+                "no package 'wmr_absent_description' under the package roots (none: set "
+                "ROS_PACKAGE_PATH or package_paths)");
+}
+
+TEST_F(RobotModelConventions, GazeboMuGivesTheLinksFrictionTheSmallerCoefficient) {
+  // left_wheel: mu1 1.2, mu2 0.9 -> 0.9; right_wheel: mu1 0.7 alone -> 0.7; base_link:
+  // value="0.3" and value="0.25" -> 0.25. The <gazebo> plugin block has no reference.
+  const RobotModel model = load("gazebo_friction.urdf");
+  const std::map<std::string, double> expected{
+      {"base_link", 0.25}, {"left_wheel", 0.9}, {"right_wheel", 0.7}};
+  EXPECT_EQ(model.link_friction, expected);
+
+  // The builder gives the wheels' colliders those coefficients.
+  GroundWorld world(PhysicsConfig{});
+  const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
+                            MultibodyBuildOptions{}, world.world());
+  for (const auto& [joint, mu] : {std::pair{"left_wheel_joint", 0.9}, {"right_wheel_joint", 0.7}}) {
+    const std::optional<int> link = built.link_of_joint(joint);
+    ASSERT_TRUE(link) << joint;
+    const btMultiBodyLinkCollider* collider = built.body().getLink(*link).m_collider;
+    ASSERT_NE(collider, nullptr) << joint;
+    EXPECT_DOUBLE_EQ(collider->getFriction(), mu) << joint;
+  }
+}
+
+TEST_F(RobotModelConventions, AGazeboMuThatIsNotANumberIsRefused) {
+  EXPECT_EQ(error_of(urdf("bad_mu.urdf")),
+            at("bad_mu.urdf", "<mu1>sticky</mu1>") +
+                "<gazebo reference=\"left_wheel\">: <mu1>: must be a number >= 0 (got 'sticky')");
+}
+
+TEST_F(RobotModelConventions, TheMiniDiffDriveExampleReadsAsItsHeaderSays) {
+  // robots/mini_diff_drive: 0.9 + 2 x 0.037 + 0.01 = 0.984 kg on a massless
+  // base_footprint; wheels r = 0.033 at y = +-0.08 on base_link 0.033 m up; wheel izz =
+  // 2.015e-5 kg m^2 about the axle; the caster ball is a fixed caster.
+  const RobotModel model = load_robot_model(
+      kRobotsFolder / "mini_diff_drive/urdf/mini_diff_drive.urdf",
+      RobotLoadOptions{{{"wheel_left_joint"}, {"wheel_right_joint"}}, {kRobotsFolder}});
+  EXPECT_NEAR(model.total_mass, 0.984, 1e-12);
+  EXPECT_NEAR(model.wheel_radius, 0.033, 1e-12);
+  EXPECT_NEAR(model.track_width, 0.16, 1e-12);
+  EXPECT_NEAR(model.axle_centre.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(model.wheel_inertia, 2.015e-5, 1e-12);
+  EXPECT_EQ(model.fixed_casters, std::vector<std::string>{"caster_link"});
+  for (const RobotMesh& mesh : model.meshes) {
+    EXPECT_EQ(mesh.file.parent_path(), kRobotsFolder / "mini_diff_drive/meshes") << mesh.uri;
+  }
+}
+
+}  // namespace
+}  // namespace wmr

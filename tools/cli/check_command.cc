@@ -1,0 +1,411 @@
+#include "tools/cli/check_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include "sim/execution/run_execution.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/input_error.h"
+#include "sim/scenario/scenario_loader.h"
+#include "tools/cli/exit_codes.h"
+#include "tools/cli/junit_report.h"
+#include "tools/cli/mode_option.h"
+#include "tools/cli/plot_script.h"
+#include "tools/cli/recorded_run.h"
+#include "tools/report/check_record.h"
+#include "tools/report/check_report.h"
+#include "tools/report/check_report_html.h"
+#include "tools/report/check_report_markdown.h"
+#include "tools/report/comparison_text.h"
+#include "tools/cli/run_folder.h"
+#include "tools/cli/run_report.h"
+#include "tools/cli/stop_on_signal.h"
+
+namespace wmr {
+namespace {
+
+namespace fs = std::filesystem;
+// The largest --fail-on-regression or --same-within: a stated range (CLI11 would print
+// the largest double, 309 digits), far past any change a metric can show.
+constexpr double kMaxPercent = 1e6;
+
+using Outcome = JunitTestCase::Outcome;
+
+struct CheckOptions {
+  std::vector<std::string> inputs;
+  std::string junit;  // empty: no JUnit file
+  std::string out{"out/check"};
+  std::optional<PlantMode> mode;  // unset: each scenario's
+  bool plots{false};
+  bool frames{false};  // frames/*.png per run (render/)
+  bool video{false};   // video.mp4 per run (render/)
+  bool allow_huge{false};
+  std::string baseline;                      // empty: no comparison
+  std::optional<double> fail_on_regression;  // [%]; unset: regressions are reported only
+  double same_within{1.0};                   // [%]
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One output folder per scenario: its name, or for a name already given out the first
+// free "<name>_N" (N = 2, 3, ...), never a folder that another scenario (say one named
+// "x_2") already has.
+fs::path output_folder(const fs::path& root, const std::string& name, std::set<std::string>& used) {
+  std::string folder = name;
+  for (int n = 2; !used.insert(folder).second; ++n) folder = name + "_" + std::to_string(n);
+  return root / folder;
+}
+
+std::string check_lines(const std::vector<ExpectationResult>& checks) {
+  std::string text;
+  for (const ExpectationResult& c : checks) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%s: value %.6g, limit %s: %s\n", c.metric.c_str(), c.value,
+                  limit_text(c).c_str(), c.passed ? "pass" : "FAIL");
+    text += line;
+  }
+  return text;
+}
+
+std::vector<std::pair<std::string, std::string>> run_facts(const Scenario& scenario,
+                                                           const RunOutcome& outcome) {
+  char times[96];
+  std::snprintf(times, sizeof times, "%.6g s simulated in %.3g s", outcome.result.simulated_time,
+                outcome.wall_time);
+  std::vector<std::pair<std::string, std::string>> facts{
+      {"robot", scenario.robot.name},
+      {"mode", to_string(scenario.mode)},
+      {"controller", controller_name(scenario.controller)},
+      {"feedback", to_string(scenario.feedback)},
+      {"steps", std::to_string(outcome.result.steps)},
+      {"time", times}};
+  if (!outcome.result.reason.empty()) facts.emplace_back("reason", outcome.result.reason);
+  return facts;
+}
+
+// Runs one scenario into `test_case` and `scenario_report` and returns its exit code.
+int check_one(const fs::path& file, const CheckOptions& options, const std::atomic<bool>* stop,
+              std::set<std::string>& used_names, JunitTestCase& test_case,
+              ScenarioReport& scenario_report) {
+  const auto started = std::chrono::steady_clock::now();
+  test_case.file = file.string();
+  test_case.name = file.stem().string();
+  test_case.classname = "wmrsim";
+  scenario_report.run.file = file.string();
+  scenario_report.run.folder = file.stem().string();
+  int code = kExitOk;
+  try {
+    ScenarioLoadOptions load_options;
+    load_options.mode_override = options.mode;
+    load_options.allow_huge_runs = options.allow_huge;
+    const Scenario scenario = load_scenario(file, load_options);
+    test_case.name = scenario.name;
+    test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
+    const fs::path out = output_folder(options.out, scenario.name, used_names);
+    scenario_report.run.folder = out.filename().string();
+    const RunFolder folder(out);
+    const RunOutcome outcome =
+        execute_recorded_run(scenario, out, FrameOutputs{options.frames, options.video}, stop);
+    code = exit_code_for(outcome.result.status);
+    scenario_report.ran = true;
+    scenario_report.run.status = to_string(outcome.result.status);
+    for (const auto& [name, value] : metric_values(outcome.metrics)) {
+      scenario_report.run.metrics.emplace_back(std::string(name), value);
+    }
+    scenario_report.checks = outcome.checks;
+    scenario_report.facts = run_facts(scenario, outcome);
+    test_case.details = check_lines(outcome.checks);
+    switch (outcome.result.status) {
+      case RunStatus::kOk:
+        test_case.outcome = Outcome::kPassed;
+        break;
+      case RunStatus::kThresholdMissed: {
+        test_case.outcome = Outcome::kFailure;
+        test_case.type = "threshold_missed";
+        for (const ExpectationResult& c : outcome.checks) {
+          if (c.passed) continue;
+          test_case.message += (test_case.message.empty() ? "" : "; ") + miss_text(c);
+        }
+        break;
+      }
+      case RunStatus::kDiverged:
+        test_case.outcome = Outcome::kError;
+        test_case.type = "diverged";
+        test_case.message = "diverged: " + outcome.result.reason;
+        break;
+      case RunStatus::kInterrupted:
+        test_case.outcome = Outcome::kError;
+        test_case.type = "interrupted";
+        test_case.message =
+            "interrupted at t = " + std::to_string(outcome.result.simulated_time) + " s";
+        break;
+    }
+    if (options.plots && outcome.result.status != RunStatus::kInterrupted) {
+      try {
+        write_run_plots(out);
+      } catch (const PlotError& e) {
+        // The verdict stands; the missing plots are this tool's failure.
+        std::fprintf(stderr, "wmrsim: error: %s: %s\n", file.string().c_str(), e.what());
+        code = worse_exit_code(code, kExitInternalError);
+      }
+    }
+    write_run_report(scenario, outcome, out);
+  } catch (const InputError& e) {
+    test_case.outcome = Outcome::kError;
+    test_case.type = "bad_input";
+    test_case.message = e.what();
+    code = kExitBadInput;
+  } catch (const OutputError& e) {
+    test_case.outcome = Outcome::kError;
+    test_case.type = "output_error";
+    test_case.message = e.what();
+    code = kExitOutputFailed;
+  } catch (const ControllerError& e) {
+    test_case.outcome = Outcome::kError;
+    test_case.type = "controller_error";
+    test_case.message = e.what();
+    code = kExitInternalError;
+  } catch (const std::exception& e) {
+    test_case.outcome = Outcome::kError;
+    test_case.type = "internal_error";
+    test_case.message = std::string("internal error: ") + e.what();
+    code = kExitInternalError;
+  }
+  test_case.time = seconds_since(started);
+  if (test_case.outcome == Outcome::kError && test_case.details.empty()) {
+    test_case.details = test_case.message + "\n";
+  }
+  scenario_report.run.name = test_case.name;
+  scenario_report.message = test_case.message;
+  if (!scenario_report.ran) scenario_report.run.status = test_case.type;
+  return code;
+}
+
+const char* verdict_word(const JunitTestCase& c) {
+  if (c.outcome == Outcome::kPassed) return "pass";
+  if (c.outcome == Outcome::kFailure) return "FAIL";
+  if (c.type == "diverged") return "DIVERGED";
+  return "ERROR";
+}
+
+// With --fail-on-regression, a scenario whose metrics regressed beyond it fails its
+// JUnit test case (type "regression" when its thresholds passed); every scenario compared
+// gets its metrics against the baseline as properties and the table as system-out.
+// Returns the exit code the regressions add (1 or 0).
+int apply_baseline_to_junit(const CheckReport& report, JunitReport& junit) {
+  int code = kExitOk;
+  for (std::size_t i = 0; i < report.scenarios.size(); ++i) {
+    const ScenarioReport& s = report.scenarios[i];
+    JunitTestCase& test_case = junit.test_cases[i];
+    for (const MetricChange& c : s.changes) {
+      test_case.properties.emplace_back(
+          c.metric, "now " + report_number(c.current) + ", baseline " + report_number(c.baseline) +
+                        ", " + change_text(c) + ", " + to_string(c.verdict));
+    }
+    if (!s.changes.empty()) {
+      test_case.system_out = "against the baseline " + report.baseline->folder + "/" +
+                             s.baseline->folder + ":\n" + comparison_text(report, s, false, "");
+    }
+    const std::string message = regression_text(report, s);
+    if (message.empty()) continue;
+    if (test_case.outcome == Outcome::kPassed) {
+      test_case.outcome = Outcome::kFailure;
+      test_case.type = "regression";
+      test_case.message = message;
+    } else {
+      test_case.message += "; " + message;
+    }
+    code = kExitThresholdMissed;
+  }
+  return code;
+}
+
+// Prints, after the totals, the baseline summary and each scenario's changed metrics.
+void print_baseline_summary(const CheckReport& report) {
+  std::printf("against the baseline %s: %s\n", report.baseline->folder.c_str(),
+              baseline_summary(report).c_str());
+  for (const ScenarioReport& s : report.scenarios) {
+    const std::string table = comparison_text(report, s, true);
+    if (table.empty()) continue;
+    std::printf("  %s (baseline %s):\n%s", s.run.name.c_str(), s.baseline->folder.c_str(),
+                table.c_str());
+  }
+}
+
+int check(const CheckOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<fs::path> files;
+  std::vector<CheckedScenario> baseline;
+  try {
+    files = expand_scenario_inputs(options.inputs);
+    if (!options.junit.empty()) {
+      std::error_code ec;
+      const fs::path folder = fs::absolute(fs::path(options.junit), ec).parent_path();
+      if (fs::is_directory(fs::path(options.junit), ec) || !fs::is_directory(folder, ec)) {
+        throw InputError(options.junit + ": --junit needs a file in an existing folder");
+      }
+    }
+    for (const double pct : {options.same_within, options.fail_on_regression.value_or(0.0)}) {
+      if (!std::isfinite(pct)) {
+        throw InputError("--same-within/--fail-on-regression: expected a finite percentage (got " +
+                         std::to_string(pct) + ")");
+      }
+    }
+    if (options.fail_on_regression && options.baseline.empty()) {
+      throw InputError(
+          "--fail-on-regression: needs --baseline DIR to compare with (got no "
+          "--baseline)");
+    }
+    // Read before anything runs: --baseline may name the folder this check overwrites.
+    if (!options.baseline.empty()) baseline = read_check_baseline(options.baseline);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  JunitReport junit;
+  CheckReport report;
+  int code = kExitOk;
+  std::set<std::string> used_names;
+  {
+    StopOnSignal stop;
+    for (const fs::path& file : files) {
+      JunitTestCase test_case;
+      ScenarioReport scenario_report;
+      const int one = check_one(file, options, stop.flag(), used_names, test_case, scenario_report);
+      code = worse_exit_code(code, one);
+      junit.test_cases.push_back(test_case);
+      report.scenarios.push_back(std::move(scenario_report));
+      const std::string detail =
+          test_case.outcome == Outcome::kPassed ? file.string() : test_case.message;
+      std::printf("  %-8s %-28s %7.2f s  %s\n", verdict_word(test_case), test_case.name.c_str(),
+                  test_case.time, detail.c_str());
+      if (test_case.type == "bad_input" || test_case.type == "internal_error" ||
+          test_case.type == "output_error") {
+        std::fprintf(stderr, "wmrsim: error: %s\n", test_case.message.c_str());
+      }
+      std::fflush(stdout);
+      if (one == kExitInterrupted) break;
+    }
+  }
+  if (!options.baseline.empty()) {
+    BaselineSettings settings;
+    settings.folder = options.baseline;
+    settings.same_within = options.same_within / 100.0;
+    if (options.fail_on_regression) settings.fail_beyond = *options.fail_on_regression / 100.0;
+    compare_with_baseline(report, std::move(baseline), settings);
+    code = worse_exit_code(code, apply_baseline_to_junit(report, junit));
+  }
+
+  int passed = 0, failed = 0, diverged = 0, errors = 0;
+  for (const JunitTestCase& c : junit.test_cases) {
+    passed += c.outcome == Outcome::kPassed ? 1 : 0;
+    failed += c.outcome == Outcome::kFailure ? 1 : 0;
+    diverged += c.type == "diverged" ? 1 : 0;
+    errors += c.outcome == Outcome::kError && c.type != "diverged" ? 1 : 0;
+  }
+  std::printf(
+      "wmrsim check: %zu scenarios: %d passed, %d failed, %d diverged, %d errors in %.2f s\n",
+      junit.test_cases.size(), passed, failed, diverged, errors, seconds_since(started));
+  if (report.baseline) print_baseline_summary(report);
+  try {
+    write_check_record(options.out, [&] {
+      std::vector<CheckedScenario> runs;
+      for (const ScenarioReport& s : report.scenarios) runs.push_back(s.run);
+      return runs;
+    }());
+    write_file_atomically(fs::path(options.out) / "check.md", check_report_markdown(report));
+    write_check_html(report, options.out);
+    std::printf("wrote %s and %s\n", (fs::path(options.out) / "index.html").string().c_str(),
+                (fs::path(options.out) / "check.md").string().c_str());
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    code = worse_exit_code(code, kExitBadInput);
+  } catch (const fs::filesystem_error& e) {
+    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    code = worse_exit_code(code, kExitBadInput);
+  }
+  if (!options.junit.empty()) {
+    try {
+      write_file_atomically(options.junit, junit_xml(junit));
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+      code = worse_exit_code(code, kExitOutputFailed);
+    }
+  }
+  return code;
+}
+
+}  // namespace
+
+std::vector<fs::path> expand_scenario_inputs(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> files;
+  for (const std::string& input : inputs) {
+    const fs::path path(input);
+    std::error_code ec;
+    if (!fs::is_directory(path, ec)) {
+      files.push_back(path);  // a missing file is the loader's error, reported per scenario
+      continue;
+    }
+    std::vector<fs::path> found;
+    for (const fs::directory_entry& entry : fs::directory_iterator(path, ec)) {
+      if (entry.path().extension() == ".yaml" && entry.is_regular_file(ec)) {
+        found.push_back(entry.path());
+      }
+    }
+    if (ec) throw InputError(input + ": cannot list the folder (" + ec.message() + ")");
+    if (found.empty()) throw InputError(input + ": no *.yaml scenario in this folder");
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
+}
+
+void add_check_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "check",
+      "Run scenarios and apply their expect: thresholds (exit 1 on a miss or, with "
+      "--fail-on-regression, a regression; 2 bad input, 3 diverged; the most severe wins). "
+      "Writes OUT/index.html (a page per scenario), OUT/check.md and OUT/check.json");
+  cmd->add_option("scenarios", options->inputs,
+                  "Scenario YAML files or folders (a folder: its *.yaml, sorted)")
+      ->required();
+  cmd->add_option("--junit", options->junit, "Write a JUnit XML report to this file");
+  cmd->add_option("--out", options->out, "Output root: one folder per scenario name")
+      ->capture_default_str();
+  add_mode_option(*cmd, options->mode, "Override every scenario's mode");
+  cmd->add_flag("--plots", options->plots, "Also write plots/*.png for each run");
+  cmd->add_flag("--frames", options->frames,
+                "Also write frames/000000.png ... for each run (index.html shows the last)");
+  cmd->add_flag("--video", options->video,
+                "Also write video.mp4 for each run (its report.html plays it inline)");
+  cmd->add_flag("--allow-huge", options->allow_huge,
+                "Run scenarios of more than 1e9 physics steps or frames, or logs over 8 GiB");
+  cmd->add_option("--baseline", options->baseline,
+                  "An earlier check's --out folder: compare every metric with it (better, same, "
+                  "worse; new and missing scenarios) in the summary, JUnit, check.md and "
+                  "index.html");
+  cmd->add_option("--fail-on-regression", options->fail_on_regression,
+                  "Exit 1 when a metric is worse than the baseline's by more than PCT percent, "
+                  "even when every threshold passes (needs --baseline)")
+      ->type_name("PCT")
+      ->check(CLI::Range(0.0, kMaxPercent));
+  cmd->add_option("--same-within", options->same_within,
+                  "Relative change in percent that still counts as the same (changes within "
+                  "each metric's absolute floor always do)")
+      ->type_name("PCT")
+      ->check(CLI::Range(0.0, kMaxPercent))
+      ->capture_default_str();
+  cmd->final_callback([options, &exit_code] { exit_code = check(*options); });
+}
+
+}  // namespace wmr

@@ -1,0 +1,27 @@
+#include "tools/cli/recorded_run.h"
+
+#include <future>
+#include <memory>
+#include <vector>
+
+#include "tools/cli/pending_frame_recording.h"
+#include "tools/cli/render_module.h"
+
+namespace wmr {
+
+RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
+                                FrameOutputs outputs, const std::atomic<bool>* stop) {
+  std::unique_ptr<FrameRecording> recorder;
+  std::vector<RunObserver*> observers;
+  if (outputs.frames || outputs.video) {
+    // The render module loads while the run begins.
+    recorder = std::make_unique<PendingFrameRecording>(std::async(
+        std::launch::async, [&] { return make_frame_recording(scenario, out, outputs); }));
+    observers.push_back(recorder.get());
+  }
+  RunOutcome outcome = execute_run(scenario, out, observers, stop);
+  if (recorder) recorder->finish();
+  return outcome;
+}
+
+}  // namespace wmr

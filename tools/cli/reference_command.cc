@@ -1,0 +1,32 @@
+#include "tools/cli/reference_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "sim/io/atomic_file.h"
+#include "sim/scenario/scenario_reference.h"
+#include "tools/cli/command_guard.h"
+#include "tools/cli/exit_codes.h"
+
+namespace wmr {
+
+void add_reference_command(CLI::App& app, int& exit_code) {
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "reference", "Print the scenario reference (every key of a scenario file) as Markdown");
+  cmd->add_option("--out", *out, "Write it to this file instead (scenarios/REFERENCE.md)");
+  cmd->final_callback([out, &exit_code] {
+    exit_code = guarded_exit_code([&]() -> int {
+      const std::string markdown = scenario_reference_markdown();
+      if (out->empty()) {
+        std::fputs(markdown.c_str(), stdout);
+      } else {
+        write_file_atomically(*out, markdown);
+      }
+      return kExitOk;
+    });
+  });
+}
+
+}  // namespace wmr
