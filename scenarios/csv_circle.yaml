@@ -20,4 +20,4 @@ expect:
   rms_position_error_m: {max: 0.22}        # measured 0.158 (paper_circle: 0.158)
   final_position_error_m: {max: 0.004}     # measured 0.0006
   odometry_drift_m: {max: 0.002}           # measured 0.0014
-  max_lateral_velocity_mps: {max: 0.001}  # measured 2e-9: it rolls without lateral slip
+  max_lateral_velocity_mps: {max: 0.001}   # measured 2e-9: it rolls without lateral slip
