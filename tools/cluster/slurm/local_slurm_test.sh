@@ -101,7 +101,7 @@ done
 echo "local_slurm_test: single-node Slurm up ($(sinfo -V)), node $host idle" >&2
 
 started=$(date +%s)
-read -r array merge < <("$root/tools/slurm/submit.sh" "$sweep" "$work/out" "$tasks")
+read -r array merge < <("$root/tools/cluster/slurm/submit.sh" "$sweep" "$work/out" "$tasks")
 echo "local_slurm_test: submitted array $array ($tasks tasks) and merge $merge" >&2
 for _ in $(seq 1800); do
   [ -z "$(squeue -h -j "$array,$merge" 2>/dev/null)" ] && break
