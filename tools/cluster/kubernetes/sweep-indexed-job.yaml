@@ -23,9 +23,9 @@ spec:
       containers:
         - name: sweep
           image: registry.example.org/wmrsim:latest
-          command: ["/opt/wmrsim/bin/wmrsim", "sweep",
-                    "/opt/wmrsim/scenarios/sweeps/slip_onset.yaml",
-                    "--out", "/results/slip_onset", "--jobs", "2"]
+          # Exit 3 (some runs diverged) is a finished shard: their rows are results.
+          command: ["/bin/sh", "-c",
+                    "/opt/wmrsim/bin/wmrsim sweep /opt/wmrsim/scenarios/sweeps/slip_onset.yaml --out /results/slip_onset --jobs 2; s=$?; [ $s -eq 3 ] && exit 0; exit $s"]
           env:
             - name: WMRSIM_SHARD_COUNT
               value: "4"  # = spec.completions

@@ -116,7 +116,8 @@ if [ "$state" != "COMPLETED" ]; then
 fi
 echo "local_slurm_test: Slurm array + merge finished in ${elapsed}s" >&2
 
-"$WMRSIM" sweep "$sweep" --out "$work/local" --shard 0/1 >/dev/null 2>&1
+# Exit 3 (some runs diverged, as slip_onset's slippery ones do) still writes the table.
+"$WMRSIM" sweep "$sweep" --out "$work/local" --shard 0/1 >/dev/null 2>&1 || [ "$?" -eq 3 ]
 if cmp "$work/out/results.csv" "$work/local/results.csv"; then
   echo "local_slurm_test: PASS: merged table of $tasks Slurm shards == local run" \
     "($(($(wc -l < "$work/local/results.csv") - 1)) runs, cmp identical)"

@@ -7,7 +7,8 @@
 #   sbatch --array=0-7 tools/cluster/slurm/sweep.sbatch SWEEP.yaml OUT_DIR
 # WMRSIM names the wmrsim binary (default: wmrsim on PATH); sbatch passes it on.
 # A task that is preempted or times out loses no finished run: resubmit the same
-# array and each task resumes where it stopped.
+# array and each task resumes where it stopped. A shard whose runs diverged succeeds:
+# the table records them.
 #SBATCH --job-name=wmrsim-sweep
 #SBATCH --cpus-per-task=1
 #SBATCH --output=wmrsim-sweep-%A_%a.out
@@ -16,4 +17,9 @@ if [ "$#" -ne 2 ]; then
   echo "usage: sbatch --array=0-(N-1) sweep.sbatch SWEEP.yaml OUT_DIR" >&2
   exit 2
 fi
-exec "${WMRSIM:-wmrsim}" sweep "$1" --out "$2" --jobs "${SLURM_CPUS_PER_TASK:-1}"
+status=0
+"${WMRSIM:-wmrsim}" sweep "$1" --out "$2" --jobs "${SLURM_CPUS_PER_TASK:-1}" || status=$?
+# 3: some runs diverged (a robot that skidded off its path, say). Their rows are results
+# like any other, so the shard did its job and the merge (afterok) may run.
+[ "$status" -eq 3 ] && exit 0
+exit "$status"
