@@ -6,4 +6,5 @@ add_library(wmr_drive
   wheel_speed_driver.cc)
 add_library(wmr::drive ALIAS wmr_drive)
 target_include_directories(wmr_drive PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(wmr_drive PUBLIC cxx_std_20)
 target_link_libraries(wmr_drive PRIVATE wmrsim_warnings)
