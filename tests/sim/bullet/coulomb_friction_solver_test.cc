@@ -11,6 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -119,6 +120,7 @@ void slide_once(const SlidingCase& c, double* angle, double* ratio) {
 // Bullet's own two-row cone is off by up to 27 deg at J = 0.08 kg m^2 and 45 deg at 0.008
 // (its rows along the world's x and y, each scaled by its own effective mass).
 TEST(CoulombFrictionSolverTest, SlidingFrictionOpposesSlipAtEveryHeadingMixAndInertia) {
+  double worst_angle = 0.0, worst_ratio = 0.0;
   for (const double heading : {0.0, 30.0, 45.0, 90.0, 137.0}) {
     for (const auto& [along, across] :
          {std::pair{0.5, 0.5}, {0.5, 0.0}, {0.0, 0.5}, {0.6, -0.2}, {-0.3, 0.4}}) {
@@ -129,9 +131,13 @@ TEST(CoulombFrictionSolverTest, SlidingFrictionOpposesSlipAtEveryHeadingMixAndIn
         slide_once({heading * kDegree, along, across, inertia}, &angle, &ratio);
         EXPECT_LT(angle, 1.0 * kDegree);
         EXPECT_NEAR(ratio, 1.0, 0.005);
+        worst_angle = std::max(worst_angle, angle);
+        worst_ratio = std::max(worst_ratio, std::abs(ratio - 1.0));
       }
     }
   }
+  RecordProperty("worst_angle_deg", std::to_string(worst_angle / kDegree));
+  RecordProperty("worst_magnitude_error", std::to_string(worst_ratio));
 }
 
 constexpr double kSlope = 20.0 * kDegree;  // [rad], rising along +x
