@@ -4,15 +4,22 @@ add_library(wmr_tools
   cli/command_guard.cc
   cli/compare_command.cc
   cli/comparison_table.cc
-  cli/mode_option.cc
   cli/exit_codes.cc
   cli/junit_report.cc
   cli/merge_command.cc
+  cli/mode_option.cc
   cli/pending_frame_recording.cc
-  cli/recorded_run.cc
-  cli/reference_command.cc
   cli/plot_script.cc
+  cli/reference_command.cc
   cli/render_module.cc
+  cli/run_command.cc
+  cli/run_output_folder.cc
+  cli/run_report.cc
+  cli/run_with_frames.cc
+  cli/shard_selection.cc
+  cli/stop_on_signal.cc
+  cli/sweep_command.cc
+  cli/sweep_progress.cc
   report/check_record.cc
   report/check_report.cc
   report/check_report_html.cc
@@ -28,14 +35,7 @@ add_library(wmr_tools
   report/metric_direction.cc
   report/path_svg.cc
   report/svg_number.cc
-  report/sweep_report_html.cc
-  cli/run_command.cc
-  cli/run_folder.cc
-  cli/run_report.cc
-  cli/shard_selection.cc
-  cli/stop_on_signal.cc
-  cli/sweep_command.cc
-  cli/sweep_progress.cc)
+  report/sweep_report_html.cc)
 add_library(wmr::tools ALIAS wmr_tools)
 target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
 # Rendering is not linked: tools/cli/render_module.h loads it (render/CMakeLists.txt).

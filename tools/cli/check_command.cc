@@ -17,15 +17,15 @@
 #include "tools/cli/junit_report.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
-#include "tools/cli/recorded_run.h"
+#include "tools/cli/run_output_folder.h"
+#include "tools/cli/run_report.h"
+#include "tools/cli/run_with_frames.h"
+#include "tools/cli/stop_on_signal.h"
 #include "tools/report/check_record.h"
 #include "tools/report/check_report.h"
 #include "tools/report/check_report_html.h"
 #include "tools/report/check_report_markdown.h"
 #include "tools/report/comparison_text.h"
-#include "tools/cli/run_folder.h"
-#include "tools/cli/run_report.h"
-#include "tools/cli/stop_on_signal.h"
 
 namespace wmr {
 namespace {
@@ -111,9 +111,9 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
     const fs::path out = output_folder(options.out, scenario.name, used_names);
     scenario_report.run.folder = out.filename().string();
-    const RunFolder folder(out);
+    const RunOutputFolder folder(out);
     const RunOutcome outcome =
-        execute_recorded_run(scenario, out, FrameOutputs{options.frames, options.video}, stop);
+        execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video}, stop);
     code = exit_code_for(outcome.result.status);
     scenario_report.ran = true;
     scenario_report.run.status = to_string(outcome.result.status);

@@ -14,9 +14,9 @@
 #include "tools/cli/exit_codes.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
-#include "tools/cli/recorded_run.h"
-#include "tools/cli/run_folder.h"
+#include "tools/cli/run_output_folder.h"
 #include "tools/cli/run_report.h"
+#include "tools/cli/run_with_frames.h"
 #include "tools/cli/stop_on_signal.h"
 
 namespace wmr {
@@ -73,12 +73,12 @@ int run(const RunOptions& options) {
     const std::filesystem::path out = options.out.empty()
                                           ? std::filesystem::path("out") / scenario.name
                                           : std::filesystem::path(options.out);
-    const RunFolder folder(out);
+    const RunOutputFolder folder(out);
     RunOutcome outcome;
     {
       StopOnSignal stop;
-      outcome = execute_recorded_run(scenario, out, FrameOutputs{options.frames, options.video},
-                                     stop.flag());
+      outcome = execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video},
+                                        stop.flag());
     }
     if (!options.quiet) print_report(scenario, outcome, out);
     if (outcome.result.status == RunStatus::kDiverged) {

@@ -1,4 +1,4 @@
-#include "tools/cli/recorded_run.h"
+#include "tools/cli/run_with_frames.h"
 
 #include <future>
 #include <memory>
@@ -9,8 +9,8 @@
 
 namespace wmr {
 
-RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
-                                FrameOutputs outputs, const std::atomic<bool>* stop) {
+RunOutcome execute_run_with_frames(const Scenario& scenario, const std::filesystem::path& out,
+                                   FrameOutputs outputs, const std::atomic<bool>* stop) {
   std::unique_ptr<FrameRecording> recorder;
   std::vector<RunObserver*> observers;
   if (outputs.frames || outputs.video) {

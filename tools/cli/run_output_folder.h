@@ -12,9 +12,9 @@ namespace wmr {
 /// plots/*.png of run_plot_names()), so that a rerun that fails part way never leaves
 /// its new log beside an old summary, and its report never links an earlier run's
 /// plots or video. Other files in the folder are left alone. Throws OutputError.
-class RunFolder {
+class RunOutputFolder {
  public:
-  explicit RunFolder(const std::filesystem::path& dir);
+  explicit RunOutputFolder(const std::filesystem::path& dir);
 
  private:
   OutputFolderLock lock_;

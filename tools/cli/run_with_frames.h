@@ -13,7 +13,7 @@ namespace wmr {
 /// the run: what `run` and `check` do for --frames and --video. Throws what execute_run
 /// and make_frame_recording throw (InputError for a missing module, RenderError when the
 /// robot's meshes or the GL context cannot be had).
-RunOutcome execute_recorded_run(const Scenario& scenario, const std::filesystem::path& out,
-                                FrameOutputs outputs, const std::atomic<bool>* stop);
+RunOutcome execute_run_with_frames(const Scenario& scenario, const std::filesystem::path& out,
+                                   FrameOutputs outputs, const std::atomic<bool>* stop);
 
 }  // namespace wmr

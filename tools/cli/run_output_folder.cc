@@ -1,4 +1,4 @@
-#include "tools/cli/run_folder.h"
+#include "tools/cli/run_output_folder.h"
 
 #include <system_error>
 
@@ -20,7 +20,7 @@ void remove_output(const std::filesystem::path& path) {
 
 }  // namespace
 
-RunFolder::RunFolder(const std::filesystem::path& dir) : lock_(dir) {
+RunOutputFolder::RunOutputFolder(const std::filesystem::path& dir) : lock_(dir) {
   for (const char* name : {"log.csv", "summary.json", "report.md", "video.mp4"}) {
     remove_output(dir / name);
   }
