@@ -8,7 +8,8 @@ function(wmr_add_test name source)
   target_compile_definitions(${name} PRIVATE
     WMRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     WMRSIM_BINARY="$<TARGET_FILE:wmrsim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  # A folder may label its tests (ctest -L LABEL) by setting WMR_TEST_LABELS first.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${WMR_TEST_LABELS}")
 endfunction()
 
 add_subdirectory(controller)

@@ -1,5 +1,6 @@
 # Reference models written independently of Bullet and of wmrsim, to validate the
-# physics against.
+# physics against; their tests carry the label `validation` (ctest -L validation).
+set(WMR_TEST_LABELS validation)
 add_library(wmr_planar_reference STATIC planar_coulomb_model.cc planar_robots.cc)
 add_library(wmr::planar_reference ALIAS wmr_planar_reference)
 target_include_directories(wmr_planar_reference PUBLIC ${PROJECT_SOURCE_DIR})
