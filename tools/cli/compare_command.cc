@@ -17,9 +17,9 @@
 #include "tools/cli/exit_codes.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
-#include "tools/report/compare_report_html.h"
 #include "tools/cli/run_report.h"
 #include "tools/cli/stop_on_signal.h"
+#include "tools/report/compare_report_html.h"
 
 namespace wmr {
 namespace {

@@ -25,10 +25,10 @@
 #include "sim/scenario/sweep_results.h"
 #include "tools/cli/command_guard.h"
 #include "tools/cli/exit_codes.h"
-#include "tools/report/sweep_report_html.h"
 #include "tools/cli/shard_selection.h"
 #include "tools/cli/stop_on_signal.h"
 #include "tools/cli/sweep_progress.h"
+#include "tools/report/sweep_report_html.h"
 
 namespace wmr {
 namespace {

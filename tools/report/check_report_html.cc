@@ -6,10 +6,10 @@
 
 #include "sim/io/atomic_file.h"
 #include "tools/cli/plot_script.h"
+#include "tools/cli/run_report.h"
 #include "tools/report/html_page.h"
 #include "tools/report/html_text.h"
 #include "tools/report/path_svg.h"
-#include "tools/cli/run_report.h"
 
 namespace wmr {
 namespace {
