@@ -29,11 +29,33 @@ void PathProgressObserver::on_step(const StepRecord& record) {
     min_y_ = std::min(min_y_, reference.y);
     max_y_ = std::max(max_y_, reference.y);
   }
-  errors_.emplace_back(record.t, error);
+  add_error(record.t, error);
   reference_x_ = reference.x;
   reference_y_ = reference.y;
   robot_x_ = robot.x;
   robot_y_ = robot.y;
+}
+
+void PathProgressObserver::add_error(double t, double error) {
+  final_error_ = error;
+  if (!errors_.empty() && samples_in_last_ < samples_per_bucket_) {
+    ErrorBucket& last = errors_.back();
+    last.smallest = std::min(last.smallest, error);
+    last.largest = std::max(last.largest, error);
+    ++samples_in_last_;
+    return;
+  }
+  if (errors_.size() == kMaxBuckets) {  // merge neighbours: half the buckets, twice the samples
+    for (std::size_t i = 0; i < kMaxBuckets / 2; ++i) {
+      const ErrorBucket a = errors_[2 * i];
+      const ErrorBucket b = errors_[2 * i + 1];
+      errors_[i] = {a.t, std::min(a.smallest, b.smallest), std::max(a.largest, b.largest)};
+    }
+    errors_.resize(kMaxBuckets / 2);
+    samples_per_bucket_ *= 2;
+  }
+  errors_.push_back({t, error, error});
+  samples_in_last_ = 1;
 }
 
 std::optional<std::string> PathProgressObserver::problem() const {
@@ -61,20 +83,20 @@ std::optional<std::string> PathProgressObserver::problem() const {
                             metres(kFarShareOfPath * kFarPathScale) +
                             " m, and twice the start error " + metres(initial_error_) + " m plus " +
                             metres(tolerance_) + " m)";
-  if (errors_.back().second > far) {
-    return "the robot ended far from its path: its final position error " +
-           metres(errors_.back().second) + " m is above " + bound;
+  if (final_error_ > far) {
+    return "the robot ended far from its path: its final position error " + metres(final_error_) +
+           " m is above " + bound;
   }
   // The longest stretch of samples above `far`, from its first sample to the first below.
   double longest = 0.0, peak = 0.0;
   std::optional<double> left_at;
-  for (const auto& [t, e] : errors_) {
-    if (e > far) {
-      if (!left_at) left_at = t;
-      longest = std::max(longest, t - *left_at);
-      peak = std::max(peak, e);
+  for (const ErrorBucket& bucket : errors_) {
+    if (bucket.smallest > far) {
+      if (!left_at) left_at = bucket.t;
+      longest = std::max(longest, bucket.t - *left_at);
+      peak = std::max(peak, bucket.largest);
     } else if (left_at) {
-      longest = std::max(longest, t - *left_at);
+      longest = std::max(longest, bucket.t - *left_at);
       left_at.reset();
     }
   }

@@ -1,8 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "sim/run/step_record.h"
@@ -57,7 +57,21 @@ class PathProgressObserver final : public RunObserver {
   double closest_error_{0.0};  // min e_p over the samples [m]
   bool expects_large_error_;
   double min_x_{0.0}, max_x_{0.0}, min_y_{0.0}, max_y_{0.0};  // the reference's box [m]
-  std::vector<std::pair<double, double>> errors_;             // (t [s], e_p [m]) at each sample
+  // The position error over time, for the far check (whose bound needs the whole path):
+  // one bucket per sample until kMaxBuckets, then neighbours merge and each bucket holds
+  // twice as many samples, so memory stays bounded on any run length; a bucket counts as
+  // far only when all its samples are (so a coarse record never makes a stay longer).
+  struct ErrorBucket {
+    double t{0.0};         // its first sample's time [s]
+    double smallest{0.0};  // [m]
+    double largest{0.0};   // [m]
+  };
+  static constexpr std::size_t kMaxBuckets = 1 << 16;
+  void add_error(double t, double error);
+  std::vector<ErrorBucket> errors_;
+  std::size_t samples_per_bucket_{1};
+  std::size_t samples_in_last_{0};
+  double final_error_{0.0};  // [m]
 };
 
 }  // namespace wmr

@@ -104,6 +104,23 @@ TEST(PathProgress, ARobotAwayFromItsPathLongerThanTwoSecondsFails) {
       << *long_away.problem();
 }
 
+// Memory stays bounded: past 65,536 samples neighbours merge, so over 200,000 samples (a
+// 20,000 s run) a sample stands for up to 0.4 s. A 3 s excursion 3 m off is still found
+// (at least 2.6 s of it fills whole buckets), and measured no longer than it was.
+TEST(PathProgress, AnExcursionIsFoundInALongRun) {
+  PathProgressObserver observer(0.05, false);
+  feed(observer, 20000.0, [](double t) {
+    return Pose2{t, t >= 10000.0 && t < 10003.0 ? 3.0 : 0.0, 0.0};
+  });
+  ASSERT_TRUE(observer.problem().has_value());
+  const std::string problem = *observer.problem();
+  EXPECT_NE(problem.find("the robot left its path for "), std::string::npos) << problem;
+  const double away = std::stod(problem.substr(problem.find(" for ") + 5));
+  RecordProperty("away_s", std::to_string(away));
+  EXPECT_GE(away, 2.6) << problem;
+  EXPECT_LE(away, 3.0) << problem;
+}
+
 TEST(PathProgress, AScenarioThatDeclaresALargeErrorIsNotJudgedFar) {
   // A skid scenario's expect: has a min on a position error: drifting away is its point.
   PathProgressObserver observer(0.05, true);
