@@ -11,7 +11,7 @@ find_path(STB_IMAGE_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 add_library(wmr_render
   camera.cc
-  frame_recorder.cc
+  run_renderer.cc
   frame_schedule.cc
   ground_trail.cc
   mesh_loader.cc

@@ -14,7 +14,7 @@ struct FrameOutputs {
 };
 
 /// A run's frames and video as the command line sees them: a RunObserver to pass to
-/// execute_run() and a finish() to call after it (render/frame_recorder.h implements it).
+/// execute_run() and a finish() to call after it (render/run_renderer.h implements it).
 ///
 /// This is the whole interface between `wmrsim` and the render module
 /// (`wmrsim-render.so`, render_module.cc), which is loaded only when a run asks for
@@ -34,7 +34,7 @@ inline constexpr unsigned long kRenderModuleAbi =
 
 /// The module's entry point, looked up by kMakeFrameRecordingSymbol: a new recording of
 /// `scenario` into `out` (the caller owns and deletes it), or nullptr with `abi` not
-/// the module's. Throws what the FrameRecorder constructor throws.
+/// the module's. Throws what the RunRenderer constructor throws.
 using MakeFrameRecording = FrameRecording* (*)(unsigned long abi, const Scenario& scenario,
                                                const std::filesystem::path& out,
                                                FrameOutputs outputs);

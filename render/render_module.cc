@@ -2,8 +2,8 @@
 // the only symbol the module exports; everything else it holds is linked in privately.
 #include <malloc.h>
 
-#include "render/frame_recorder.h"
 #include "render/frame_recording.h"
+#include "render/run_renderer.h"
 
 extern "C" __attribute__((visibility("default"))) wmr::FrameRecording* wmrsim_make_frame_recording(
     unsigned long abi, const wmr::Scenario& scenario, const std::filesystem::path& out,
@@ -14,5 +14,5 @@ extern "C" __attribute__((visibility("default"))) wmr::FrameRecording* wmrsim_ma
   // page faults each. A frames run only.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
-  return new wmr::FrameRecorder(scenario, out, outputs);
+  return new wmr::RunRenderer(scenario, out, outputs);
 }

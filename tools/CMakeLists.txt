@@ -1,5 +1,6 @@
 # The wmrsim command line (cli/: one file per subcommand) and its reports (report/).
 add_library(wmr_tools
+  cli/async_frame_recording.cc
   cli/check_command.cc
   cli/command_guard.cc
   cli/compare_command.cc
@@ -8,7 +9,6 @@ add_library(wmr_tools
   cli/junit_report.cc
   cli/merge_command.cc
   cli/mode_option.cc
-  cli/pending_frame_recording.cc
   cli/plot_script.cc
   cli/reference_command.cc
   cli/render_module.cc

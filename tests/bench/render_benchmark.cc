@@ -26,10 +26,10 @@ extern "C" {
 
 #include <fstream>
 
-#include "render/frame_recorder.h"
 #include "render/frame_schedule.h"
 #include "render/gl_context.h"
 #include "render/png_writer.h"
+#include "render/run_renderer.h"
 #include "render/scene_renderer.h"
 #include "render/video_encoder.h"
 #include "sim/execution/run_execution.h"
@@ -59,9 +59,9 @@ double timed_run(const wmr::Scenario& scenario, const std::filesystem::path& out
   std::filesystem::remove_all(out);
   const auto start = std::chrono::steady_clock::now();
   std::vector<wmr::RunObserver*> observers;
-  std::unique_ptr<wmr::FrameRecorder> recorder;
+  std::unique_ptr<wmr::RunRenderer> recorder;
   if (outputs.frames || outputs.video) {
-    recorder = std::make_unique<wmr::FrameRecorder>(scenario, out, outputs);
+    recorder = std::make_unique<wmr::RunRenderer>(scenario, out, outputs);
     observers.push_back(recorder.get());
   }
   wmr::execute_run(scenario, out, observers);
@@ -69,7 +69,7 @@ double timed_run(const wmr::Scenario& scenario, const std::filesystem::path& out
   return seconds_since(start);
 }
 
-/// A run's frame states and every step's trail points, as FrameRecorder sees them.
+/// A run's frame states and every step's trail points, as RunRenderer sees them.
 class FrameStates final : public wmr::RunObserver {
  public:
   explicit FrameStates(const wmr::Scenario& scenario) : scenario_(scenario) {}

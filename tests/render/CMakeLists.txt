@@ -1,6 +1,6 @@
 wmr_add_test(frame_schedule_test frame_schedule_test.cc wmr::render)
 wmr_add_test(scene_renderer_test scene_renderer_test.cc wmr::render)
-wmr_add_test(frame_recorder_test frame_recorder_test.cc wmr::render)
+wmr_add_test(run_renderer_test run_renderer_test.cc wmr::render)
 wmr_add_test(texture_image_test texture_image_test.cc wmr::render)
 wmr_add_test(mesh_loader_test mesh_loader_test.cc wmr::render)
 wmr_add_test(robot_visuals_test robot_visuals_test.cc wmr::render)

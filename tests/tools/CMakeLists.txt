@@ -31,4 +31,4 @@ add_dependencies(report_browser_test wmrsim)
 # The render module: headless runs map no rendering library; frames keep their pixels.
 wmr_add_test(render_module_test render_module_test.cc wmr::render)
 add_dependencies(render_module_test wmrsim)
-wmr_add_test(pending_frame_recording_test pending_frame_recording_test.cc wmr::tools)
+wmr_add_test(async_frame_recording_test async_frame_recording_test.cc wmr::tools)

@@ -16,7 +16,7 @@ std::filesystem::path render_module_path();
 /// module, which is loaded (dlopen) on the first call and stays loaded: headless runs
 /// never map OSMesa, FFmpeg, libpng or FreeType. Throws InputError (exit code 2) naming
 /// the module when it is missing, cannot be loaded or belongs to another build; throws
-/// what the module's FrameRecorder throws (RenderError, OutputError).
+/// what the module's RunRenderer throws (RenderError, OutputError).
 std::unique_ptr<FrameRecording> make_frame_recording(const Scenario& scenario,
                                                      const std::filesystem::path& out,
                                                      FrameOutputs outputs);

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "tools/cli/pending_frame_recording.h"
+#include "tools/cli/async_frame_recording.h"
 #include "tools/cli/render_module.h"
 
 namespace wmr {
@@ -15,7 +15,7 @@ RunOutcome execute_run_with_frames(const Scenario& scenario, const std::filesyst
   std::vector<RunObserver*> observers;
   if (outputs.frames || outputs.video) {
     // The render module loads while the run begins.
-    recorder = std::make_unique<PendingFrameRecording>(std::async(
+    recorder = std::make_unique<AsyncFrameRecording>(std::async(
         std::launch::async, [&] { return make_frame_recording(scenario, out, outputs); }));
     observers.push_back(recorder.get());
   }

@@ -38,18 +38,18 @@ FrameState frame_state(const StepRecord& record);
 ///
 /// Usage: construct, pass to execute_run() as an extra observer, then call finish().
 /// A run that stops early (interrupted, diverged) keeps the frames taken so far.
-class FrameRecorder final : public FrameRecording {
+class RunRenderer final : public FrameRecording {
  public:
   /// Starts the threads; the render thread creates the GL context while a helper loads
   /// the robot's visual meshes, both while the run begins, and a failure there (InputError: a bad
   /// mesh; RenderError: no GL, no font) is rethrown by the next on_step() that queues a frame, at
   /// the latest by the final record's, which waits for the scene. Nothing is written under a final
   /// name until the first frame.
-  FrameRecorder(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs);
+  RunRenderer(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs);
   /// Stops the threads; a video not finished is removed (its temporary only).
-  ~FrameRecorder() override;
-  FrameRecorder(const FrameRecorder&) = delete;
-  FrameRecorder& operator=(const FrameRecorder&) = delete;
+  ~RunRenderer() override;
+  RunRenderer(const RunRenderer&) = delete;
+  RunRenderer& operator=(const RunRenderer&) = delete;
 
   /// Records trails; queues a frame when one is due. Rethrows a failure of the
   /// render, PNG or video thread (OutputError: disk full; RenderError) so that the run

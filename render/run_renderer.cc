@@ -1,4 +1,4 @@
-#include "render/frame_recorder.h"
+#include "render/run_renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +57,7 @@ FrameState frame_state(const StepRecord& record) {
   return state;
 }
 
-FrameRecorder::FrameRecorder(const Scenario& scenario, std::filesystem::path out,
-                             FrameOutputs outputs)
+RunRenderer::RunRenderer(const Scenario& scenario, std::filesystem::path out, FrameOutputs outputs)
     : scenario_(scenario),
       out_(std::move(out)),
       outputs_(outputs),
@@ -71,9 +70,9 @@ FrameRecorder::FrameRecorder(const Scenario& scenario, std::filesystem::path out
   render_thread_ = std::thread([this] { render_loop(); });
 }
 
-FrameRecorder::~FrameRecorder() { stop_threads(); }
+RunRenderer::~RunRenderer() { stop_threads(); }
 
-void FrameRecorder::stop_threads() {
+void RunRenderer::stop_threads() {
   {
     std::lock_guard lock(mutex_);
     aborting_ = true;
@@ -84,26 +83,26 @@ void FrameRecorder::stop_threads() {
   join_threads();
 }
 
-void FrameRecorder::join_threads() {
+void RunRenderer::join_threads() {
   if (render_thread_.joinable()) render_thread_.join();
   for (SinkQueue& queue : sinks_) {
     if (queue.thread.joinable()) queue.thread.join();
   }
 }
 
-FrameRecorder::SinkQueue& FrameRecorder::sink(Sink which) {
+RunRenderer::SinkQueue& RunRenderer::sink(Sink which) {
   return sinks_[static_cast<std::size_t>(which)];
 }
 
-const FrameRecorder::SinkQueue& FrameRecorder::sink(Sink which) const {
+const RunRenderer::SinkQueue& RunRenderer::sink(Sink which) const {
   return sinks_[static_cast<std::size_t>(which)];
 }
 
-bool FrameRecorder::wanted(Sink which) const {
+bool RunRenderer::wanted(Sink which) const {
   return which == Sink::kPng ? outputs_.frames : outputs_.video;
 }
 
-long FrameRecorder::frames_written() const {
+long RunRenderer::frames_written() const {
   std::lock_guard lock(mutex_);
   long written = frames_expected_;
   for (Sink which : {Sink::kPng, Sink::kVideo}) {
@@ -112,7 +111,7 @@ long FrameRecorder::frames_written() const {
   return written;
 }
 
-void FrameRecorder::record_failure() {
+void RunRenderer::record_failure() {
   {
     std::lock_guard lock(mutex_);
     if (!failure_) failure_ = std::current_exception();
@@ -120,12 +119,12 @@ void FrameRecorder::record_failure() {
   changed_.notify_all();
 }
 
-void FrameRecorder::rethrow_failure() {
+void RunRenderer::rethrow_failure() {
   std::lock_guard lock(mutex_);
   if (failure_) std::rethrow_exception(failure_);
 }
 
-void FrameRecorder::on_step(const StepRecord& record) {
+void RunRenderer::on_step(const StepRecord& record) {
   const PlantState& plant = *record.plant;
   truth_.add(plant.pose.x, plant.pose.y);
   odometry_.add(record.odometry.x, record.odometry.y);
@@ -157,7 +156,7 @@ void FrameRecorder::on_step(const StepRecord& record) {
   }
 }
 
-void FrameRecorder::finish() {
+void RunRenderer::finish() {
   {
     std::lock_guard lock(mutex_);
     closing_ = true;
@@ -168,7 +167,7 @@ void FrameRecorder::finish() {
   if (video_) video_->finish();
 }
 
-void FrameRecorder::render_loop() {
+void RunRenderer::render_loop() {
   try {
     // The meshes load on another thread while this one creates the GL context.
     std::future<RobotVisuals> visuals =
@@ -231,14 +230,14 @@ void FrameRecorder::render_loop() {
   changed_.notify_all();
 }
 
-bool FrameRecorder::sinks_full() const {
+bool RunRenderer::sinks_full() const {
   for (Sink which : {Sink::kPng, Sink::kVideo}) {
     if (wanted(which) && sink(which).images.size() >= kMaxQueuedImages) return true;
   }
   return false;
 }
 
-void FrameRecorder::sink_loop(Sink which) {
+void RunRenderer::sink_loop(Sink which) {
   try {
     SinkQueue& queue = sink(which);
     if (which == Sink::kVideo) {
@@ -278,7 +277,7 @@ void FrameRecorder::sink_loop(Sink which) {
   }
 }
 
-void FrameRecorder::write_png(const RgbImage& image, long index) {
+void RunRenderer::write_png(const RgbImage& image, long index) {
   if (index == 0) {
     create_output_folder(out_ / "frames");
     remove_numbered_frames(out_ / "frames");

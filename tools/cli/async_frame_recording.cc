@@ -1,17 +1,17 @@
-#include "tools/cli/pending_frame_recording.h"
+#include "tools/cli/async_frame_recording.h"
 
 #include <chrono>
 
 namespace wmr {
 
-PendingFrameRecording::PendingFrameRecording(std::future<std::unique_ptr<FrameRecording>> making)
+AsyncFrameRecording::AsyncFrameRecording(std::future<std::unique_ptr<FrameRecording>> making)
     : making_(std::move(making)) {}
 
-PendingFrameRecording::~PendingFrameRecording() {
+AsyncFrameRecording::~AsyncFrameRecording() {
   if (making_.valid()) making_.wait();
 }
 
-void PendingFrameRecording::on_step(const StepRecord& record) {
+void AsyncFrameRecording::on_step(const StepRecord& record) {
   // The final record waits for the recording: a failure to make it must stop the run
   // before the run commits its outputs.
   if (!recording_ && !record.final && held_.size() < kMaxHeldRecords &&
@@ -27,9 +27,9 @@ void PendingFrameRecording::on_step(const StepRecord& record) {
   made().on_step(record);
 }
 
-void PendingFrameRecording::finish() { made().finish(); }
+void AsyncFrameRecording::finish() { made().finish(); }
 
-FrameRecording& PendingFrameRecording::made() {
+FrameRecording& AsyncFrameRecording::made() {
   if (!recording_) {
     recording_ = making_.get();
     for (auto& [record, plant] : held_) {

@@ -1,6 +1,6 @@
-// Tests render/frame_recorder.h through a whole run: frames/ holds duration x fps
+// Tests render/run_renderer.h through a whole run: frames/ holds duration x fps
 // PNGs, video.mp4 has as many frames (ffprobe), nothing temporary is left behind.
-#include "render/frame_recorder.h"
+#include "render/run_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ std::string command_output(const std::string& command) {
   return output;
 }
 
-class FrameRecorderTest : public ::testing::Test {
+class RunRendererTest : public ::testing::Test {
  protected:
   void SetUp() override {
     out_ = std::filesystem::temp_directory_path() /
@@ -37,9 +37,9 @@ class FrameRecorderTest : public ::testing::Test {
   std::filesystem::path out_;
 };
 
-TEST_F(FrameRecorderTest, ThreeSecondsAtThirtyFpsGiveNinetyFramesAndANinetyFrameVideo) {
+TEST_F(RunRendererTest, ThreeSecondsAtThirtyFpsGiveNinetyFramesAndANinetyFrameVideo) {
   const Scenario scenario = testing::short_circle_scenario(3.0, CameraMode::kFollow, 160, 120);
-  FrameRecorder recorder(scenario, out_, {true, true});
+  RunRenderer recorder(scenario, out_, {true, true});
   RunObserver* observers[] = {&recorder};
   const RunOutcome outcome = execute_run(scenario, out_, observers);
   recorder.finish();
@@ -71,10 +71,10 @@ TEST_F(FrameRecorderTest, ThreeSecondsAtThirtyFpsGiveNinetyFramesAndANinetyFrame
   EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;
 }
 
-TEST_F(FrameRecorderTest, AnUnfinishedVideoLeavesNoFile) {
+TEST_F(RunRendererTest, AnUnfinishedVideoLeavesNoFile) {
   const Scenario scenario = testing::short_circle_scenario(0.5, CameraMode::kTop, 64, 48);
   {
-    FrameRecorder recorder(scenario, out_, {false, true});
+    RunRenderer recorder(scenario, out_, {false, true});
     RunObserver* observers[] = {&recorder};
     execute_run(scenario, out_, observers);
     // No finish(): as when the run throws.

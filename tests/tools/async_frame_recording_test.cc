@@ -1,7 +1,7 @@
-// Tests tools/cli/pending_frame_recording.h: records that come while the recording is being
+// Tests tools/cli/async_frame_recording.h: records that come while the recording is being
 // made reach it later, in order, each with its own plant state and reference; a failure
 // to make it stops the run at the next record; memory held is bounded.
-#include "tools/cli/pending_frame_recording.h"
+#include "tools/cli/async_frame_recording.h"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ class LineAlongX final : public ReferenceTrajectory {
 
 /// A pending recording fed with records of a run along LineAlongX; `make()` hands it the
 /// recording that collects what reaches it.
-class PendingFrameRecordingTest : public ::testing::Test {
+class AsyncFrameRecordingTest : public ::testing::Test {
  protected:
   void make() { made_.set_value(std::make_unique<SeeingRecording>(&seen_, &finished_)); }
   void fail() { made_.set_exception(std::make_exception_ptr(InputError("no render module"))); }
@@ -69,7 +69,7 @@ class PendingFrameRecordingTest : public ::testing::Test {
   std::vector<Seen> seen_;
   bool finished_ = false;
   std::promise<std::unique_ptr<FrameRecording>> made_;
-  PendingFrameRecording pending_{made_.get_future()};
+  AsyncFrameRecording pending_{made_.get_future()};
   // The run's plant state and trajectory live only as long as the run: the pending
   // recording must keep its own copies of what it holds.
   std::unique_ptr<LineAlongX> trajectory_ = std::make_unique<LineAlongX>();
@@ -77,7 +77,7 @@ class PendingFrameRecordingTest : public ::testing::Test {
   StepRecord record_;
 };
 
-TEST_F(PendingFrameRecordingTest, RecordsHeldWhileItIsMadeArriveInOrderWithTheirOwnState) {
+TEST_F(AsyncFrameRecordingTest, RecordsHeldWhileItIsMadeArriveInOrderWithTheirOwnState) {
   for (long k = 0; k < 5; ++k) {
     step(k, 0.1 * static_cast<double>(k), 10.0 + static_cast<double>(k));
   }
@@ -96,7 +96,7 @@ TEST_F(PendingFrameRecordingTest, RecordsHeldWhileItIsMadeArriveInOrderWithTheir
   EXPECT_TRUE(finished_);
 }
 
-TEST_F(PendingFrameRecordingTest, HeldRecordsReachARecordingMadeOnlyAtFinish) {
+TEST_F(AsyncFrameRecordingTest, HeldRecordsReachARecordingMadeOnlyAtFinish) {
   // A run shorter than the module's load: every record is held, and finish() hands
   // them over after the run's trajectory is gone.
   step(3, 0.3);
@@ -108,13 +108,13 @@ TEST_F(PendingFrameRecordingTest, HeldRecordsReachARecordingMadeOnlyAtFinish) {
   EXPECT_TRUE(finished_);
 }
 
-TEST_F(PendingFrameRecordingTest, AFailureToMakeItIsRethrownByTheStepThatNeedsIt) {
+TEST_F(AsyncFrameRecordingTest, AFailureToMakeItIsRethrownByTheStepThatNeedsIt) {
   step(0, 0.0);  // held
   fail();
   EXPECT_THROW(step(1, 0.001), InputError);
 }
 
-TEST_F(PendingFrameRecordingTest, TheFinalRecordWaitsForAFailureToMakeIt) {
+TEST_F(AsyncFrameRecordingTest, TheFinalRecordWaitsForAFailureToMakeIt) {
   // A run shorter than a failing module load must still fail before it commits its
   // log: its final record (which execute_run sees through before committing) waits.
   step(0, 0.0);  // held
@@ -126,8 +126,8 @@ TEST_F(PendingFrameRecordingTest, TheFinalRecordWaitsForAFailureToMakeIt) {
   maker.join();
 }
 
-TEST_F(PendingFrameRecordingTest, HoldsAtMostItsLimitThenWaitsForTheRecording) {
-  const auto limit = static_cast<long>(PendingFrameRecording::kMaxHeldRecords);
+TEST_F(AsyncFrameRecordingTest, HoldsAtMostItsLimitThenWaitsForTheRecording) {
+  const auto limit = static_cast<long>(AsyncFrameRecording::kMaxHeldRecords);
   for (long k = 0; k < limit; ++k) step(k, 0.0);
   // The next record waits for the recording: made on another thread, it then receives
   // every held record and this one.

@@ -17,13 +17,13 @@ namespace wmr {
 /// records reach it in order, then every later one as it comes. What making it throws
 /// (InputError: no module; RenderError) is rethrown by the on_step() that first needs
 /// it, at the latest the run's final one: before the run writes its outputs.
-class PendingFrameRecording final : public FrameRecording {
+class AsyncFrameRecording final : public FrameRecording {
  public:
   static constexpr std::size_t kMaxHeldRecords = 16384;
 
-  explicit PendingFrameRecording(std::future<std::unique_ptr<FrameRecording>> making);
+  explicit AsyncFrameRecording(std::future<std::unique_ptr<FrameRecording>> making);
   /// Waits for the recording being made, then drops it (its destructor stops its threads).
-  ~PendingFrameRecording() override;
+  ~AsyncFrameRecording() override;
 
   void on_step(const StepRecord& record) override;
   void finish() override;
