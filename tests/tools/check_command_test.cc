@@ -59,6 +59,24 @@ TEST(ExitCodes, MostSevereWinsInDocumentedOrder) {
 
 class CheckCommand : public CliTest {};
 
+// The README's CI recipe on a fresh clone: --junit into a folder that does not exist yet
+// (out/ is made by --out, or not at all) gets it made; a folder in the file's place is bad
+// input.
+TEST_F(CheckCommand, JunitFolderIsMadeWhenMissing) {
+  circle_scenario("easy.yaml", 2.0, "{final_position_error_m: {max: 10}}");
+  const auto made = wmrsim("check easy.yaml --out out/check --junit out/check/junit.xml");
+  EXPECT_EQ(made.exit_code, 0) << made.out << made.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "out/check/junit.xml"));
+  const auto elsewhere = wmrsim("check easy.yaml --out o --junit reports/ci/junit.xml");
+  EXPECT_EQ(elsewhere.exit_code, 0) << elsewhere.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "reports/ci/junit.xml"));
+  std::filesystem::create_directories(dir_ / "taken");
+  const auto folder = wmrsim("check easy.yaml --out o --junit taken");
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_NE(folder.err.find("taken: --junit needs a file, not a folder"), std::string::npos)
+      << folder.err;
+}
+
 TEST_F(CheckCommand, MissedThresholdExitsOneWithJunitFailure) {
   circle_scenario("tight.yaml", 5.0,
                   "{rms_position_error_m: {max: 0.001}, final_position_error_m: {max: 10}}");

@@ -12,6 +12,7 @@
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/output_folder.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/exit_codes.h"
 #include "tools/cli/junit_report.h"
@@ -247,10 +248,11 @@ int check(const CheckOptions& options) {
   try {
     files = expand_scenario_inputs(options.inputs);
     if (!options.junit.empty()) {
+      // Its folder is made when missing, as --out's is (a CI recipe's `--junit
+      // out/check/junit.xml` on a fresh clone); a folder in its place is bad input.
       std::error_code ec;
-      const fs::path folder = fs::absolute(fs::path(options.junit), ec).parent_path();
-      if (fs::is_directory(fs::path(options.junit), ec) || !fs::is_directory(folder, ec)) {
-        throw InputError(options.junit + ": --junit needs a file in an existing folder");
+      if (fs::is_directory(fs::path(options.junit), ec)) {
+        throw InputError(options.junit + ": --junit needs a file, not a folder");
       }
     }
     for (const double pct : {options.same_within, options.fail_on_regression.value_or(0.0)}) {
@@ -335,6 +337,7 @@ int check(const CheckOptions& options) {
   }
   if (!options.junit.empty()) {
     try {
+      create_output_folder(fs::absolute(fs::path(options.junit)).parent_path());
       write_file_atomically(options.junit, junit_xml(junit));
     } catch (const OutputError& e) {
       std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
