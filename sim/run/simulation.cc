@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "sim/io/number_text.h"
 
 namespace wmr {
 namespace {
@@ -102,6 +105,12 @@ void Simulation::control_with_law() {
   ControllerOutput control;
   try {
     control = controller_->update(o.reference, o.feedback);
+    // A command of inf or NaN would be clamped to the limits and pass for a saturated law.
+    if (!std::isfinite(control.command.v) || !std::isfinite(control.command.w)) {
+      throw std::runtime_error("update() returned a command that is not finite (v = " +
+                               readable_text(control.command.v) +
+                               ", w = " + readable_text(control.command.w) + ")");
+    }
   } catch (const std::exception& e) {
     throw ControllerError("controller " + std::string(controller_->name()) + " failed at step " +
                           std::to_string(o.step) + " (t = " + std::to_string(o.t) +

@@ -41,9 +41,6 @@ class PythonController final : public TrackingController {
       throw std::runtime_error("update() must return (v, w) as two numbers, got " +
                                py::repr(answer).cast<std::string>());
     }
-    if (!std::isfinite(out.command.v) || !std::isfinite(out.command.w)) {
-      throw std::runtime_error("update() returned a command that is not finite");
-    }
     return out;
   }
   void reset() override {

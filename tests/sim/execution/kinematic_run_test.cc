@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "sim/execution/run_execution.h"
@@ -36,6 +38,44 @@ std::string read(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// A law whose command turns infinite (or NaN) at its 3rd update.
+class BlowingUpLaw final : public TrackingController {
+ public:
+  explicit BlowingUpLaw(double bad) : bad_(bad) {}
+  ControllerOutput update(const ReferenceSample&, const Pose2&) override {
+    ControllerOutput out;
+    out.command = {++calls_ >= 3 ? bad_ : 0.5, 0.0};
+    return out;
+  }
+  void reset() override { calls_ = 0; }
+  std::string_view name() const override { return "blowing_up"; }
+
+ private:
+  double bad_;
+  int calls_{0};
+};
+
+// A non-finite command is the law's error, whatever brought it (a plugin's overflow, a
+// Python law's division by zero): clamped to the limits it would pass for saturation and
+// the run could end ok. Update 3 runs at step 200 (t = 0.2 s; the 0.1 s period at 1 ms).
+TEST(KinematicRun, ANonFiniteCommandIsAControllerError) {
+  for (const double bad :
+       {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    try {
+      execute_run(kinematic("paper_circle.yaml"), {}, {}, nullptr,
+                  std::make_unique<BlowingUpLaw>(bad));
+      ADD_FAILURE() << "no ControllerError for " << bad;
+    } catch (const ControllerError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("controller blowing_up failed at step 200 (t = 0.200000 s): update() "
+                           "returned a command that is not finite (v = ",
+                           0),
+                0u)
+          << what;
+    }
+  }
 }
 
 TEST(KinematicRun, PaperCircleConverges) {
