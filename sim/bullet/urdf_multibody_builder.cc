@@ -115,8 +115,7 @@ class Planner {
       const urdf::Vector3& a = link.parent_joint->axis;
       const Vector3d axis = link_in_body.linear() * Vector3d(a.x, a.y, a.z).normalized();
       // A disc's inertia (a about its axis, a / 2 across it), so that the wheel's tensor
-      // keeps the triangle inequality: iyy alone would make a body no rigid body can be,
-      // whose gyroscopic term Bullet's integrator cannot hold steady.
+      // keeps the triangle inequality: iyy alone would make a body no rigid body can be.
       const double armature = options_.drive_wheel_armature;
       plans_[index].masses.push_back(
           {0.0, link_in_body.translation(),
