@@ -5,7 +5,6 @@ add_library(wmr_tools
   cli/command_guard.cc
   cli/compare_command.cc
   cli/comparison_table.cc
-  cli/exit_codes.cc
   cli/junit_report.cc
   cli/merge_command.cc
   cli/mode_option.cc

@@ -11,7 +11,7 @@ namespace wmr {
 class FileDescriptorBuffer;
 
 /// An output file or folder that cannot be written (unwritable folder, full disk, a
-/// folder another wmrsim is writing). Exit code 5 (tools/cli/exit_codes.h).
+/// folder another wmrsim is writing). Exit code 5 (sim/run/run_status.h).
 class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

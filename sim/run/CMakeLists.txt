@@ -11,6 +11,7 @@ add_library(wmr_run
   odometry_estimator.cc
   path_progress.cc
   portable_random.cc
+  run_status.cc
   simulation.cc
   step_record.cc)
 add_library(wmr::run ALIAS wmr_run)

@@ -27,20 +27,6 @@ std::uint64_t channel_seed(std::uint64_t seed) {
 
 }  // namespace
 
-const char* to_string(RunStatus status) {
-  switch (status) {
-    case RunStatus::kOk:
-      return "ok";
-    case RunStatus::kThresholdMissed:
-      return "threshold_missed";
-    case RunStatus::kDiverged:
-      return "diverged";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
-
 long total_steps(const RunConfig& config) { return std::lround(config.duration / config.dt); }
 
 long steps_per_control_period(const RunConfig& config) {

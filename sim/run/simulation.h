@@ -16,14 +16,10 @@
 #include "sim/run/divergence_monitor.h"
 #include "sim/run/odometry_estimator.h"
 #include "sim/run/run_config.h"
+#include "sim/run/run_status.h"
 #include "sim/run/step_record.h"
 
 namespace wmr {
-
-enum class RunStatus { kOk, kThresholdMissed, kDiverged, kInterrupted };
-
-/// The status as outputs name it: "ok", "threshold_missed", "diverged", "interrupted".
-const char* to_string(RunStatus status);
 
 /// A tracking law that threw from update(): the run cannot go on (exit code 4). The
 /// message names the law, the step and the time, then what it threw.

@@ -120,6 +120,22 @@ std::optional<SweepManifest> parse_manifest(const std::string& text) {
   return m;
 }
 
+// The status field of a row (its last field), as written.
+std::string row_status_field(const std::string& row) {
+  const std::size_t comma = row.rfind(',');
+  std::string status = comma == std::string::npos ? row : row.substr(comma + 1);
+  if (!status.empty() && status.back() == '\n') status.pop_back();
+  return status;
+}
+
+// The statuses a sweep's row may hold: a run that ended (ok, missed, diverged), one that
+// threw, one whose worker crashed. An interrupted run writes no row.
+bool can_end_a_sweep_run(RunStatus status) {
+  return status == RunStatus::kOk || status == RunStatus::kThresholdMissed ||
+         status == RunStatus::kDiverged || status == RunStatus::kError ||
+         status == RunStatus::kCrashed;
+}
+
 }  // namespace
 
 std::string results_header(const Sweep& sweep) {
@@ -131,7 +147,7 @@ std::string results_header(const Sweep& sweep) {
 }
 
 std::string results_row(const SweepRun& run, const std::optional<Metrics>& metrics,
-                        const std::string& status) {
+                        RunStatus status) {
   std::string row = std::to_string(run.index) + "," + std::to_string(run.seed);
   for (const std::string& v : run.values) row.append(",").append(csv_field(v));
   if (metrics) {
@@ -141,7 +157,7 @@ std::string results_row(const SweepRun& run, const std::optional<Metrics>& metri
   } else {
     row += std::string(metric_names().size(), ',');
   }
-  return row + "," + status + "\n";
+  return row + "," + to_string(status) + "\n";
 }
 
 std::uint64_t program_identity() {
@@ -245,9 +261,9 @@ RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& man
       reject("not a row of this sweep");
       continue;
     }
-    const std::string status = row_status(row);
-    if (status != "ok" && status != "threshold_missed" && status != "diverged" &&
-        status != kRunStatusError && status != kRunStatusCrashed) {
+    const std::string status = row_status_field(row);
+    const std::optional<RunStatus> known = parse_run_status(status);
+    if (!known || !can_end_a_sweep_run(*known)) {
       reject("unknown status '" + status + "'");
       continue;
     }
@@ -256,11 +272,8 @@ RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& man
   return found;
 }
 
-std::string row_status(const std::string& row) {
-  const std::size_t comma = row.rfind(',');
-  std::string status = comma == std::string::npos ? row : row.substr(comma + 1);
-  if (!status.empty() && status.back() == '\n') status.pop_back();
-  return status;
+RunStatus row_status(const std::string& row) {
+  return parse_run_status(row_status_field(row)).value_or(RunStatus::kError);
 }
 
 void write_results_table(const std::filesystem::path& path, const std::string& header,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/run/metrics.h"
+#include "sim/run/run_status.h"
 #include "sim/scenario/sweep.h"
 
 namespace wmr {
@@ -20,18 +21,14 @@ namespace wmr {
 /// Rows only ever appear whole under their final names, so a folder can be resumed
 /// after any interruption and shard folders (or one shared folder) can be merged.
 
-/// Status of a run that threw (its plant could not be built) or whose worker crashed;
-/// the metric fields of such a row are empty.
-inline constexpr const char* kRunStatusError = "error";
-inline constexpr const char* kRunStatusCrashed = "crashed";
-
 /// "index,seed,<parameters>,<metric_names()>,status" and a newline.
 std::string results_header(const Sweep& sweep);
 
 /// One row of results.csv, newline-terminated. `metrics` unset leaves the metric
 /// fields empty. Numbers are written in their shortest exact form.
+/// A run that threw (kError) or whose worker crashed (kCrashed) has no metrics.
 std::string results_row(const SweepRun& run, const std::optional<Metrics>& metrics,
-                        const std::string& status);
+                        RunStatus status);
 
 /// What sweep.manifest records; two folders with equal manifests hold the same sweep.
 struct SweepManifest {
@@ -77,8 +74,9 @@ struct RunRows {
 /// sweep, or its status is not one a run ends with. Other names are ignored.
 RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& manifest);
 
-/// The status field of a row (its last field).
-std::string row_status(const std::string& row);
+/// The status of a row (its last field); kError for a field that names none (read_run_rows
+/// keeps only rows whose status it knows).
+RunStatus row_status(const std::string& row);
 
 /// Writes header + rows (in index order) atomically to `path`.
 void write_results_table(const std::filesystem::path& path, const std::string& header,

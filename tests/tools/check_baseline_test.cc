@@ -58,6 +58,9 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
   EXPECT_NE(r.out.find("rms_position_error_m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("+100 %  worse  REGRESSION"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3 scenarios: 2 passed, 1 failed"), std::string::npos) << r.out;
+  // alpha's own line says it failed, and why (it was compared before its line was printed).
+  EXPECT_NE(r.out.find("  FAIL     alpha "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("  pass     alpha "), std::string::npos) << r.out;
 
   // JUnit: alpha fails as a regression naming metric and change; every metric is a property.
   tinyxml2::XMLDocument doc;

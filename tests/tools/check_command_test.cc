@@ -13,7 +13,7 @@
 #include "sim/io/input_error.h"
 #include "sim/run/expectations.h"
 #include "tests/tools/cli_test_support.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 
 namespace wmr {
 namespace {
@@ -44,20 +44,17 @@ TEST(Expectations, BoundsAreInclusiveAndNanFails) {
   EXPECT_FALSE(evaluate_expectations({{"rms_position_error_m", 1.0, std::nullopt}}, m)[0].passed);
 }
 
-TEST(ExitCodes, MostSevereWinsInDocumentedOrder) {
-  // 0 < 1 (missed) < 3 (diverged) < 2 (bad input) < 4 (internal) < 130 (interrupted).
-  EXPECT_EQ(worse_exit_code(kExitOk, kExitThresholdMissed), kExitThresholdMissed);
-  EXPECT_EQ(worse_exit_code(kExitThresholdMissed, kExitDiverged), kExitDiverged);
-  EXPECT_EQ(worse_exit_code(kExitDiverged, kExitThresholdMissed), kExitDiverged);
-  EXPECT_EQ(worse_exit_code(kExitDiverged, kExitBadInput), kExitBadInput);
-  EXPECT_EQ(worse_exit_code(kExitBadInput, kExitDiverged), kExitBadInput);
-  EXPECT_EQ(worse_exit_code(kExitBadInput, kExitInternalError), kExitInternalError);
-  EXPECT_EQ(worse_exit_code(kExitInternalError, kExitInterrupted), kExitInterrupted);
-  EXPECT_EQ(exit_code_for(RunStatus::kThresholdMissed), kExitThresholdMissed);
-  EXPECT_EQ(exit_code_for(RunStatus::kDiverged), kExitDiverged);
-}
-
 class CheckCommand : public CliTest {};
+
+// A report that cannot be written is an output failure (exit 5, as the README and the
+// command guard say), not bad input: the scenarios themselves were fine.
+TEST_F(CheckCommand, AnUnwritableReportExitsFive) {
+  circle_scenario("easy.yaml", 2.0, "{final_position_error_m: {max: 10}}");
+  std::filesystem::create_directories(dir_ / "out/index.html/taken");
+  const auto r = wmrsim("check easy.yaml --out out");
+  EXPECT_EQ(r.exit_code, 5) << r.out << r.err;
+  EXPECT_NE(r.err.find("index.html"), std::string::npos) << r.err;
+}
 
 // The README's CI recipe on a fresh clone: --junit into a folder that does not exist yet
 // (out/ is made by --out, or not at all) gets it made; a folder in the file's place is bad

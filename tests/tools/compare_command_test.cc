@@ -91,12 +91,12 @@ TEST(ComparisonController, KeepsTheScenariosGainsForItsOwnLawAndDefaultsOthers) 
 TEST(ComparisonTable, RowsInOrderWithShortestNumbers) {
   Metrics m;
   m.rms_position_error_m = 0.125;
-  const std::string csv = comparison_csv({{"kanayama", "ok", m}, {"classic_smc", "diverged", {}}});
+  const std::string csv = comparison_csv({{"kanayama", RunStatus::kOk, m}, {"classic_smc", RunStatus::kDiverged, {}}});
   const auto rows = lines(csv);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1], "kanayama,ok,0.125,0,0,0,0,0,0");
   EXPECT_EQ(rows[2], "classic_smc,diverged,0,0,0,0,0,0,0");
-  EXPECT_EQ(lines(comparison_markdown({{"kanayama", "ok", m}})).size(), 3u);
+  EXPECT_EQ(lines(comparison_markdown({{"kanayama", RunStatus::kOk, m}})).size(), 3u);
 }
 
 }  // namespace

@@ -13,8 +13,8 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
 #include "sim/io/output_folder.h"
+#include "sim/run/run_status.h"
 #include "sim/scenario/scenario_loader.h"
-#include "tools/cli/exit_codes.h"
 #include "tools/cli/junit_report.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
@@ -92,6 +92,23 @@ std::vector<std::pair<std::string, std::string>> run_facts(const Scenario& scena
   return facts;
 }
 
+// The JUnit outcome and type a status gives (a regression is added later).
+void set_status(RunStatus status, JunitTestCase& test_case, ScenarioReport& scenario_report) {
+  scenario_report.run.status = status;
+  switch (facts_of(status).junit) {
+    case JunitKind::kPassed:
+      test_case.outcome = Outcome::kPassed;
+      break;
+    case JunitKind::kFailure:
+      test_case.outcome = Outcome::kFailure;
+      break;
+    case JunitKind::kError:
+      test_case.outcome = Outcome::kError;
+      break;
+  }
+  test_case.type = status == RunStatus::kOk ? "" : to_string(status);
+}
+
 // Runs one scenario into `test_case` and `scenario_report` and returns its exit code.
 int check_one(const fs::path& file, const CheckOptions& options, const std::atomic<bool>* stop,
               std::set<std::string>& used_names, JunitTestCase& test_case,
@@ -117,37 +134,23 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
         execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video}, stop);
     code = exit_code_for(outcome.result.status);
     scenario_report.ran = true;
-    scenario_report.run.status = to_string(outcome.result.status);
+    set_status(outcome.result.status, test_case, scenario_report);
     for (const auto& [name, value] : metric_values(outcome.metrics)) {
       scenario_report.run.metrics.emplace_back(std::string(name), value);
     }
     scenario_report.checks = outcome.checks;
     scenario_report.facts = run_facts(scenario, outcome);
     test_case.details = check_lines(outcome.checks);
-    switch (outcome.result.status) {
-      case RunStatus::kOk:
-        test_case.outcome = Outcome::kPassed;
-        break;
-      case RunStatus::kThresholdMissed: {
-        test_case.outcome = Outcome::kFailure;
-        test_case.type = "threshold_missed";
-        for (const ExpectationResult& c : outcome.checks) {
-          if (c.passed) continue;
-          test_case.message += (test_case.message.empty() ? "" : "; ") + miss_text(c);
-        }
-        break;
+    if (outcome.result.status == RunStatus::kThresholdMissed) {
+      for (const ExpectationResult& c : outcome.checks) {
+        if (c.passed) continue;
+        test_case.message += (test_case.message.empty() ? "" : "; ") + miss_text(c);
       }
-      case RunStatus::kDiverged:
-        test_case.outcome = Outcome::kError;
-        test_case.type = "diverged";
-        test_case.message = "diverged: " + outcome.result.reason;
-        break;
-      case RunStatus::kInterrupted:
-        test_case.outcome = Outcome::kError;
-        test_case.type = "interrupted";
-        test_case.message =
-            "interrupted at t = " + std::to_string(outcome.result.simulated_time) + " s";
-        break;
+    } else if (outcome.result.status == RunStatus::kDiverged) {
+      test_case.message = "diverged: " + outcome.result.reason;
+    } else if (outcome.result.status == RunStatus::kInterrupted) {
+      test_case.message =
+          "interrupted at t = " + std::to_string(outcome.result.simulated_time) + " s";
     }
     if (options.plots && outcome.result.status != RunStatus::kInterrupted) {
       try {
@@ -160,73 +163,57 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     }
     write_run_report(scenario, outcome, out);
   } catch (const InputError& e) {
-    test_case.outcome = Outcome::kError;
-    test_case.type = "bad_input";
+    set_status(RunStatus::kBadInput, test_case, scenario_report);
     test_case.message = e.what();
-    code = kExitBadInput;
   } catch (const OutputError& e) {
-    test_case.outcome = Outcome::kError;
-    test_case.type = "output_error";
+    set_status(RunStatus::kOutputError, test_case, scenario_report);
     test_case.message = e.what();
-    code = kExitOutputFailed;
   } catch (const ControllerError& e) {
-    test_case.outcome = Outcome::kError;
-    test_case.type = "controller_error";
+    set_status(RunStatus::kControllerError, test_case, scenario_report);
     test_case.message = e.what();
-    code = kExitInternalError;
   } catch (const std::exception& e) {
-    test_case.outcome = Outcome::kError;
-    test_case.type = "internal_error";
+    set_status(RunStatus::kInternalError, test_case, scenario_report);
     test_case.message = std::string("internal error: ") + e.what();
-    code = kExitInternalError;
   }
+  if (!scenario_report.ran) code = exit_code_for(scenario_report.run.status);
   test_case.time = seconds_since(started);
   if (test_case.outcome == Outcome::kError && test_case.details.empty()) {
     test_case.details = test_case.message + "\n";
   }
   scenario_report.run.name = test_case.name;
   scenario_report.message = test_case.message;
-  if (!scenario_report.ran) scenario_report.run.status = test_case.type;
   return code;
 }
 
-const char* verdict_word(const JunitTestCase& c) {
-  if (c.outcome == Outcome::kPassed) return "pass";
-  if (c.outcome == Outcome::kFailure) return "FAIL";
-  if (c.type == "diverged") return "DIVERGED";
-  return "ERROR";
+const char* verdict_word(const JunitTestCase& c, RunStatus status) {
+  return c.outcome == Outcome::kFailure ? "FAIL" : facts_of(status).verdict;
 }
 
 // With --fail-on-regression, a scenario whose metrics regressed beyond it fails its
 // JUnit test case (type "regression" when its thresholds passed); every scenario compared
 // gets its metrics against the baseline as properties and the table as system-out.
 // Returns the exit code the regressions add (1 or 0).
-int apply_baseline_to_junit(const CheckReport& report, JunitReport& junit) {
-  int code = kExitOk;
-  for (std::size_t i = 0; i < report.scenarios.size(); ++i) {
-    const ScenarioReport& s = report.scenarios[i];
-    JunitTestCase& test_case = junit.test_cases[i];
-    for (const MetricChange& c : s.changes) {
-      test_case.properties.emplace_back(
-          c.metric, "now " + report_number(c.current) + ", baseline " + report_number(c.baseline) +
-                        ", " + change_text(c) + ", " + to_string(c.verdict));
-    }
-    if (!s.changes.empty()) {
-      test_case.system_out = "against the baseline " + report.baseline->folder + "/" +
-                             s.baseline->folder + ":\n" + comparison_text(report, s, false, "");
-    }
-    const std::string message = regression_text(report, s);
-    if (message.empty()) continue;
-    if (test_case.outcome == Outcome::kPassed) {
-      test_case.outcome = Outcome::kFailure;
-      test_case.type = "regression";
-      test_case.message = message;
-    } else {
-      test_case.message += "; " + message;
-    }
-    code = kExitThresholdMissed;
+int apply_baseline_to_test_case(const CheckReport& report, const ScenarioReport& s,
+                                JunitTestCase& test_case) {
+  for (const MetricChange& c : s.changes) {
+    test_case.properties.emplace_back(c.metric, "now " + report_number(c.current) + ", baseline " +
+                                                    report_number(c.baseline) + ", " +
+                                                    change_text(c) + ", " + to_string(c.verdict));
   }
-  return code;
+  if (!s.changes.empty()) {
+    test_case.system_out = "against the baseline " + report.baseline->folder + "/" +
+                           s.baseline->folder + ":\n" + comparison_text(report, s, false, "");
+  }
+  const std::string message = regression_text(report, s);
+  if (message.empty()) return kExitOk;
+  if (test_case.outcome == Outcome::kPassed) {
+    test_case.outcome = Outcome::kFailure;
+    test_case.type = "regression";
+    test_case.message = message;
+  } else {
+    test_case.message += "; " + message;
+  }
+  return kExitThresholdMissed;
 }
 
 // Prints, after the totals, the baseline summary and each scenario's changed metrics.
@@ -275,6 +262,13 @@ int check(const CheckOptions& options) {
 
   JunitReport junit;
   CheckReport report;
+  if (!options.baseline.empty()) {
+    BaselineSettings settings;
+    settings.folder = options.baseline;
+    settings.same_within = options.same_within / 100.0;
+    if (options.fail_on_regression) settings.fail_beyond = *options.fail_on_regression / 100.0;
+    report.baseline = settings;
+  }
   int code = kExitOk;
   std::set<std::string> used_names;
   {
@@ -282,37 +276,37 @@ int check(const CheckOptions& options) {
     for (const fs::path& file : files) {
       JunitTestCase test_case;
       ScenarioReport scenario_report;
-      const int one = check_one(file, options, stop.flag(), used_names, test_case, scenario_report);
+      int one = check_one(file, options, stop.flag(), used_names, test_case, scenario_report);
+      // Compared before its line is printed: a regressed scenario's line says so.
+      if (report.baseline) {
+        compare_scenario_with_baseline(scenario_report, baseline, *report.baseline);
+        one = worse_exit_code(one, apply_baseline_to_test_case(report, scenario_report, test_case));
+      }
       code = worse_exit_code(code, one);
-      junit.test_cases.push_back(test_case);
-      report.scenarios.push_back(std::move(scenario_report));
+      const RunStatus status = scenario_report.run.status;
       const std::string detail =
           test_case.outcome == Outcome::kPassed ? file.string() : test_case.message;
-      std::printf("  %-8s %-28s %7.2f s  %s\n", verdict_word(test_case), test_case.name.c_str(),
-                  test_case.time, detail.c_str());
-      if (test_case.type == "bad_input" || test_case.type == "internal_error" ||
-          test_case.type == "output_error") {
+      std::printf("  %-8s %-28s %7.2f s  %s\n", verdict_word(test_case, status),
+                  test_case.name.c_str(), test_case.time, detail.c_str());
+      if (!scenario_report.ran && status != RunStatus::kInterrupted) {
         std::fprintf(stderr, "wmrsim: error: %s\n", test_case.message.c_str());
       }
       std::fflush(stdout);
-      if (one == kExitInterrupted) break;
+      junit.test_cases.push_back(std::move(test_case));
+      report.scenarios.push_back(std::move(scenario_report));
+      if (status == RunStatus::kInterrupted) break;
     }
   }
-  if (!options.baseline.empty()) {
-    BaselineSettings settings;
-    settings.folder = options.baseline;
-    settings.same_within = options.same_within / 100.0;
-    if (options.fail_on_regression) settings.fail_beyond = *options.fail_on_regression / 100.0;
-    compare_with_baseline(report, std::move(baseline), settings);
-    code = worse_exit_code(code, apply_baseline_to_junit(report, junit));
-  }
+  if (report.baseline) report.missing = std::move(baseline);
 
   int passed = 0, failed = 0, diverged = 0, errors = 0;
-  for (const JunitTestCase& c : junit.test_cases) {
+  for (std::size_t i = 0; i < junit.test_cases.size(); ++i) {
+    const JunitTestCase& c = junit.test_cases[i];
+    const bool is_diverged = report.scenarios[i].run.status == RunStatus::kDiverged;
     passed += c.outcome == Outcome::kPassed ? 1 : 0;
     failed += c.outcome == Outcome::kFailure ? 1 : 0;
-    diverged += c.type == "diverged" ? 1 : 0;
-    errors += c.outcome == Outcome::kError && c.type != "diverged" ? 1 : 0;
+    diverged += is_diverged ? 1 : 0;
+    errors += c.outcome == Outcome::kError && !is_diverged ? 1 : 0;
   }
   std::printf(
       "wmrsim check: %zu scenarios: %d passed, %d failed, %d diverged, %d errors in %.2f s\n",
@@ -330,10 +324,10 @@ int check(const CheckOptions& options) {
                 (fs::path(options.out) / "check.md").string().c_str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    code = worse_exit_code(code, kExitBadInput);
+    code = worse_exit_code(code, kExitOutputFailed);
   } catch (const fs::filesystem_error& e) {
     std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-    code = worse_exit_code(code, kExitBadInput);
+    code = worse_exit_code(code, kExitOutputFailed);
   }
   if (!options.junit.empty()) {
     try {

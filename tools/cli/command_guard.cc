@@ -6,7 +6,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
 #include "sim/run/simulation.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 
 namespace wmr {
 

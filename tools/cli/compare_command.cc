@@ -14,7 +14,7 @@
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/command_guard.h"
 #include "tools/cli/comparison_table.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_report.h"
@@ -136,7 +136,7 @@ int compare(const CompareOptions& options) {
         const fs::path dir = out / name;
         const RunOutcome outcome = execute_run(scenario, dir, {}, stop.flag());
         write_run_report(scenario, outcome, dir);
-        rows.push_back({name, to_string(outcome.result.status), outcome.metrics});
+        rows.push_back({name, outcome.result.status, outcome.metrics});
         runs.emplace_back(name, dir);
         std::printf("  %-13s %-12s rms position error %.4f m, settling %.2f s\n", name.c_str(),
                     to_string(outcome.result.status), outcome.metrics.rms_position_error_m,

@@ -32,7 +32,7 @@ std::string comparison_csv(const std::vector<ComparisonRow>& rows) {
   for (const ComparisonColumn& c : comparison_columns()) csv += std::string(",") + c.metric;
   csv += '\n';
   for (const ComparisonRow& row : rows) {
-    csv += row.controller + "," + row.status;
+    csv += row.controller + "," + to_string(row.status);
     for (const ComparisonColumn& c : comparison_columns()) {
       csv += ',';  // not "," + text: GCC 12 -Wrestrict false positive
       csv += shortest_text(comparison_value(row.metrics, c.metric));
@@ -51,7 +51,7 @@ std::string comparison_markdown(const std::vector<ComparisonRow>& rows) {
   }
   md += "\n" + rule + "\n";
   for (const ComparisonRow& row : rows) {
-    md += "| " + row.controller + " | " + row.status + " |";
+    md += "| " + row.controller + " | " + to_string(row.status) + " |";
     for (const ComparisonColumn& c : comparison_columns()) {
       char text[32];
       std::snprintf(text, sizeof text, " %.4g |", comparison_value(row.metrics, c.metric));

@@ -5,13 +5,14 @@
 #include <vector>
 
 #include "sim/run/metrics.h"
+#include "sim/run/run_status.h"
 
 namespace wmr {
 
 /// One controller's result on the shared scenario of `wmrsim compare`.
 struct ComparisonRow {
-  std::string controller;  // improved_smc, classic_smc or kanayama
-  std::string status;      // the run's status: ok, diverged, interrupted
+  std::string controller;            // improved_smc, classic_smc or kanayama
+  RunStatus status{RunStatus::kOk};  // the run's: ok, diverged, interrupted
   Metrics metrics;
 };
 

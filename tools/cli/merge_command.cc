@@ -9,7 +9,7 @@
 #include "sim/io/output_folder.h"
 #include "sim/scenario/sweep_results.h"
 #include "tools/cli/command_guard.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 
 namespace wmr {
 namespace {

@@ -7,7 +7,7 @@
 #include "sim/io/atomic_file.h"
 #include "sim/scenario/scenario_reference.h"
 #include "tools/cli/command_guard.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 
 namespace wmr {
 

@@ -11,7 +11,7 @@
 #include "sim/io/input_error.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/command_guard.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_output_folder.h"

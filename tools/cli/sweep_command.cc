@@ -20,11 +20,11 @@
 #include "sim/io/input_error.h"
 #include "sim/io/output_folder.h"
 #include "sim/run/expectations.h"
+#include "sim/run/run_status.h"
 #include "sim/run/simulation.h"
 #include "sim/scenario/sweep_loader.h"
 #include "sim/scenario/sweep_results.h"
 #include "tools/cli/command_guard.h"
-#include "tools/cli/exit_codes.h"
 #include "tools/cli/shard_selection.h"
 #include "tools/cli/stop_on_signal.h"
 #include "tools/cli/sweep_progress.h"
@@ -61,7 +61,7 @@ int available_cpus() {
 /// code. Never throws: a run that fails is a row with status "error".
 int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem::path& out,
                   const SweepManifest& manifest, bool keep_logs, const std::atomic<bool>* stop) {
-  std::string status;
+  RunStatus status = RunStatus::kError;
   std::optional<Metrics> metrics;
   try {
     // Without --keep-logs, metrics only: no log.csv or summary.json per run, which at
@@ -74,12 +74,11 @@ int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem
     }
     const RunOutcome outcome = execute_run(run_scenario(sweep, run), folder, {}, stop);
     if (outcome.result.status == RunStatus::kInterrupted) return kWorkerInterrupted;
-    status = to_string(outcome.result.status);
+    status = outcome.result.status;
     metrics = outcome.metrics;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
                  static_cast<unsigned long long>(run.index), e.what());
-    status = kRunStatusError;
   }
   try {
     write_run_row(out, run.index, results_row(run, metrics, status), manifest);
@@ -88,7 +87,7 @@ int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem
                  static_cast<unsigned long long>(run.index), e.what());
     return kWorkerNoRow;
   }
-  return status == "ok" || status == "threshold_missed" ? kWorkerOk : kWorkerFailed;
+  return facts_of(status).junit != JunitKind::kError ? kWorkerOk : kWorkerFailed;
 }
 
 /// Runs `pending` on up to `jobs` forked workers, one fork per run: each worker gets
@@ -186,7 +185,7 @@ bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
         try {
           write_run_row(
               out, run.index,
-              results_row(run, std::nullopt, timed_out ? kRunStatusError : kRunStatusCrashed),
+              results_row(run, std::nullopt, timed_out ? RunStatus::kError : RunStatus::kCrashed),
               manifest);
           progress.run_finished(true);
         } catch (const std::exception& e) {
@@ -227,7 +226,7 @@ int sweep(const SweepOptions& options) {
       ++owned;
       // A crashed run is tried again: its worker may have been killed from outside.
       const auto done = finished.find(sweep.runs[i].index);
-      if (done != finished.end() && row_status(done->second) != kRunStatusCrashed) {
+      if (done != finished.end() && row_status(done->second) != RunStatus::kCrashed) {
         ++resumed;
       } else {
         pending.push_back(i);
@@ -253,9 +252,9 @@ int sweep(const SweepOptions& options) {
     for (const auto& [index, row] : finished) {
       if (!shard.owns(index) || index >= sweep.runs.size()) continue;
       mine.emplace(index, row);
-      const std::string status = row_status(row);
-      any_error = any_error || status == kRunStatusError || status == kRunStatusCrashed;
-      any_diverged = any_diverged || status == to_string(RunStatus::kDiverged);
+      const RunStatus status = row_status(row);
+      any_error = any_error || status == RunStatus::kError || status == RunStatus::kCrashed;
+      any_diverged = any_diverged || status == RunStatus::kDiverged;
     }
     if (mine.size() != owned) {
       std::fprintf(stderr,

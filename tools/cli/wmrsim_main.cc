@@ -4,7 +4,7 @@
 
 #include "tools/cli/check_command.h"
 #include "tools/cli/compare_command.h"
-#include "tools/cli/exit_codes.h"
+#include "sim/run/run_status.h"
 #include "tools/cli/merge_command.h"
 #include "tools/cli/reference_command.h"
 #include "tools/cli/run_command.h"

@@ -42,12 +42,22 @@ std::string string_field(const json& object, const char* key, const fs::path& fi
   return found->get<std::string>();
 }
 
+RunStatus status_field(const json& object, const fs::path& file, const std::string& where) {
+  const std::string name = string_field(object, "status", file, where);
+  const std::optional<RunStatus> status = parse_run_status(name);
+  if (!status) {
+    throw InputError(file.string() + ": " + where + "status: not a status wmrsim writes (got \"" +
+                     name + "\")");
+  }
+  return *status;
+}
+
 // Metrics and status of ROOT/FOLDER/summary.json into `scenario`.
 void read_summary(const fs::path& root, CheckedScenario& scenario) {
   const fs::path path = root / scenario.folder / "summary.json";
   const json summary = parse_json_file(path);
   if (!summary.is_object()) throw InputError(path.string() + ": expected a JSON object");
-  scenario.status = string_field(summary, "status", path, "");
+  scenario.status = status_field(summary, path, "");
   if (scenario.name.empty()) scenario.name = string_field(summary, "scenario", path, "");
   if (scenario.file.empty()) scenario.file = summary.value("scenario_file", std::string());
   const auto metrics = summary.find("metrics");
@@ -73,8 +83,10 @@ void read_summary(const fs::path& root, CheckedScenario& scenario) {
 void write_check_record(const fs::path& root, const std::vector<CheckedScenario>& scenarios) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const CheckedScenario& s : scenarios) {
-    list.push_back(
-        {{"name", s.name}, {"folder", s.folder}, {"file", s.file}, {"status", s.status}});
+    list.push_back({{"name", s.name},
+                    {"folder", s.folder},
+                    {"file", s.file},
+                    {"status", to_string(s.status)}});
   }
   nlohmann::ordered_json doc;
   doc["scenarios"] = list;
@@ -106,7 +118,7 @@ std::vector<CheckedScenario> read_check_baseline(const fs::path& root) {
       s.name = string_field(entry, "name", record, where);
       s.folder = string_field(entry, "folder", record, where);
       s.file = string_field(entry, "file", record, where);
-      s.status = string_field(entry, "status", record, where);
+      s.status = status_field(entry, record, where);
       if (s.folder.empty() || fs::path(s.folder).is_absolute() ||
           s.folder.find("..") != std::string::npos) {
         throw InputError(record.string() + ": " + where + "folder: expected a folder name (got \"" +

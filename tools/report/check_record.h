@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/run/run_status.h"
 #include "tools/report/log_trajectory.h"
 #include "tools/report/metric_comparison.h"
 
@@ -12,12 +13,12 @@ namespace wmr {
 
 /// One scenario of a `wmrsim check` as its output folder records it.
 struct CheckedScenario {
-  std::string name;     // the scenario's name (its file stem when it did not load)
-  std::string folder;   // its output folder under the check's root, e.g. "paper_circle_2";
-                        // the name when nothing was written (it did not load)
-  std::string file;     // the scenario file, as given
-  std::string status;   // summary.json's status, or bad_input, controller_error, internal_error
-  MetricTable metrics;  // summary.json's; empty when it did not run
+  std::string name;    // the scenario's name (its file stem when it did not load)
+  std::string folder;  // its output folder under the check's root, e.g. "paper_circle_2";
+                       // the name when nothing was written (it did not load)
+  std::string file;    // the scenario file, as given
+  RunStatus status{RunStatus::kOk};  // summary.json's, or why it did not run (bad_input, ...)
+  MetricTable metrics;               // summary.json's; empty when it did not run
   std::optional<LogTrajectory> trajectory;  // from log.csv; read for baselines only
 };
 

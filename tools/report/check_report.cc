@@ -5,25 +5,28 @@
 
 namespace wmr {
 
+void compare_scenario_with_baseline(ScenarioReport& scenario,
+                                    std::vector<CheckedScenario>& unmatched,
+                                    const BaselineSettings& settings) {
+  for (auto it = unmatched.begin(); it != unmatched.end(); ++it) {
+    if (it->folder != scenario.run.folder) continue;
+    scenario.baseline = std::move(*it);
+    unmatched.erase(it);
+    if (scenario.ran && !scenario.baseline->metrics.empty()) {
+      scenario.changes =
+          compare_metrics(scenario.baseline->metrics, scenario.run.metrics, settings.same_within);
+    }
+    return;
+  }
+}
+
 void compare_with_baseline(CheckReport& report, std::vector<CheckedScenario> baseline,
                            const BaselineSettings& settings) {
   report.baseline = settings;
-  std::vector<bool> matched(baseline.size(), false);
   for (ScenarioReport& scenario : report.scenarios) {
-    for (std::size_t i = 0; i < baseline.size(); ++i) {
-      if (matched[i] || baseline[i].folder != scenario.run.folder) continue;
-      matched[i] = true;
-      scenario.baseline = baseline[i];
-      if (scenario.ran && !baseline[i].metrics.empty()) {
-        scenario.changes =
-            compare_metrics(baseline[i].metrics, scenario.run.metrics, settings.same_within);
-      }
-      break;
-    }
+    compare_scenario_with_baseline(scenario, baseline, settings);
   }
-  for (std::size_t i = 0; i < baseline.size(); ++i) {
-    if (!matched[i]) report.missing.push_back(std::move(baseline[i]));
-  }
+  report.missing = std::move(baseline);
 }
 
 std::vector<MetricChange> regressions(const CheckReport& report, const ScenarioReport& scenario) {
@@ -66,15 +69,18 @@ VerdictCounts count_verdicts(const CheckReport& report) {
 std::string check_totals(const CheckReport& report) {
   int passed = 0, missed = 0, regressed = 0, diverged = 0, errors = 0;
   for (const ScenarioReport& s : report.scenarios) {
-    const std::string& status = s.run.status;
-    if (status == "ok") {
-      (regressions(report, s).empty() ? passed : regressed) += 1;
-    } else if (status == "threshold_missed") {
-      ++missed;
-    } else if (status == "diverged") {
-      ++diverged;
-    } else {
-      ++errors;
+    switch (s.run.status) {
+      case RunStatus::kOk:
+        (regressions(report, s).empty() ? passed : regressed) += 1;
+        break;
+      case RunStatus::kThresholdMissed:
+        ++missed;
+        break;
+      case RunStatus::kDiverged:
+        ++diverged;
+        break;
+      default:
+        ++errors;
     }
   }
   char text[200];

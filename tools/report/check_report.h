@@ -36,6 +36,14 @@ struct CheckReport {
   std::vector<CheckedScenario> missing;  // in the baseline but not checked this time
 };
 
+/// Pairs `scenario` with the first scenario of `unmatched` that has its folder name (taken
+/// out of `unmatched`) and fills its changes (compare_metrics with settings.same_within);
+/// without one it is new. A scenario that did not run (or whose baseline did not) gets no
+/// changes.
+void compare_scenario_with_baseline(ScenarioReport& scenario,
+                                    std::vector<CheckedScenario>& unmatched,
+                                    const BaselineSettings& settings);
+
 /// Pairs each scenario with the baseline's scenario of the same folder name and fills
 /// its changes (compare_metrics with settings.same_within); a scenario without one is
 /// new; baseline scenarios nobody matched go to report.missing. A scenario that did not

@@ -20,14 +20,11 @@ constexpr const char* kReferenceColour = "#8a96a3";
 constexpr const char* kRunColour = "#1f6fd1";
 constexpr const char* kBaselineColour = "#e8710a";
 
-std::string status_badge(const std::string& status, bool regressed = false) {
+std::string status_badge(RunStatus status, bool regressed = false) {
   const std::string regression =
       regressed ? " <span class=\"badge regression\">regression</span>" : "";
-  const std::string kind = status == "ok"                 ? "ok"
-                           : status == "threshold_missed" ? "fail"
-                           : status == "diverged"         ? "diverged"
-                                                          : "error";
-  return "<span class=\"badge " + kind + "\">" + html_escape(status) + "</span>" + regression;
+  return std::string("<span class=\"badge ") + facts_of(status).badge + "\">" + to_string(status) +
+         "</span>" + regression;
 }
 
 std::string verdict_class(MetricVerdict verdict) {
@@ -163,7 +160,7 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
     body += "<h2>Missing: in the baseline, not checked now</h2>\n<ul>\n";
     for (const CheckedScenario& s : report.missing) {
       body += "<li>" + html_escape(s.name) + " <small class=\"muted\">" + html_escape(s.file) +
-              ", was " + html_escape(s.status) + "</small></li>\n";
+              ", was " + std::string(to_string(s.status)) + "</small></li>\n";
     }
     body += "</ul>\n";
   }
@@ -184,7 +181,7 @@ std::string scenario_report_html(const CheckReport& report, const ScenarioReport
     body += "<dt>baseline</dt><dd>" +
             (s.baseline ? "<code>" + html_escape(report.baseline->folder) + "/" +
                               html_escape(s.baseline->folder) + "</code>, " +
-                              html_escape(s.baseline->status)
+                              std::string(to_string(s.baseline->status))
                         : std::string("none: new scenario")) +
             "</dd>";
   }

@@ -27,7 +27,8 @@ std::string cell(const std::string& text) {
 
 std::string status_cell(const CheckReport& report, const ScenarioReport& s) {
   const std::string regressed = regressions(report, s).empty() ? "" : ", **regression**";
-  return (s.run.status == "ok" ? "ok" : "**" + cell(s.run.status) + "**") + regressed;
+  const std::string status = to_string(s.run.status);
+  return (s.run.status == RunStatus::kOk ? status : "**" + status + "**") + regressed;
 }
 
 std::string change_rows(const CheckReport& report, bool worse) {
@@ -125,7 +126,7 @@ std::string check_report_markdown(const CheckReport& report) {
   if (!report.missing.empty()) {
     md += "\n### Missing (in the baseline, not checked now)\n\n";
     for (const CheckedScenario& s : report.missing) {
-      md += "- " + cell(s.name) + " (`" + cell(s.file) + "`, was " + cell(s.status) + ")\n";
+      md += "- " + cell(s.name) + " (`" + cell(s.file) + "`, was " + to_string(s.status) + ")\n";
     }
   }
   md += "\n<details><summary>Every metric against the baseline</summary>\n\n";
@@ -137,7 +138,7 @@ std::string check_report_markdown(const CheckReport& report) {
     }
     if (s.changes.empty()) {
       md += "Not compared: " + cell(s.ran ? "the baseline's run" : "this run") +
-            " has no metrics (" + cell(s.ran ? s.baseline->status : s.run.status) + ").\n\n";
+            " has no metrics (" + to_string(s.ran ? s.baseline->status : s.run.status) + ").\n\n";
       continue;
     }
     md += "| metric | baseline | now | change | verdict |\n| --- | ---: | ---: | ---: | --- |\n";

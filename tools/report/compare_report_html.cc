@@ -30,7 +30,8 @@ std::string compare_report_html(
   for (const ComparisonRow& row : rows) {
     body += "<tr><td><a href=\"" + html_href(row.controller + "/report.md") + "\">" +
             html_escape(row.controller) + "</a></td><td class=\"" +
-            (row.status == "ok" ? "ok" : "fail") + "\">" + html_escape(row.status) + "</td>";
+            (row.status == RunStatus::kOk ? "ok" : "fail") + "\">" + to_string(row.status) +
+            "</td>";
     for (const ComparisonColumn& c : comparison_columns()) {
       char text[32];
       std::snprintf(text, sizeof text, "%.4g", comparison_value(row.metrics, c.metric));

@@ -98,14 +98,16 @@ std::string sweep_report_html(const std::string& sweep_name, const std::string& 
       };
       Accumulator& cell = sums[at(ay)][at(ax)];
       const std::string status = status_column < row.size() ? row[status_column] : "";
-      if (status != "ok" && status != "threshold_missed") {
+      const std::optional<RunStatus> known = parse_run_status(status);
+      const bool finished = known && facts_of(*known).finished;
+      if (!finished) {
         if (std::find(cell.bad.begin(), cell.bad.end(), status) == cell.bad.end()) {
           cell.bad.push_back(status);
         }
       }
       const std::optional<double> v =
           metric_column < row.size() ? as_number(row[metric_column]) : std::nullopt;
-      if (v && (status == "ok" || status == "threshold_missed")) {
+      if (v && finished) {
         cell.sum += *v;
         ++cell.count;
       }
@@ -153,8 +155,9 @@ std::string sweep_report_html(const std::string& sweep_name, const std::string& 
     for (const std::size_t c : shown) {
       const std::string text = c < table[r].size() ? table[r][c] : "";
       if (c == status_column) {
-        body += "<td class=\"" + std::string(text == "ok" ? "ok" : "fail") + "\">" +
-                html_escape(text) + "</td>";
+        const bool ok = parse_run_status(text) == RunStatus::kOk;
+        body +=
+            "<td class=\"" + std::string(ok ? "ok" : "fail") + "\">" + html_escape(text) + "</td>";
       } else {
         const std::optional<double> v = as_number(text);
         body += "<td class=\"num\">" +
