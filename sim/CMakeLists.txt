@@ -3,6 +3,7 @@
 add_subdirectory(io)
 add_subdirectory(plant)
 add_subdirectory(run)
+add_subdirectory(outputs)
 add_subdirectory(robot)
 add_subdirectory(drive)
 add_subdirectory(world)

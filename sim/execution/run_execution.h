@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "sim/io/summary_writer.h"
+#include "sim/outputs/summary_writer.h"
 #include "sim/run/expectations.h"
 #include "sim/run/metrics.h"
 #include "sim/run/simulation.h"

@@ -16,7 +16,7 @@
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
 #include "sim/drive/motor_config.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/robot/payload_config.h"
 #include "sim/robot/robot_model.h"
 #include "sim/robot/uncertainty_config.h"

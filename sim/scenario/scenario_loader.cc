@@ -5,7 +5,7 @@
 
 #include "controller/reference_limits_check.h"
 #include "sim/io/input_error.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
 #include "sim/scenario/key_path.h"

@@ -14,7 +14,7 @@
 #include "sim/bullet/physics_plant.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/execution/run_execution.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace {

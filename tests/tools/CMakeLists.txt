@@ -14,7 +14,7 @@ add_dependencies(compare_command_test wmrsim)
 wmr_add_test(sweep_test sweep_test.cc wmr::tools)
 add_dependencies(sweep_test wmrsim)
 # The README's copy-paste examples are the shipped files.
-wmr_add_test(readme_example_test readme_example_test.cc)
+wmr_add_test(readme_example_test readme_example_test.cc wmr::run_outputs)
 wmr_add_test(controller_plugin_command_test controller_plugin_command_test.cc wmr::tools
   tinyxml2::tinyxml2)
 add_dependencies(controller_plugin_command_test wmrsim)

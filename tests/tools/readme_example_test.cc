@@ -1,11 +1,14 @@
-// Tests that the README's "Bring your own path" example is the shipped scenario byte
-// for byte: the copy a user pastes is the one CI runs with `wmrsim check scenarios/`.
+// Tests that what the README quotes is the real thing: its "Bring your own path" example
+// is the shipped scenario byte for byte (the copy a user pastes is the one CI runs with
+// `wmrsim check scenarios/`), and its log.csv column table is the code's own.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "sim/outputs/log_columns.h"
 
 namespace {
 
@@ -36,6 +39,18 @@ TEST(ReadmeExample, BringYourOwnPathShowsTheShippedScenario) {
   ASSERT_FALSE(example.empty()) << "README.md has no yaml block under ## Bring your own path";
   EXPECT_EQ(example, slurp(root / "scenarios/csv_circle.yaml"))
       << "copy scenarios/csv_circle.yaml into the README's example";
+}
+
+TEST(ReadmeExample, TheLogColumnTableIsTheCodes) {
+  const std::string readme = slurp(fs::path(WMRSIM_SOURCE_DIR) / "README.md");
+  const std::string begin = "<!-- log-columns:begin -->\n";
+  const std::size_t start = readme.find(begin);
+  const std::size_t end = readme.find("<!-- log-columns:end -->");
+  ASSERT_NE(start, std::string::npos) << "README.md has no log-columns block";
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(readme.substr(start + begin.size(), end - start - begin.size()),
+            wmr::log_columns_markdown())
+      << "paste `wmrsim reference --log-columns` between the README's log-columns markers";
 }
 
 }  // namespace

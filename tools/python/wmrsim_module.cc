@@ -14,7 +14,7 @@
 
 #include "sim/execution/run_execution.h"
 #include "sim/io/input_error.h"
-#include "sim/io/log_recorder.h"
+#include "sim/outputs/log_recorder.h"
 #include "sim/run/metrics_observer.h"
 #include "sim/scenario/scenario_loader.h"
 
@@ -80,10 +80,10 @@ struct PythonResult {
   }
   py::dict columns() const {
     py::dict d;
-    const auto& names = log_column_names();
+    const auto& table = log_columns();
     for (std::size_t c = 0; c < kLogColumns; ++c) {
       const std::vector<double> values = log->column(c);
-      d[py::str(names[c])] =
+      d[py::str(table[c].name)] =
           py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
     }
     return d;

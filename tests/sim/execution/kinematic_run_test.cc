@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "sim/execution/run_execution.h"
-#include "sim/io/log_row.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_columns.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace wmr {

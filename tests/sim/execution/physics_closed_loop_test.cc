@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim/execution/run_execution.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace wmr {

@@ -1,7 +1,5 @@
 wmr_add_test(atomic_file_test atomic_file_test.cc wmr::io)
 wmr_add_test(number_text_test number_text_test.cc wmr::io)
 wmr_add_test(utf8_test utf8_test.cc wmr::io)
-wmr_add_test(summary_writer_test summary_writer_test.cc wmr::run_outputs nlohmann_json::nlohmann_json)
-wmr_add_test(log_writer_test log_writer_test.cc wmr::execution)
 wmr_add_test(output_folder_test output_folder_test.cc wmr::io)
 wmr_add_test(text_file_test text_file_test.cc wmr::io)

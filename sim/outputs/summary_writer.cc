@@ -1,4 +1,4 @@
-#include "sim/io/summary_writer.h"
+#include "sim/outputs/summary_writer.h"
 
 #include <nlohmann/json.hpp>
 

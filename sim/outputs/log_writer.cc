@@ -1,6 +1,6 @@
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 
-#include "sim/io/log_row.h"
+#include "sim/outputs/log_columns.h"
 #include "sim/io/number_text.h"
 
 namespace wmr {

@@ -1,4 +1,4 @@
-#include "sim/io/log_recorder.h"
+#include "sim/outputs/log_recorder.h"
 
 namespace wmr {
 

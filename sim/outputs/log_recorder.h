@@ -3,8 +3,8 @@
 #include <array>
 #include <vector>
 
-#include "sim/io/log_row.h"
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_columns.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/run/step_record.h"
 
 namespace wmr {

@@ -20,7 +20,7 @@ double log_rows(double duration, double dt, double period, LogRate rate);
 
 /// About how many bytes a log of `rows` rows takes: 16 bytes a value (the shortest
 /// decimals of a run's values and their commas average 15-17; measured about 700 bytes
-/// a row of 43 columns) [bytes].
+/// a row of kLogColumns columns) [bytes].
 double estimated_log_bytes(double rows);
 
 /// Streams log.csv (README "What a run writes"): a header, then one row per

@@ -1,7 +1,7 @@
 // Tests summary.json: parsed back, its keys come in the documented order with the
 // run's names, status name, every metric, each expect: check with its bounds and
 // verdict, and the times.
-#include "sim/io/summary_writer.h"
+#include "sim/outputs/summary_writer.h"
 
 #include <gtest/gtest.h>
 

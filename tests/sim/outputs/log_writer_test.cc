@@ -1,7 +1,7 @@
 // Tests log.csv on a real (kinematic) run: the header is log_header(), every
 // row has as many fields as the header, each a number; kPhysics writes a row per
 // physics step and kControl one per control period, both ending with the final record.
-#include "sim/io/log_writer.h"
+#include "sim/outputs/log_writer.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sim/execution/run_execution.h"
-#include "sim/io/log_row.h"
+#include "sim/outputs/log_columns.h"
 #include "sim/scenario/scenario_loader.h"
 
 namespace wmr {
