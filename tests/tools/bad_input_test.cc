@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/registered_names.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,7 +27,8 @@ std::vector<std::pair<std::string, std::string>> expected_errors(const fs::path&
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
-    cases.emplace_back(line.substr(0, tab), line.substr(tab + 1));
+    cases.emplace_back(line.substr(0, tab),
+                       wmr::testing::with_registered_names(line.substr(tab + 1)));
   }
   return cases;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/registered_names.h"
 #include "tests/tools/cli_test_support.h"
 #include "tools/cli/comparison_table.h"
 
@@ -71,7 +72,8 @@ TEST_F(CompareCommand, UnknownControllerIsBadInputAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
             "wmrsim: error: --controllers: unknown controller, expected a comma-separated list "
-            "of improved_smc, classic_smc, kanayama (got \"pid\")\n");
+            "of " +
+                testing::joined(controller_registry().names()) + " (got \"pid\")\n");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "c"));
 }
 
@@ -91,7 +93,8 @@ TEST(ComparisonController, KeepsTheScenariosGainsForItsOwnLawAndDefaultsOthers) 
 TEST(ComparisonTable, RowsInOrderWithShortestNumbers) {
   Metrics m;
   m.rms_position_error_m = 0.125;
-  const std::string csv = comparison_csv({{"kanayama", RunStatus::kOk, m}, {"classic_smc", RunStatus::kDiverged, {}}});
+  const std::string csv =
+      comparison_csv({{"kanayama", RunStatus::kOk, m}, {"classic_smc", RunStatus::kDiverged, {}}});
   const auto rows = lines(csv);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1], "kanayama,ok,0.125,0,0,0,0,0,0");

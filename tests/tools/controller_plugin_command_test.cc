@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/registered_names.h"
 #include "tests/tools/cli_test_support.h"
 
 namespace {
@@ -251,7 +252,8 @@ TEST_F(PluginCommand, CompareRunsThePluginBesideTheRegisteredLaws) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_EQ(unknown.err,
             "wmrsim: error: --controllers: unknown controller, expected a comma-separated list "
-            "of plugin, improved_smc, classic_smc, kanayama (got \"pid\")\n");
+            "of " +
+                wmr::testing::controller_types_plugin_first() + " (got \"pid\")\n");
 }
 
 TEST(ReadmeExample, ShowsTheExamplePluginThatCiBuildsVerbatim) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/io/input_error.h"
+#include "tests/support/registered_names.h"
 
 namespace wmr {
 namespace {
@@ -164,11 +165,11 @@ TEST_F(ScenarioLoader, NotANumber) {
 
 TEST_F(ScenarioLoader, UnknownTypes) {
   EXPECT_EQ(error_of(with_line(10, "  type: pid")),
-            "s.yaml:10:9: controller.type: expected one of improved_smc, classic_smc, kanayama, "
-            "plugin (got pid)");
+            "s.yaml:10:9: controller.type: expected one of " + testing::controller_types() +
+                " (got pid)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: spiral, speed: 1.0}")),
-            "s.yaml:7:20: trajectory.type: expected one of line, circle, figure_eight, csv, "
-            "waypoints (got spiral)");
+            "s.yaml:7:20: trajectory.type: expected one of " + testing::trajectory_types() +
+                " (got spiral)");
   EXPECT_EQ(error_of(with_line(3, "mode: dynamic")),
             "s.yaml:3:7: mode: expected one of kinematic, physics (got dynamic)");
 }
