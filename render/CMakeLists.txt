@@ -36,9 +36,9 @@ target_link_libraries(wmr_render
 
 # The render module, wmrsim-render.so (render/frame_recording.h): everything above and
 # the libraries it needs, loaded by `wmrsim` with dlopen only when a run asks for frames
-# or video, from the folder of the wmrsim executable (build tree and bin/ alike). Its
-# copies of wmrsim's own code stay private (--exclude-libs); render_module.cc's entry
-# point is its only export.
+# or video, from the folder of the wmrsim executable (build tree and bin/ alike). It
+# shares wmrsim's own libraries with the executable (in a static build its copies stay
+# private: --exclude-libs); render_module.cc's entry point is its only export.
 add_library(wmrsim_render_module MODULE render_module.cc)
 target_link_libraries(wmrsim_render_module PRIVATE wmr::render wmrsim_warnings)
 target_link_options(wmrsim_render_module PRIVATE -Wl,--exclude-libs,ALL)

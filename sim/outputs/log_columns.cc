@@ -54,7 +54,7 @@ constexpr LogColumn kColumns[] = {
      [](const StepRecord& r) { return r.plant->torque_l; }},
     {"torque_r", "N m", "joint torque on the right drive wheel",
      [](const StepRecord& r) { return r.plant->torque_r; }},
-    {"slip_l", "-", "left longitudinal slip ratio (r w - v_x) / max(\|r w\|, \|v_x\|)",
+    {"slip_l", "-", "left longitudinal slip ratio (r w - v_x) / max(abs(r w), abs(v_x))",
      [](const StepRecord& r) { return r.plant->slip_l; }},
     {"slip_r", "-", "right longitudinal slip ratio",
      [](const StepRecord& r) { return r.plant->slip_r; }},

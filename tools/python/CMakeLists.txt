@@ -30,5 +30,8 @@ set(WMRSIM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 include(GNUInstallDirs)
 set(WMRSIM_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/wmrsim
     CACHE PATH "Where cmake --install puts the wmrsim Python package")
+# From there the project's shared libraries are in lib/wmrsim/.
+file(RELATIVE_PATH WMRSIM_PYTHON_TO_LIBS /${WMRSIM_PYTHON_INSTALL_DIR} /${WMRSIM_INSTALL_LIBDIR})
+set_target_properties(wmrsim_python PROPERTIES INSTALL_RPATH "$ORIGIN/${WMRSIM_PYTHON_TO_LIBS}")
 install(TARGETS wmrsim_python LIBRARY DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR} OPTIONAL)
 install(FILES wmrsim/__init__.py DESTINATION ${WMRSIM_PYTHON_INSTALL_DIR})
