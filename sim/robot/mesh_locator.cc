@@ -104,16 +104,36 @@ std::optional<std::string> MeshLocator::refusal(const fs::path& file) const {
   if (extension != ".stl" && extension != ".dae" && extension != ".obj" && extension != ".ply") {
     return "not a mesh file (expected .stl, .dae, .obj or .ply): " + file.string();
   }
+  if (may_read(file)) return std::nullopt;
+  return "outside the robot's folder, its package and the package roots: " + file.string() +
+         " (meshes must live there; see README \"Your robot\")";
+}
+
+bool MeshLocator::may_read(const fs::path& file) const {
   std::error_code ec;
   const fs::path canonical = fs::canonical(file, ec);
-  if (ec) return std::nullopt;  // missing: the caller says so
+  if (ec) return true;  // missing: the caller says so
   for (const fs::path& folder : allowed_folders_) {
     const auto [end, rest] =
         std::mismatch(folder.begin(), folder.end(), canonical.begin(), canonical.end());
-    if (end == folder.end()) return std::nullopt;
+    if (end == folder.end()) return true;
   }
-  return "outside the robot's folder, its package and the package roots: " + file.string() +
-         " (meshes must live there; see README \"Your robot\")";
+  return false;
+}
+
+MeshLocator::Result MeshLocator::locate_package(const std::string& name) {
+  if (const std::optional<fs::path> package = find_package(name)) return {*package, ""};
+  std::string searched;
+  for (const fs::path& root : roots_) {
+    if (!searched.empty()) searched += ':';
+    searched += root.string();
+  }
+  return {std::nullopt,
+          "no package '" + name + "' under the package roots (" +
+              (searched.empty() ? "none: set ROS_PACKAGE_PATH or package_paths" : searched) + ")" +
+              (crawl_cut_short_
+                   ? "; the search stopped after " + std::to_string(kMaxCrawlFolders) + " folders"
+                   : std::string())};
 }
 
 MeshLocator::Result MeshLocator::locate(const std::string& uri) {
@@ -127,22 +147,9 @@ MeshLocator::Result MeshLocator::locate(const std::string& uri) {
     if (name.empty() || slash == std::string::npos) {
       return {std::nullopt, "expected package://NAME/path"};
     }
-    const std::optional<fs::path> package = find_package(name);
-    if (!package) {
-      std::string searched;
-      for (const fs::path& root : roots_) {
-        if (!searched.empty()) searched += ':';
-        searched += root.string();
-      }
-      return {
-          std::nullopt,
-          "no package '" + name + "' under the package roots (" +
-              (searched.empty() ? "none: set ROS_PACKAGE_PATH or package_paths" : searched) + ")" +
-              (crawl_cut_short_
-                   ? "; the search stopped after " + std::to_string(kMaxCrawlFolders) + " folders"
-                   : std::string())};
-    }
-    return {*package / rest.substr(slash + 1), ""};
+    const Result package = locate_package(name);
+    if (!package.file) return package;
+    return {*package.file / rest.substr(slash + 1), ""};
   }
   const auto scheme = uri.find("://");
   if (scheme != std::string::npos) {

@@ -9,7 +9,8 @@
 
 namespace wmr {
 
-/// Finds the files that URDF mesh URIs name, as ROS tools do:
+/// Finds the files that URDF mesh URIs name, and the package folders xacro's $(find)
+/// names, as ROS tools do:
 /// - `package://NAME/rest`: NAME is the package whose package.xml says <name>NAME</name>,
 ///   searched like rospack / catkin crawl ROS_PACKAGE_PATH: each root in order (the
 ///   caller's extra roots first, then $ROS_PACKAGE_PATH, colon-separated; then
@@ -40,6 +41,10 @@ class MeshLocator {
   };
   Result locate(const std::string& uri);
 
+  /// The folder of package `name` (searched as for `package://NAME/`), or why none. What
+  /// xacro's `$(find NAME)` gives.
+  Result locate_package(const std::string& name);
+
   /// Why `file` (what locate() gave) may not be read as a mesh, or nothing when it may:
   /// its extension must be a mesh format (.stl, .dae, .obj, .ply, any case), and the file,
   /// its symbolic links followed, must lie inside the URDF's folder, the package that
@@ -47,6 +52,11 @@ class MeshLocator {
   /// (the extra roots, $ROS_PACKAGE_PATH) or an ament prefix's share/ folder. A URDF
   /// must not make a run read (and report on) arbitrary files of the machine.
   std::optional<std::string> refusal(const std::filesystem::path& file) const;
+
+  /// Whether `file`, its symbolic links followed, lies inside the folders refusal()
+  /// allows (true for a missing file: the caller says it is missing). Files a xacro
+  /// includes or loads must lie there too.
+  bool may_read(const std::filesystem::path& file) const;
 
   /// The roots searched for packages, in order (for messages).
   const std::vector<std::filesystem::path>& roots() const { return roots_; }
