@@ -18,6 +18,7 @@
 #include "sim/io/utf8.h"
 #include "sim/robot/mesh_locator.h"
 #include "sim/robot/urdf_document.h"
+#include "sim/robot/xacro_expander.h"
 
 namespace wmr {
 namespace {
@@ -155,9 +156,7 @@ void check_wheel_hangs_from_chassis(const UrdfDocument& document, const urdf::Jo
 
 /// Reads every <mesh> the document names: resolved, a regular file of at most
 /// kMaxMeshFileBytes, and readable by assimp.
-std::vector<RobotMesh> read_meshes(const UrdfDocument& document, const RobotLoadOptions& options,
-                                   const std::filesystem::path& urdf_file) {
-  MeshLocator locator(options.package_paths, urdf_file);
+std::vector<RobotMesh> read_meshes(const UrdfDocument& document, MeshLocator& locator) {
   std::map<std::filesystem::path, std::shared_ptr<const MeshPoints>> read;
   std::vector<RobotMesh> meshes;
   for (const MeshElement& element : document.meshes()) {
@@ -372,11 +371,19 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
     throw InputError(urdf_file.string() + ":" + line_and_column(xml, *bad) +
                      ": not valid UTF-8 text");
   }
-  const UrdfDocument document(xml, urdf_file);
+  // One package search for $(find) and package:// alike.
+  MeshLocator locator(options.package_paths, urdf_file);
+  std::optional<XacroExpansion> expansion;
+  if (is_xacro(xml, urdf_file)) {
+    expansion = expand_xacro(xml, urdf_file, options.xacro_args, locator);
+  }
+  const std::string& urdf_xml = expansion ? expansion->xml : xml;
+  const UrdfDocument document(urdf_xml, urdf_file,
+                              expansion ? expansion->line_origins : std::vector<std::string>{});
 
   CapturingOutputHandler capture;
   console_bridge::useOutputHandler(&capture);
-  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(xml);
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(urdf_xml);
   console_bridge::restorePreviousOutputHandler();
   if (!parsed) {
     const std::string why =
@@ -391,8 +398,9 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
   RobotModel model;
   model.name = parsed->getName();
   model.source = urdf_file;
+  if (expansion) model.xacro_files = expansion->files_read;
   model.drive_joints = options.drive_joints;
-  model.meshes = read_meshes(document, options, urdf_file);
+  model.meshes = read_meshes(document, locator);
   for (const auto& [link, friction] : document.gazebo_friction()) {
     if (!parsed->getLink(link)) {
       throw InputError(document.at_line(friction.line) + "<gazebo reference=\"" + link +

@@ -23,8 +23,11 @@ struct DriveJointNames {
 /// How a URDF is read.
 struct RobotLoadOptions {
   DriveJointNames drive_joints;
-  std::vector<std::filesystem::path> package_paths;  // searched for package:// before
-                                                     // $ROS_PACKAGE_PATH
+  std::vector<std::filesystem::path> package_paths;  // searched for package:// and
+                                                     // $(find) before $ROS_PACKAGE_PATH
+  /// Values of a xacro file's <xacro:arg>s (name -> value as text), as `xacro f a:=1`
+  /// passes them; an arg not named here takes its default. Unused for a plain URDF.
+  std::map<std::string, std::string> xacro_args{};
 };
 
 /// A mesh a link uses, resolved and read at load.
@@ -51,8 +54,10 @@ struct RobotMesh {
 ///   pose the run tracks;
 /// - track_width: lateral (y) distance between the two sides' mean joint positions.
 struct RobotModel {
-  std::string name;              // the URDF's robot name
-  std::filesystem::path source;  // the URDF file it came from
+  std::string name;                                // the URDF's robot name
+  std::filesystem::path source;                    // the URDF (or xacro) file it came from
+  std::vector<std::filesystem::path> xacro_files;  // the files xacro expansion read besides
+                                                   // `source` (includes, YAML), read order
   DriveJointNames drive_joints;
   double wheel_radius{0.0};   // [m]
   double track_width{0.0};    // [m]
@@ -77,8 +82,12 @@ struct RobotModel {
   std::vector<std::string> all_drive_joints() const;
 };
 
-/// Parses and validates `urdf_file`. Throws InputError naming the file, line and link or
-/// joint for: a missing, unreadable or invalid file; leftover xacro; a drive joint that is
+/// Parses and validates `urdf_file`, first expanding it when it is xacro (is_xacro:
+/// named .xacro, or declaring the xacro namespace; see xacro_expander.h) with
+/// `options.xacro_args`. Throws InputError naming the file, line and link or joint (for
+/// an expansion, the xacro file and line the element was written at) for: a missing,
+/// unreadable or invalid file; wrong or unsupported xacro; xacro in a plain URDF (leftover
+/// `${...}`); a drive joint that is
 /// missing, not continuous/revolute, named twice, or on the other side (a left joint whose
 /// origin lies right of the axle centre); drive wheels of different radii or axes not
 /// along the robot's y axis; a link with invalid inertia; a body (a link and the links

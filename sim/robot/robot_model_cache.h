@@ -16,9 +16,9 @@ class RobotModelCache {
   /// load_robot_model's result, from the cache after the first call.
   const RobotModel& get(const std::filesystem::path& urdf_file, const RobotLoadOptions& options);
 
-  /// A hash (FNV-1a) of what `model` was read from: its URDF's bytes and each mesh's path
-  /// and bytes, from the cache after the first call for the same files. Throws InputError
-  /// when a file cannot be read.
+  /// A hash (FNV-1a) of what `model` was read from: its URDF's bytes, each file xacro
+  /// read and each mesh's path and bytes, from the cache after the first call for the same files.
+  /// Throws InputError when a file cannot be read.
   std::uint64_t files_digest(const RobotModel& model);
 
  private:

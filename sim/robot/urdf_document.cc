@@ -12,8 +12,13 @@
 namespace wmr {
 namespace {
 
-constexpr const char* kExpandHint =
-    ": leftover xacro; expand the file first (xacro robot.urdf.xacro > robot.urdf)";
+// A plain URDF is expanded only when it says it is xacro (is_xacro in xacro_expander.h).
+constexpr const char* kPlainHint =
+    ": xacro in a plain URDF; name the file .xacro or declare "
+    "xmlns:xacro=\"http://www.ros.org/wiki/xacro\" on <robot> to have it expanded";
+constexpr const char* kExpandedHint =
+    ": left in the URDF after xacro expansion (an unsupported xacro form, or '$${' written "
+    "for a literal '${')";
 
 /// `${` or `$(` in text: a xacro property or substitution arg that was never expanded.
 bool has_xacro_expression(const char* text) {
@@ -78,18 +83,18 @@ std::optional<std::vector<double>> numbers_of(const char* text) {
 
 }  // namespace
 
-UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& file)
-    : file_(file) {
+UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& file,
+                           std::vector<std::string> line_origins)
+    : file_(file), line_origins_(std::move(line_origins)) {
   if (document_.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw InputError(file.string() + ":" + std::to_string(document_.ErrorLineNum()) +
                      ": invalid XML: " + document_.ErrorName());
   }
   const tinyxml2::XMLElement* root = document_.RootElement();
   if (root == nullptr || std::string(root->Name()) != "robot") {
-    throw InputError(file.string() + ":" + std::to_string(root ? root->GetLineNum() : 1) +
-                     ": expected a <robot> root element (got " +
-                     (root ? "<" + std::string(root->Name()) + ">" : std::string("no element")) +
-                     ")");
+    throw InputError(
+        at_line(root ? root->GetLineNum() : 1) + "expected a <robot> root element (got " +
+        (root ? "<" + std::string(root->Name()) + ">" : std::string("no element")) + ")");
   }
   check_no_xacro(*root);
   std::size_t links = 0, joints = 0;
@@ -119,10 +124,14 @@ std::string UrdfDocument::at(const std::string& tag, const std::string& name) co
 }
 
 std::string UrdfDocument::at_line(int line) const {
+  if (line >= 1 && static_cast<std::size_t>(line) <= line_origins_.size()) {
+    return line_origins_[static_cast<std::size_t>(line) - 1] + ": ";
+  }
   return file_.string() + ":" + std::to_string(line) + ": ";
 }
 
 void UrdfDocument::check_no_xacro(const tinyxml2::XMLElement& element) const {
+  const char* const hint = line_origins_.empty() ? kPlainHint : kExpandedHint;
   // Iterative depth-first walk: a deeply nested (hostile) file must not exhaust the stack.
   std::vector<const tinyxml2::XMLElement*> pending{&element};
   while (!pending.empty()) {
@@ -130,16 +139,16 @@ void UrdfDocument::check_no_xacro(const tinyxml2::XMLElement& element) const {
     pending.pop_back();
     const std::string name = e->Name();
     if (name.starts_with("xacro:")) {
-      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + kExpandHint);
+      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + hint);
     }
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
       if (has_xacro_expression(a->Value())) {
         throw InputError(at_line(e->GetLineNum()) + "<" + name + " " + a->Name() + "=\"" +
-                         a->Value() + "\">" + kExpandHint);
+                         a->Value() + "\">" + hint);
       }
     }
     if (has_xacro_expression(e->GetText())) {
-      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + e->GetText() + kExpandHint);
+      throw InputError(at_line(e->GetLineNum()) + "<" + name + ">" + e->GetText() + hint);
     }
     for (const auto* child = e->LastChildElement(); child != nullptr;
          child = child->PreviousSiblingElement()) {

@@ -36,17 +36,21 @@ class UrdfDocument {
  public:
   /// Parses `xml` (REQUIRES: valid UTF-8) and checks, in order: XML syntax, a <robot>
   /// root, no leftover xacro (an element in the xacro namespace, or `${...}` / `$(...)`
-  /// in an attribute or text, which xacro would have expanded), at most kMaxUrdfLinks
+  /// in an attribute or text: in a plain URDF xacro that was never expanded, in an
+  /// expansion an unsupported form), at most kMaxUrdfLinks
   /// links and joints, numbers urdfdom would misread (every origin, axis, mass, inertia,
   /// geometry size, mesh scale, limit and dynamics attribute finite; sizes > 0, scales
   /// != 0), joints that form a tree
   /// (each link the child of at most one joint, no self-joint, no cycle), and numeric
   /// Gazebo mu1/mu2.
-  UrdfDocument(const std::string& xml, const std::filesystem::path& file);
+  /// `line_origins`, when `xml` is a xacro expansion (XacroExpansion::line_origins):
+  /// "FILE:LINE" for each line of `xml`, what messages name instead of `file`'s lines.
+  UrdfDocument(const std::string& xml, const std::filesystem::path& file,
+               std::vector<std::string> line_origins = {});
 
   /// "FILE:LINE: " of <tag name="name"> (a direct child of <robot>), or "FILE: ".
   std::string at(const std::string& tag, const std::string& name) const;
-  /// "FILE:LINE: ".
+  /// "FILE:LINE: " (for an expansion, where that line came from).
   std::string at_line(int line) const;
 
   const std::vector<MeshElement>& meshes() const { return meshes_; }
@@ -60,6 +64,7 @@ class UrdfDocument {
   void read_gazebo_friction();
 
   std::filesystem::path file_;
+  std::vector<std::string> line_origins_;  // empty: the lines are file_'s
   tinyxml2::XMLDocument document_;
   std::map<std::string, int> lines_;  // "tag:name" -> line
   std::vector<MeshElement> meshes_;

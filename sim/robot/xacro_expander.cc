@@ -297,7 +297,10 @@ class Expander {
         if (close == std::string::npos) {
           throw error(at, text.substr(dollar) + ": '$(' without its ')'");
         }
-        literal += substitution(text.substr(run + 1, close - run - 1), at);
+        // As xacro, the body is evaluated first: $(find ${package_name}).
+        std::string body = text.substr(run + 1, close - run - 1);
+        if (body.find('$') != std::string::npos) body = evaluate_text(body, at, scope).str();
+        literal += substitution(body, at);
         i = close + 1;
       } else {
         literal.push_back('$');

@@ -243,15 +243,21 @@ TEST_F(RobotModelConventions, SwappedDriveJointsAreRefusedNamingTheJointAndTheSw
                 "drive_joints.left and .right");
 }
 
-TEST_F(RobotModelConventions, LeftoverXacroIsRefusedNamingTheLine) {
+TEST_F(RobotModelConventions, XacroInAPlainUrdfIsRefusedNamingTheLine) {
+  // xacro_name.urdf neither is named .xacro nor declares the xacro namespace: it is not
+  // expanded, and its ${prefix} is refused.
   const std::string hint =
-      ": leftover xacro; expand the file first (xacro robot.urdf.xacro > "
-      "robot.urdf)";
+      ": xacro in a plain URDF; name the file .xacro or declare "
+      "xmlns:xacro=\"http://www.ros.org/wiki/xacro\" on <robot> to have it expanded";
   EXPECT_EQ(error_of(urdf("xacro_name.urdf")),
             at("xacro_name.urdf", "<link name=\"${prefix}base_link\">") +
                 "<link name=\"${prefix}base_link\">" + hint);
-  EXPECT_EQ(error_of(urdf("xacro_property.urdf")),
-            at("xacro_property.urdf", "<xacro:property name=") + "<xacro:property>" + hint);
+}
+
+TEST_F(RobotModelConventions, AUrdfThatDeclaresXacroIsExpanded) {
+  // xacro_property.urdf declares xmlns:xacro and holds a <xacro:property>: expanded at load.
+  const RobotModel model = load("xacro_property.urdf");
+  EXPECT_NEAR(model.wheel_radius, 0.05, 1e-12);
 }
 
 TEST_F(RobotModelConventions, AMissingMeshFileNamesTheLineTheLinkAndTheFile) {

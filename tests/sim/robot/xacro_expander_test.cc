@@ -188,6 +188,11 @@ TEST_F(XacroExpander, SubstitutionArgsFindEnvOptenvAndDirname) {
             "<robot name=\"r\"><a f=\"" + (kPackageRoot / "wmr_xacro_description").string() +
                 "\" e=\"from_env\" o=\"fall back\" p=\"from_env\" d=\"" +
                 fs::absolute(dir()).lexically_normal().string() + "\"/></robot>");
+  // A substitution's body is evaluated first.
+  EXPECT_EQ(expand("<xacro:property name=\"pkg\" value=\"wmr_xacro_description\"/>"
+                   "<a f=\"$(find ${pkg})\"/>"),
+            "<robot name=\"r\"><a f=\"" + (kPackageRoot / "wmr_xacro_description").string() +
+                "\"/></robot>");
   EXPECT_EQ(error_of("<a f=\"$(find no_such_package)\"/>"),
             at(2) +
                 ": $(find no_such_package): no package 'no_such_package' under the package "

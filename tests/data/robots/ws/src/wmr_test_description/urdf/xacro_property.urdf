@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<!-- A xacro file saved as .urdf without running xacro: an <xacro:property> element. -->
+<!-- A xacro file saved as .urdf: it declares the xacro namespace, so it is expanded at
+     load (its <xacro:property> is unused). -->
 <robot name="xacro_property" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:property name="wheel_radius" value="0.05"/>
 
