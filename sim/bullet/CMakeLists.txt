@@ -1,13 +1,21 @@
 # What talks to Bullet: the multibody built from a robot model (urdf_multibody_builder),
 # the ground world with its terrain, obstacles and friction patches (ground_world), the
 # contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk)
-# and the physics plant that drives it all. No YAML.
+# and the physics plant, made of a component per job: the drive train's torques
+# (wheel_actuation), disturbance wrenches, the frame that turns with the robot
+# (heading_frame), the initial placement (robot_placement) and the state read off after
+# each step (plant_state_readout). No YAML.
 add_library(wmr_bullet
   coulomb_friction_solver.cc
+  disturbance_wrenches.cc
   friction_disk.cc
   ground_world.cc
+  heading_frame.cc
   physics_plant.cc
-  urdf_multibody_builder.cc)
+  plant_state_readout.cc
+  robot_placement.cc
+  urdf_multibody_builder.cc
+  wheel_actuation.cc)
 add_library(wmr::bullet ALIAS wmr_bullet)
 target_link_libraries(wmr_bullet
   PUBLIC wmr::plant wmr::io wmr::robot wmr::drive wmr::world wmr::run PkgConfig::BULLET

@@ -76,6 +76,8 @@ struct PhysicsPlantConfig {
 /// rest (the caster wheel spins up from friction within a few steps; its inertia is 1e-4 of the
 /// robot's).
 ///
+/// Each job above is a component of its own (wheel_actuation, disturbance_wrenches,
+/// heading_frame, robot_placement, plant_state_readout); the plant orders them.
 /// Deterministic: a fresh Bullet world per plant, fixed insertion order.
 /// Not thread-safe; distinct plants may run on distinct threads.
 class PhysicsPlant final : public Plant {
