@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "controller/angle.h"
+#include "sim/plant/plant.h"
 
 namespace wmr {
 namespace {

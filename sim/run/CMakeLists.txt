@@ -7,6 +7,7 @@ add_library(wmr_run
   encoder_model.cc
   expectations.cc
   metrics.cc
+  metrics_accumulator.cc
   metrics_observer.cc
   odometry_estimator.cc
   path_progress.cc

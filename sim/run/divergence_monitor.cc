@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "sim/plant/plant.h"
+
 namespace wmr {
 namespace {
 

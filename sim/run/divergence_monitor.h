@@ -3,9 +3,9 @@
 #include <optional>
 #include <string>
 
-#include "sim/plant/plant.h"
-
 namespace wmr {
+
+struct PlantState;
 
 /// Decides when a simulation has left the physically meaningful regime: a NaN or inf
 /// in the state, a tilt over 45 degrees (the robot is flipping), a drive wheel whose

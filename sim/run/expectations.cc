@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/run/metrics.h"
+
 namespace wmr {
 
 std::vector<ExpectationResult> evaluate_expectations(

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/run/metrics.h"
-
 namespace wmr {
+
+struct Metrics;
 
 /// One `expect:` entry: bounds on a summary metric (either or both set).
 struct MetricExpectation {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/run/metrics.h"
+#include "sim/run/metrics_accumulator.h"
 #include "sim/run/step_record.h"
 
 namespace wmr {

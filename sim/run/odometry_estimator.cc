@@ -1,5 +1,7 @@
 #include "sim/run/odometry_estimator.h"
 
+#include "sim/plant/plant.h"
+
 namespace wmr {
 
 OdometryEstimator::OdometryEstimator(EncoderModel left, EncoderModel right,

@@ -3,10 +3,11 @@
 #include <cstdint>
 
 #include "controller/odometry.h"
-#include "sim/plant/plant.h"
 #include "sim/run/encoder_model.h"
 
 namespace wmr {
+
+struct PlantState;
 
 /// Encoder odometry as a robot computes it: reads both wheel encoders at the control
 /// period and integrates the count differences as exact arcs (controller/odometry.h)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/io/number_text.h"
+#include "sim/plant/plant.h"
 
 namespace wmr {
 

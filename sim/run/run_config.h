@@ -8,7 +8,7 @@
 #include "controller/rate_limiter.h"
 #include "sim/run/command_channel.h"
 #include "sim/run/encoder_model.h"
-#include "sim/run/metrics.h"
+#include "sim/run/metrics_config.h"
 
 namespace wmr {
 

@@ -1,5 +1,7 @@
 #include "sim/run/step_record.h"
 
+#include "sim/plant/plant.h"
+
 namespace wmr {
 
 const ReferenceSample& StepRecord::reference() const {

@@ -6,9 +6,10 @@
 #include "controller/reference_trajectory.h"
 #include "controller/tracking_controller.h"
 #include "controller/tracking_error.h"
-#include "sim/plant/plant.h"
 
 namespace wmr {
+
+struct PlantState;
 
 /// Everything known at one instant of a run, handed to observers (log, frames).
 struct StepRecord {

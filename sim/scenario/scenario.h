@@ -23,7 +23,7 @@
 #include "sim/run/disturbance_config.h"
 #include "sim/run/encoder_model.h"
 #include "sim/run/expectations.h"
-#include "sim/run/metrics.h"
+#include "sim/run/metrics_config.h"
 #include "sim/run/run_config.h"
 #include "sim/scenario/controller_plugin_library.h"
 #include "sim/world/physics_config.h"

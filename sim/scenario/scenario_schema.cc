@@ -7,6 +7,7 @@
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
+#include "sim/run/metrics.h"
 #include "sim/scenario/controller_registry.h"
 #include "sim/scenario/height_map_file.h"
 #include "sim/scenario/trajectory_registry.h"

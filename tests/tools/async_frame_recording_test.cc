@@ -13,6 +13,7 @@
 
 #include "controller/reference_trajectory.h"
 #include "sim/io/input_error.h"
+#include "sim/plant/plant.h"
 
 namespace wmr {
 namespace {

@@ -12,8 +12,9 @@
 
 #include "sim/io/input_error.h"
 #include "sim/run/expectations.h"
-#include "tests/tools/cli_test_support.h"
+#include "sim/run/metrics.h"
 #include "sim/run/run_status.h"
+#include "tests/tools/cli_test_support.h"
 
 namespace wmr {
 namespace {

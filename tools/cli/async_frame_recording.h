@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "render/frame_recording.h"
+#include "sim/plant/plant.h"
 
 namespace wmr {
 

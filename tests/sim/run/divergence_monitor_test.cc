@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/plant/plant.h"
+
 namespace wmr {
 namespace {
 

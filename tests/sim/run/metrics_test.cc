@@ -1,8 +1,6 @@
 // Tests the run metrics: MetricsAccumulator against hand-made samples (RMS, max,
 // final, settling time, total variation, counts, physics maxima), the fixed name
 // order, and MetricsObserver's choice of which records feed which metric.
-#include "sim/run/metrics.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "controller/line_trajectory.h"
+#include "sim/run/metrics_accumulator.h"
 #include "sim/run/metrics_observer.h"
 #include "sim/run/step_record.h"
 

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <random>
 
+#include "sim/plant/plant.h"
+
 namespace wmr {
 namespace {
 

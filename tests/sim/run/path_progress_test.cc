@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controller/line_trajectory.h"
+#include "sim/plant/plant.h"
 #include "sim/run/expectations.h"
 
 namespace wmr {
