@@ -4,6 +4,7 @@
 // JUnit, check.md and index.html, --fail-on-regression exits 1, and new and missing
 // scenarios are listed; bad --baseline input is exit 2 with nothing written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <tinyxml2.h>
 
 #include <filesystem>
@@ -106,6 +107,27 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
   EXPECT_NE(page.find("worse (regression)"), std::string::npos);
   EXPECT_NE(page.find("the baseline's run (orange, dashed)"), std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(dir_ / "now/odd<&\"'/report.html"));
+}
+
+// A FIFO (or a device) in place of a baseline file must not block the check: check.json
+// and summary.json are read only as regular files of bounded size (bad input, exit 2);
+// a log.csv that is no regular file only leaves the baseline's path out of the pages.
+TEST_F(CheckBaseline, AFifoInTheBaselineNeverBlocks) {
+  const std::string check =
+      std::string("20 ") + WMRSIM_BINARY + " check now_suite --out now " + "--baseline base";
+  fs::remove(dir_ / "base/alpha/log.csv");
+  ASSERT_EQ(mkfifo((dir_ / "base/alpha/log.csv").c_str(), 0600), 0);
+  const auto with_fifo_log = run_binary("timeout", check);
+  EXPECT_EQ(with_fifo_log.exit_code, 0) << with_fifo_log.out << with_fifo_log.err;
+
+  for (const char* file : {"base/alpha/summary.json", "base/check.json"}) {
+    const fs::path path = dir_ / file;
+    fs::remove(path);
+    ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+    const auto r = run_binary("timeout", check);
+    EXPECT_EQ(r.exit_code, 2) << file << r.out << r.err;  // 124: it blocked
+    EXPECT_NE(r.err.find("is a FIFO, expected a regular file"), std::string::npos) << r.err;
+  }
 }
 
 TEST_F(CheckBaseline, WithoutFailOnRegressionItIsReportedButPasses) {

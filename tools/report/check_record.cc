@@ -8,6 +8,7 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/text_file.h"
 
 namespace wmr {
 namespace {
@@ -15,16 +16,15 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// A regular file of bounded size (read_text_file): a FIFO or a device in a baseline
+// folder would block the check or never end.
 json parse_json_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path);
   try {
-    return json::parse(text.str());
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     // e.byte is the offset of the error; a line number reads better.
-    const std::string s = text.str();
+    const std::string& s = text;
     const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, s.size());
     const long line = 1 + std::count(s.begin(), s.begin() + static_cast<long>(at), '\n');
     throw InputError(path.string() + ":" + std::to_string(line) + ": not valid JSON (" + e.what() +

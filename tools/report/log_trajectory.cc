@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -13,6 +13,9 @@ namespace wmr {
 
 std::optional<LogTrajectory> read_log_trajectory(const std::filesystem::path& log_csv,
                                                  std::size_t max_points) {
+  // Only a regular file: a FIFO would block, a device (/dev/zero) never end.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(log_csv, ec)) return std::nullopt;
   std::ifstream in(log_csv);
   std::string line;
   if (!in || !std::getline(in, line)) return std::nullopt;
@@ -35,9 +38,10 @@ std::optional<LogTrajectory> read_log_trajectory(const std::filesystem::path& lo
         usable = false;
         break;
       }
-      char* end = nullptr;
-      row[k] = std::strtod(fields[column[k]].c_str(), &end);
-      usable = end != fields[column[k]].c_str() && std::isfinite(row[k]);
+      // from_chars: the C locale's numbers whatever the process's locale is.
+      const std::string& text = fields[column[k]];
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), row[k]);
+      usable = error == std::errc() && end == text.data() + text.size() && std::isfinite(row[k]);
     }
     if (usable) rows.push_back(row);
   }
