@@ -1,10 +1,19 @@
 #include "sim/io/number_text.h"
 
+#include <locale.h>
+#include <stdlib.h>
+
 #include <array>
 #include <charconv>
 #include <sstream>
 
 namespace wmr {
+
+double c_strtod(const char* text, char** end) {
+  // Made once, never freed: the C locale for the life of the process.
+  static const locale_t c_locale = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(nullptr));
+  return strtod_l(text, end, c_locale);
+}
 namespace {
 
 // Room for any double in its shortest form ("-2.2250738585072014e-308" is 24 chars).

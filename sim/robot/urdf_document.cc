@@ -72,7 +72,7 @@ std::optional<std::vector<double>> numbers_of(const char* text) {
     while (*at != '\0' && std::isspace(static_cast<unsigned char>(*at))) ++at;
     if (*at == '\0') return values;
     char* end = nullptr;
-    const double value = std::strtod(at, &end);
+    const double value = c_strtod(at, &end);
     if (end == at || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
       return std::nullopt;
     }
@@ -279,7 +279,7 @@ void UrdfDocument::read_gazebo_friction() {
       // Older files write <mu1 value="..."/>.
       const char* text = e->GetText() ? e->GetText() : e->Attribute("value");
       char* end = nullptr;
-      const double value = text ? std::strtod(text, &end) : std::nan("");
+      const double value = text ? c_strtod(text, &end) : std::nan("");
       while (end != nullptr && std::isspace(static_cast<unsigned char>(*end))) ++end;
       if (text == nullptr || end == text || *end != '\0' || !std::isfinite(value) || value < 0.0) {
         throw InputError(at_line(e->GetLineNum()) + "<gazebo reference=\"" + reference + "\">: <" +

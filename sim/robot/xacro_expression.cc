@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "sim/io/number_text.h"
+
 namespace wmr {
 namespace {
 
@@ -115,7 +117,7 @@ std::optional<double> parse_float(const std::string& text) {
       if (!std::isdigit(static_cast<unsigned char>(magnitude[i]))) return std::nullopt;
     }
   }
-  return std::strtod(t.c_str(), nullptr);
+  return c_strtod(t.c_str(), nullptr);
 }
 
 /// The built-in names behind `math.` and `xacro.` (and behind every bare name).
@@ -188,8 +190,8 @@ std::vector<Token> tokenize(const std::string& source) {
       } else {
         const std::optional<std::int64_t> value = parse_int(text);
         // A whole number past 2^63 is still a number to Python: keep it as a float.
-        token.number = value ? XacroValue::integer(*value)
-                             : XacroValue::real(std::strtod(text.c_str(), nullptr));
+        token.number =
+            value ? XacroValue::integer(*value) : XacroValue::real(c_strtod(text.c_str(), nullptr));
       }
       i = end;
     } else if (c == '\'' || c == '"') {

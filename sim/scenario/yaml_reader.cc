@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/io/input_error.h"
+#include "sim/io/number_text.h"
 #include "sim/io/utf8.h"
 
 namespace wmr {
@@ -248,7 +249,7 @@ double as_finite_number(const std::filesystem::path& file, const YAML::Node& nod
     const std::string& text = node.Scalar();
     char* end = nullptr;
     errno = 0;
-    std::strtod(text.c_str(), &end);
+    c_strtod(text.c_str(), &end);
     if (errno == ERANGE && end != nullptr && *end == '\0') {
       throw_at(file, node, path, "number out of range");
     }

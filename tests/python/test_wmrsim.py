@@ -156,3 +156,26 @@ def test_the_readme_example_is_the_shipped_one_and_runs():
     assert status == "ok"
     assert float(rms) < 0.3  # starts 0.5 m off the circle; measured 0.221 m over 10 s
     assert done.stdout.splitlines()[1] == "True"
+
+
+def test_no_parsing_depends_on_the_locale(tmp_path):
+    # Many Python programs call setlocale(LC_ALL, ...); under a comma-decimal locale C's
+    # strtod reads "0.5" as 0, and every URDF was refused. The locale is compiled here
+    # (Debian's locales package holds its source; LOCPATH points setlocale at it) and used
+    # in a child process, so that this process keeps its own.
+    localedef = subprocess.run(
+        ["localedef", "-i", "de_DE", "-f", "UTF-8", str(tmp_path / "de_DE.UTF-8")],
+        capture_output=True, text=True)
+    if localedef.returncode not in (0, 1) or not (tmp_path / "de_DE.UTF-8").exists():
+        pytest.skip("no de_DE locale source (Debian package locales): " + localedef.stderr)
+    child = (
+        "import locale, wmrsim\n"
+        "locale.setlocale(locale.LC_ALL, 'de_DE.UTF-8')\n"
+        "assert locale.localeconv()['decimal_point'] == ','\n"
+        f"r = wmrsim.run(wmrsim.load_scenario({str(CIRCLE)!r}))\n"
+        "print(repr(r.metrics['rms_position_error_m']))\n")
+    env = dict(os.environ, LOCPATH=str(tmp_path))
+    german = subprocess.run([sys.executable, "-c", child], env=env, capture_output=True, text=True)
+    assert german.returncode == 0, german.stderr
+    here = wmrsim.run(wmrsim.load_scenario(str(CIRCLE))).metrics["rms_position_error_m"]
+    assert float(german.stdout) == here  # the same run to the bit

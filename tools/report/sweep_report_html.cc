@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim/io/number_text.h"
 #include "sim/run/metrics.h"
 #include "tools/report/check_report.h"
 #include "tools/report/csv_fields.h"
@@ -22,7 +23,7 @@ constexpr const char* kHeatMapMetric = "rms_position_error_m";
 std::optional<double> as_number(const std::string& text) {
   if (text.empty()) return std::nullopt;
   char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
+  const double value = c_strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
