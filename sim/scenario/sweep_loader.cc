@@ -359,6 +359,8 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   ScenarioLoadOptions load_options;
   load_options.robot_cache = sweep.robots.get();
   std::set<std::filesystem::path> robots_seen;
+  std::set<std::filesystem::path> plugins_seen;
+  std::set<const HeightGrid*> grids_seen;
   for (std::uint64_t index = 0; index < total; ++index) {
     SweepRun run;
     run.index = index;
@@ -428,6 +430,17 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
           fingerprint = fnv1a_field(fingerprint, shortest_text(value));
         }
       }
+    }
+    // So is a heightfield's grid (read from an image) and a plugin law's library: a
+    // rebuilt plugin computes other numbers. Each distinct one is hashed once.
+    const std::shared_ptr<const HeightGrid>& grid = scenario.physics.terrain.grid;
+    if (grid && grids_seen.insert(grid.get()).second) {
+      for (const double h : grid->height) fingerprint = fnv1a_field(fingerprint, shortest_text(h));
+    }
+    if (const auto& plugin = scenario.controller.plugin;
+        plugin && plugins_seen.insert(plugin->library).second) {
+      fingerprint = fnv1a_field(fingerprint, plugin->library.string());
+      fingerprint = fnv1a_field(fingerprint, read_text_file(plugin->library));
     }
     // The robot is part of every run too: its URDF and every mesh it reads, so that a
     // resume after the robot changed is refused rather than mixing rows of two robots.

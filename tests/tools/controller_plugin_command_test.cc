@@ -204,6 +204,28 @@ TEST_F(PluginCommand, SweepsSetItsParametersAndAThrowIsOneErrorRow) {
   EXPECT_NE(r.err.find("run 0: controller thrower failed at step 200"), std::string::npos) << r.err;
 }
 
+// The plugin's library is part of the sweep's fingerprint, as the robot's files are: a
+// resume after the library was rebuilt once merged rows of two laws without a word.
+TEST_F(PluginCommand, ASweepResumedAfterThePluginChangedIsRefused) {
+  plugin_scenario("base.yaml",
+                  plugin_block("plugins/libkanayama_plugin.so", "{kx: 10, ky: 64, ktheta: 16}"));
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: rebuilt\nbase: base.yaml\ngrid:\n  controller.parameters.kx: [5, 10]\n";
+  ASSERT_EQ(wmrsim("sweep sweep.yaml --jobs 2 --out sw").exit_code, 0);
+  fs::remove(dir_ / "sw/results.csv");
+  fs::remove(dir_ / "sw/runs/000000.csv");
+  {
+    // Appended bytes: the same code still loads, but it is another file.
+    std::ofstream library(dir_ / "plugins/libkanayama_plugin.so", std::ios::app | std::ios::binary);
+    library << "rebuilt";
+  }
+  const auto resumed = wmrsim("sweep sweep.yaml --jobs 2 --out sw");
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.out << resumed.err;
+  EXPECT_NE(resumed.err.find("holds the results of another sweep"), std::string::npos)
+      << resumed.err;
+  EXPECT_FALSE(fs::exists(dir_ / "sw/results.csv"));
+}
+
 TEST_F(PluginCommand, ASweepKeyBelowAParameterIsBadInput) {
   plugin_scenario("base.yaml",
                   plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"));
