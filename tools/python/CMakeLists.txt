@@ -23,6 +23,9 @@ set_target_properties(wmrsim_python PROPERTIES
   OUTPUT_NAME _wmrsim
   LIBRARY_OUTPUT_DIRECTORY ${WMRSIM_PYTHON_DIR})
 configure_file(wmrsim/__init__.py ${WMRSIM_PYTHON_DIR}/__init__.py COPYONLY)
+# `--target wmrsim` (tools/wmrsim, the README's first command) builds the module too, so
+# that the README's Python example runs right after it.
+add_dependencies(wmrsim wmrsim_python)
 set(WMRSIM_PYTHON_MODULE ON PARENT_SCOPE)
 set(WMRSIM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
