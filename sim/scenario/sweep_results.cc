@@ -226,6 +226,11 @@ void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const 
   write_file_atomically(dir / "runs" / row_file_name(index), row + row_seal(row, manifest));
 }
 
+bool has_run_row(const std::filesystem::path& dir, std::uint64_t index) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(dir / "runs" / row_file_name(index), ec);
+}
+
 RunRows read_run_rows(const std::filesystem::path& dir, const SweepManifest& manifest) {
   RunRows found;
   std::error_code ec;

@@ -62,6 +62,9 @@ void prepare_sweep_folder(const std::filesystem::path& dir, const SweepManifest&
 void write_run_row(const std::filesystem::path& dir, std::uint64_t index, const std::string& row,
                    const SweepManifest& manifest);
 
+/// True when `dir`/runs holds a row file for run `index` (written or not by this process).
+bool has_run_row(const std::filesystem::path& dir, std::uint64_t index);
+
 /// The rows found in `dir`/runs, and why each row file there was not taken.
 struct RunRows {
   std::map<std::uint64_t, std::string> rows;  // by index

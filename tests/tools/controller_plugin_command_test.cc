@@ -226,6 +226,26 @@ TEST_F(PluginCommand, ASweepResumedAfterThePluginChangedIsRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "sw/results.csv"));
 }
 
+// A plugin that calls exit(0) in update() ends its worker before the row is written: the
+// sweep records that run as crashed and finishes (it said "3/3 runs, 0 failed", then
+// "stopped with 1 of 3 runs done; run the same command again", exit 4, on every rerun).
+TEST_F(PluginCommand, ASweepRunWhosePluginExitsIsOneCrashedRow) {
+  plugin_scenario("base.yaml", plugin_block("plugins/libthrowing_plugin.so", "{fail_at: 3}"));
+  std::ofstream(dir_ / "sweep.yaml")
+      << "name: exits\nbase: base.yaml\ngrid:\n  controller.parameters.exit_code: [0, -1]\n"
+      << "  controller.parameters.fail_at: [3]\n";
+  const auto r = wmrsim("sweep sweep.yaml --jobs 2 --out sw");
+  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;  // a crashed run is an error
+  const auto rows = lines(slurp(dir_ / "sw/results.csv"));
+  ASSERT_EQ(rows.size(), 3u) << r.err;
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',')), ",crashed") << rows[1];
+  EXPECT_EQ(rows[2].substr(rows[2].rfind(',')), ",error") << rows[2];  // it threw
+  EXPECT_NE(r.err.find("run 0: worker exited with code 0 without writing its row"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("run the same command again"), std::string::npos) << r.err;
+}
+
 TEST_F(PluginCommand, ASweepKeyBelowAParameterIsBadInput) {
   plugin_scenario("base.yaml",
                   plugin_block("plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"));

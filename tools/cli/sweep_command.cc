@@ -167,12 +167,21 @@ bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
       }
       const bool timed_out = found->second.timed_out;
       active.erase(found);
+      bool ended_without_row = false;  // then its row is written here (crashed or error)
       if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
-        if (code == kWorkerOk || code == kWorkerFailed) {
+        if ((code == kWorkerOk || code == kWorkerFailed) && has_run_row(out, run.index)) {
           progress.run_finished(code == kWorkerFailed);
         } else if (code == kWorkerNoRow) {
           any_no_row = true;
+        } else if (code != kWorkerInterrupted) {
+          // A plugin that calls exit() ends the worker before its row: the run is over, and
+          // crashed, or the sweep would wait for its row forever.
+          std::fprintf(stderr,
+                       "\nwmrsim: error: run %llu: worker exited with code %d without "
+                       "writing its row\n",
+                       static_cast<unsigned long long>(run.index), code);
+          ended_without_row = true;
         }
       } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
@@ -182,16 +191,18 @@ bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
           std::fprintf(stderr, "\nwmrsim: error: run %llu: worker died of signal %d\n",
                        static_cast<unsigned long long>(run.index), signal);
         }
-        try {
-          write_run_row(
-              out, run.index,
-              results_row(run, std::nullopt, timed_out ? RunStatus::kError : RunStatus::kCrashed),
-              manifest);
-          progress.run_finished(true);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
-          any_no_row = true;
-        }
+        ended_without_row = true;
+      }
+      if (!ended_without_row) continue;
+      try {
+        write_run_row(
+            out, run.index,
+            results_row(run, std::nullopt, timed_out ? RunStatus::kError : RunStatus::kCrashed),
+            manifest);
+        progress.run_finished(true);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        any_no_row = true;
       }
     }
     progress.tick();
