@@ -75,12 +75,12 @@ class StructSchema {
   template <class Access>
   StructSchema& integer(std::string key, Access access, long long min, long long max,
                         std::string unit, std::string doc) {
-    KeyDoc d{std::move(key),
-             "integer",
-             std::move(unit),
-             default_text(access, false),
-             "[" + std::to_string(min) + ", " + std::to_string(max) + "]",
-             std::move(doc)};
+    // Appended rather than "[" + ...: GCC 12 warns falsely (-Wrestrict) on that form
+    // when it inlines it in some translation units.
+    std::string bounds = "[";
+    bounds += std::to_string(min) + ", " + std::to_string(max) + "]";
+    KeyDoc d{std::move(key),    "integer",     std::move(unit), default_text(access, false),
+             std::move(bounds), std::move(doc)};
     return add(std::move(d), false,
                [access, min, max](const YAML::Node& node, const std::string& path,
                                   const std::filesystem::path& file, T& target) {
