@@ -12,6 +12,11 @@ add_library(wmr_scenario
   sample_file.cc
   scenario_reference.cc
   scenario_schema.cc
+  scenario_schema_controller.cc
+  scenario_schema_keys.cc
+  scenario_schema_outputs.cc
+  scenario_schema_robot.cc
+  scenario_schema_world.cc
   schema.cc
   key_path.cc
   schema_reader.cc

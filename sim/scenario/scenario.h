@@ -32,7 +32,7 @@ namespace wmr {
 
 /// A scenario, as loaded and validated from YAML. Plain data: each section is the
 /// parameter struct of the component it configures (with its units and defaults);
-/// the keys, bounds and docs are declared once in sim/scenario/scenario_schema.cc and
+/// the keys, bounds and docs are declared once in sim/scenario/scenario_schema*.cc and
 /// listed in scenarios/REFERENCE.md.
 
 enum class PlantMode { kKinematic, kPhysics };

@@ -25,7 +25,7 @@ inline constexpr double kMaxPhysicsSteps = 1e9;
 inline constexpr double kMaxLogBytes = 8.0 * (1ull << 30);
 
 /// Loads, validates and resolves a scenario file (keys in scenarios/REFERENCE.md,
-/// declared in sim/scenario/scenario_schema.cc). Strict: an
+/// declared in sim/scenario/scenario_schema*.cc). Strict: an
 /// unknown, duplicate or missing key, a wrong type or a bad value throws InputError
 /// "FILE:LINE:COL: key.path: what is wrong (got X)". Paths resolve against the
 /// scenario's folder. Loads the robot's URDF too.
