@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <tinyxml2.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,14 @@ const fs::path kPackageRoot = fs::path(WMRSIM_SOURCE_DIR) / "tests/data/robots/x
 
 class XacroExpander : public ::testing::Test {
  protected:
-  fs::path dir() const { return fs::path(::testing::TempDir()) / "xacro_expander"; }
+  // One folder per process and test: ctest runs this file's tests in parallel, and another
+  // checkout's run may share TempDir; each writes robot.urdf.xacro of its own.
+  fs::path dir() const {
+    return fs::path(::testing::TempDir()) /
+           ("xacro_expander_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir()); }
 
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path path = dir() / name;
