@@ -901,7 +901,9 @@ class Expander {
       arity(1);
       const MeshLocator::Result package = packages_.locate_package(parts[1]);
       if (!package.file) throw bad(package.why_not);
-      return package.file->string();
+      // Absolute, as xacro's is: an include of "$(find p)/..." is relative to the including
+      // file otherwise, and a package root given relative to the working folder is not.
+      return fs::absolute(*package.file).string();
     }
     if (command == "env") {
       arity(1);
