@@ -377,6 +377,20 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
   if (is_xacro(xml, urdf_file)) {
     expansion = expand_xacro(xml, urdf_file, options.xacro_args, locator);
   }
+  for (const auto& given : options.xacro_args) {
+    const std::string& arg = given.first;
+    if (!expansion) {
+      throw UnknownXacroArgError(
+          arg, urdf_file.string() + ": not xacro, so it takes no arg '" + arg + "'");
+    }
+    const std::vector<std::string>& known = expansion->arg_names;
+    if (std::find(known.begin(), known.end(), arg) != known.end()) continue;
+    std::string declared;
+    for (const std::string& name : known) declared += (declared.empty() ? "" : ", ") + name;
+    throw UnknownXacroArgError(arg, urdf_file.string() + ": no <xacro:arg name=\"" + arg +
+                                        "\"> (it declares " +
+                                        (declared.empty() ? "none" : declared) + ")");
+  }
   const std::string& urdf_xml = expansion ? expansion->xml : xml;
   const UrdfDocument document(urdf_xml, urdf_file,
                               expansion ? expansion->line_origins : std::vector<std::string>{});

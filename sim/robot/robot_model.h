@@ -7,8 +7,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "sim/io/input_error.h"
 #include "sim/robot/mesh_file.h"
 
 namespace wmr {
@@ -26,8 +28,24 @@ struct RobotLoadOptions {
   std::vector<std::filesystem::path> package_paths;  // searched for package:// and
                                                      // $(find) before $ROS_PACKAGE_PATH
   /// Values of a xacro file's <xacro:arg>s (name -> value as text), as `xacro f a:=1`
-  /// passes them; an arg not named here takes its default. Unused for a plain URDF.
+  /// passes them; an arg not named here takes its default. Each must be one the file
+  /// declares or reads (UnknownXacroArgError), and a plain URDF takes none.
   std::map<std::string, std::string> xacro_args{};
+};
+
+/// An arg of RobotLoadOptions::xacro_args that the robot file neither declares
+/// (<xacro:arg>) nor reads ($(arg NAME)), or any arg for a file that is not xacro. xacro
+/// itself ignores such an arg; here it is an error, since a misspelt arg would silently
+/// leave its default in place.
+class UnknownXacroArgError : public InputError {
+ public:
+  UnknownXacroArgError(std::string arg, const std::string& text)
+      : InputError(text), arg_(std::move(arg)) {}
+  /// The arg's name as given.
+  const std::string& arg() const { return arg_; }
+
+ private:
+  std::string arg_;
 };
 
 /// A mesh a link uses, resolved and read at load.
@@ -84,7 +102,9 @@ struct RobotModel {
 
 /// Parses and validates `urdf_file`, first expanding it when it is xacro (is_xacro:
 /// named .xacro, or declaring the xacro namespace; see xacro_expander.h) with
-/// `options.xacro_args`. Throws InputError naming the file, line and link or joint (for
+/// `options.xacro_args`. Throws UnknownXacroArgError "FILE: ..." for an arg the file does
+/// not declare or read (or any arg for a plain URDF), before any check of the URDF.
+/// Throws InputError naming the file, line and link or joint (for
 /// an expansion, the xacro file and line the element was written at) for: a missing,
 /// unreadable or invalid file; wrong or unsupported xacro; xacro in a plain URDF (leftover
 /// `${...}`); a drive joint that is

@@ -17,7 +17,10 @@ const RobotModel& RobotModelCache::get(const std::filesystem::path& urdf_file,
   for (const std::string& joint : options.drive_joints.left) append('L', joint);
   for (const std::string& joint : options.drive_joints.right) append('R', joint);
   for (const auto& root : options.package_paths) append('P', root.string());
-  for (const auto& [name, value] : options.xacro_args) append('A', name + '=' + value);
+  // An arg's name is length-prefixed: a value may hold any byte, NUL included.
+  for (const auto& [name, value] : options.xacro_args) {
+    append('A', std::to_string(name.size()) + ':' + name + value);
+  }
   auto found = models_.find(key);
   if (found == models_.end()) {
     found = models_.emplace(std::move(key), load_robot_model(urdf_file, options)).first;

@@ -241,6 +241,7 @@ class Expander {
     out.xml.assign(printer.CStr(), static_cast<std::size_t>(printer.CStrSize() - 1));
     out.line_origins = line_origins(out.xml);
     out.files_read = files_read_;
+    out.arg_names = arg_names_;
     return out;
   }
 
@@ -598,9 +599,16 @@ class Expander {
   void define_arg(const XMLElement& e, Scope& scope) {
     only_attributes(e, {"name", "default"});
     const std::string name = required(e, "name");
+    note_arg(name);
     if (args_.count(name)) return;  // the caller's value wins
     if (const char* fallback = e.Attribute("default")) {
       args_[name] = evaluate_text(fallback, place_of(e), scope).str();
+    }
+  }
+
+  void note_arg(const std::string& name) {
+    if (std::find(arg_names_.begin(), arg_names_.end(), name) == arg_names_.end()) {
+      arg_names_.push_back(name);
     }
   }
 
@@ -890,6 +898,7 @@ class Expander {
     };
     if (command == "arg") {
       arity(1);
+      note_arg(parts[1]);
       const auto found = args_.find(parts[1]);
       if (found == args_.end()) {
         throw bad("no arg '" + parts[1] + "' (declare <xacro:arg name=\"" + parts[1] +
@@ -982,6 +991,7 @@ class Expander {
   std::unordered_map<const XMLNode*, Place> origins_;  // expanded element -> where written
   std::vector<std::pair<std::string, Place>> calls_;   // macro name, call place
   std::vector<fs::path> files_read_;
+  std::vector<std::string> arg_names_;  // XacroExpansion::arg_names
   const Place* evaluating_at_{nullptr};
   std::size_t steps_{0};
   std::size_t output_elements_{0};

@@ -47,6 +47,9 @@ struct XacroExpansion {
   /// written there in a xacro file (inside a macro, the line in the macro's body).
   std::vector<std::string> line_origins;
   std::vector<std::filesystem::path> files_read;  // included and YAML files, read order
+  /// The args the expansion met, declared (<xacro:arg>) or read ($(arg NAME)), in the
+  /// order first met: a caller's arg not among them had no effect.
+  std::vector<std::string> arg_names;
 };
 
 inline constexpr int kMaxXacroIncludeDepth = 32;

@@ -84,6 +84,30 @@ TEST(XacroRobot, ArgsChangeTheRobot) {
   EXPECT_NEAR(second.track_width, 0.36, 1e-12);
 }
 
+// xacro ignores an arg the file never names; load_robot_model refuses it (a misspelt arg
+// would leave its default), before any check of the URDF, naming the arg for the caller.
+TEST(XacroRobot, AnArgTheFileDoesNotNameIsRefused) {
+  const fs::path xacro = kUrdfFolder / "diffbot.urdf.xacro";
+  try {
+    load_robot_model(xacro, options({{"use_castor", "false"}}));
+    ADD_FAILURE() << "no error";
+  } catch (const UnknownXacroArgError& e) {
+    EXPECT_EQ(e.arg(), "use_castor");
+    EXPECT_EQ(std::string(e.what()),
+              xacro.string() +
+                  ": no <xacro:arg name=\"use_castor\"> (it declares prefix, use_caster, "
+                  "payload_mass)");
+  }
+  const fs::path urdf = kUrdfFolder / "diffbot_expanded.urdf";
+  try {
+    load_robot_model(urdf, options({{"use_caster", "false"}}));
+    ADD_FAILURE() << "no error";
+  } catch (const UnknownXacroArgError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              urdf.string() + ": not xacro, so it takes no arg 'use_caster'");
+  }
+}
+
 class XacroRobotErrors : public ::testing::Test {
  protected:
   fs::path write(const std::string& name, const std::string& text) {
