@@ -1,6 +1,6 @@
 # Scenario and sweep files: the declared schema, the YAML reader, the loaders and the
 # registries of controllers and reference paths, and the loader of controller plugins.
-# The only user of yaml-cpp. Heightfield images are decoded with stb_image (Debian
+# yaml-cpp reads them (sim/robot uses it too, for xacro's load_yaml). Heightfield images are decoded with stb_image (Debian
 # libstb-dev, header-only, on the default include path).
 add_library(wmr_scenario
   builtin_controllers.cc

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -81,7 +82,9 @@ struct RenderConfig {
 struct Scenario {
   std::filesystem::path source;  // the YAML file
   std::string name;
-  std::filesystem::path robot_file;  // resolved against the scenario's folder
+  std::filesystem::path robot_file;               // resolved against the scenario's folder
+  std::map<std::string, std::string> robot_args;  // a xacro robot's args, each value's text
+                                                  // as written (RobotLoadOptions::xacro_args)
   DriveJointNames drive_joints;
   std::vector<std::filesystem::path> package_paths;  // searched for package:// meshes first
   RobotModel robot;

@@ -5,9 +5,9 @@
 
 #include "controller/reference_limits_check.h"
 #include "sim/io/input_error.h"
-#include "sim/outputs/log_writer.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/scenario/key_path.h"
 #include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/schema.h"
@@ -149,9 +149,20 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
         sc.mode == PlantMode::kKinematic ? FeedbackSource::kGroundTruth : FeedbackSource::kOdometry;
   }
   check_across_sections(document, file, sc, options);
-  const RobotLoadOptions robot_options{sc.drive_joints, sc.package_paths};
-  sc.robot = options.robot_cache != nullptr ? options.robot_cache->get(sc.robot_file, robot_options)
-                                            : load_robot_model(sc.robot_file, robot_options);
+  const RobotLoadOptions robot_options{sc.drive_joints, sc.package_paths, sc.robot_args};
+  try {
+    sc.robot = options.robot_cache != nullptr
+                   ? options.robot_cache->get(sc.robot_file, robot_options)
+                   : load_robot_model(sc.robot_file, robot_options);
+  } catch (const UnknownXacroArgError& e) {
+    // Placed at the arg's name in the scenario, which is what to fix.
+    for (const auto& entry : document["robot_args"]) {
+      if (entry.first.Scalar() == e.arg()) {
+        throw_at(file, entry.first, "robot_args." + e.arg(), e.what());
+      }
+    }
+    throw;
+  }
   for (const auto& [link, mu] : sc.physics.link_friction) {
     if (sc.robot.urdf->getLink(link)) continue;
     const YAML::Node node = document["physics"]["link_friction"][link];

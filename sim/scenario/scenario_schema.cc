@@ -41,6 +41,23 @@ void read_trajectory(const YAML::Node& node, const std::string& path,
   if (entry.check) entry.check(trajectory.parameters);
 }
 
+/// `robot_args`: NAME: scalar, each value kept as its text as written.
+void read_robot_args(const YAML::Node& node, const std::string& path,
+                     const std::filesystem::path& file, Scenario& s) {
+  YamlMap args(node, path, file);
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    const std::string key_path = args.path_of(name);
+    if (name.empty()) throw_at(file, entry.first, path, "expected an arg name");
+    const YAML::Node value = *args.optional(name);
+    if (!value.IsScalar()) {
+      throw_at(file, value, key_path, "expected a number, string or boolean");
+    }
+    s.robot_args[name] = value.Scalar();
+  }
+  args.finish();
+}
+
 }  // namespace
 
 const StructSchema<Scenario>& scenario_root_schema() {
@@ -155,7 +172,7 @@ const StructSchema<Scenario>& scenario_root_schema() {
                     }
                   })
           .custom(
-              string_key("robot", "the robot's URDF, relative to the scenario file"),
+              string_key("robot", "the robot's URDF or xacro file, relative to the scenario file"),
               [](const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
                  Scenario& s) {
                 s.robot_file = file.parent_path() / as_string(file, node, path);
@@ -167,8 +184,22 @@ const StructSchema<Scenario>& scenario_root_schema() {
                   throw_at(file, node, path, "not a regular file: " + s.robot_file.string());
                 }
               },
-              true);
+              true)
+          .custom(section_key("robot_args", "robot_args", "a xacro robot's args", "map", "none"),
+                  read_robot_args);
   return schema;
+}
+
+SectionDoc robot_args_section_doc() {
+  SectionDoc doc{"robot_args",
+                 "",
+                 "values of the `<xacro:arg>`s of a xacro robot file, as `xacro FILE NAME:=VALUE` "
+                 "passes them: each value's text as written; an arg not given takes its default",
+                 {KeyDoc{"NAME", "number, string or boolean", "", "the arg's default",
+                         "an arg the file declares or reads",
+                         "`$(arg NAME)` in the robot file; sweepable as robot_args.NAME"}}};
+  doc.any_key = true;
+  return doc;
 }
 
 SectionDoc trajectory_section_doc() {

@@ -32,5 +32,7 @@ SectionDoc controller_section_doc();
 SectionDoc controller_parameters_section_doc();
 /// `expect`: a map of metric names to bounds.
 SectionDoc expect_section_doc();
+/// `robot_args`: free names, each a xacro arg's value.
+SectionDoc robot_args_section_doc();
 
 }  // namespace wmr

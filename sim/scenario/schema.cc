@@ -52,8 +52,9 @@ std::vector<SectionDoc> scenario_schema() {
   for (const SectionDoc& s :
        {controller_limits_schema().doc(), encoders_schema().doc(), log_schema().doc(),
         render_schema().doc(), metrics_schema().doc(), expect_section_doc(),
-        drive_joints_schema().doc(), communication_schema().doc(), uncertainty_schema().doc(),
-        terrain_schema().doc(), obstacle_schema().doc(), disturbance_schema().doc()}) {
+        drive_joints_schema().doc(), robot_args_section_doc(), communication_schema().doc(),
+        uncertainty_schema().doc(), terrain_schema().doc(), obstacle_schema().doc(),
+        disturbance_schema().doc()}) {
     sections.push_back(s);
   }
   return sections;

@@ -358,7 +358,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   sweep.robots = options.robot_cache ? options.robot_cache : std::make_shared<RobotModelCache>();
   ScenarioLoadOptions load_options;
   load_options.robot_cache = sweep.robots.get();
-  std::set<std::filesystem::path> robots_seen;
+  std::set<std::uint64_t> robot_digests_seen;
   for (std::uint64_t index = 0; index < total; ++index) {
     SweepRun run;
     run.index = index;
@@ -429,11 +429,15 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
         }
       }
     }
-    // The robot is part of every run too: its URDF and every mesh it reads, so that a
+    // The robot is part of every run too: its URDF and every file it reads, so that a
     // resume after the robot changed is refused rather than mixing rows of two robots.
+    // By digest, not by URDF: robot_args may make one xacro file include other files.
     const RobotModel& robot = scenario.robot;
-    if (!robot.source.empty() && robots_seen.insert(robot.source).second) {
-      fingerprint = fnv1a_field(fingerprint, std::to_string(sweep.robots->files_digest(robot)));
+    if (!robot.source.empty()) {
+      const std::uint64_t digest = sweep.robots->files_digest(robot);
+      if (robot_digests_seen.insert(digest).second) {
+        fingerprint = fnv1a_field(fingerprint, std::to_string(digest));
+      }
     }
     sweep.runs.push_back(std::move(run));
   }

@@ -6,11 +6,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "sim/io/input_error.h"
+#include "sim/robot/robot_model_cache.h"
+#include "sim/scenario/schema.h"
 #include "tests/support/registered_names.h"
 
 namespace wmr {
@@ -105,7 +108,7 @@ TEST_F(ScenarioLoader, UnknownKey) {
             "s.yaml:13:1: colour: unknown key, expected one of communication, controller, "
             "disturbances, drive_joints, duration, encoders, expect, feedback, initial_pose, "
             "initial_velocity, log, metrics, mode, motors, name, obstacles, package_paths, "
-            "payload, physics, render, robot, "
+            "payload, physics, render, robot, robot_args, "
             "seed, terrain, track_width, trajectory, uncertainty "
             "(got colour)");
   EXPECT_EQ(error_of(with_line(7, "trajectory: {type: line, speed: 1.0, angular_speed: 1.0}")),
@@ -233,6 +236,85 @@ TEST_F(ScenarioLoader, RobotWithoutTheNamedDriveJoints) {
                 ": drive_joints.right: no joint named 'caster_joint' (got joints: "
                 "caster_swivel_joint, caster_wheel_joint, left_wheel_joint, "
                 "right_wheel_joint)");
+}
+
+const std::string kXacroPackages =
+    (std::filesystem::path(WMRSIM_SOURCE_DIR) / "tests/data/robots/xacro").string();
+const std::string kXacroRobot = kXacroPackages + "/wmr_xacro_description/urdf/diffbot.urdf.xacro";
+
+// The base scenario on the xacro test robot, which declares the args prefix, use_caster
+// (a ball caster, else a skid) and payload_mass (added to the chassis), then `extra`.
+std::string xacro_scenario(const std::string& extra) {
+  std::string out;
+  for (const std::string& line : base_lines()) {
+    out += (line.rfind("robot: ", 0) == 0 ? "robot: " + kXacroRobot : line) + "\n";
+  }
+  return out + "package_paths: [" + kXacroPackages + "]\n" + extra + "\n";
+}
+
+TEST_F(ScenarioLoader, RobotArgsReachTheXacroRobot) {
+  const Scenario defaults = parse_scenario(xacro_scenario(""), file_);
+  EXPECT_TRUE(defaults.robot_args.empty());
+  EXPECT_TRUE(defaults.robot.urdf->getLink("caster"));
+  EXPECT_NEAR(defaults.robot.total_mass, 11.2, 1e-12);  // dimensions.yaml: 10 + 2 x 0.5 + 0.2
+
+  // Each value is kept as its text as written, as `xacro FILE use_caster:=false` has it.
+  const Scenario skid =
+      parse_scenario(xacro_scenario("robot_args: {use_caster: false, payload_mass: 2.50}"), file_);
+  EXPECT_EQ(skid.robot_args, (std::map<std::string, std::string>{{"payload_mass", "2.50"},
+                                                                 {"use_caster", "false"}}));
+  EXPECT_FALSE(skid.robot.urdf->getLink("caster"));
+  EXPECT_TRUE(skid.robot.urdf->getLink("skid"));
+  EXPECT_NEAR(skid.robot.total_mass, 13.7, 1e-12);  // 11.2 + the 2.5 kg payload
+
+  // A string arg renames the drive joints, which the scenario then names.
+  const Scenario prefixed = parse_scenario(
+      xacro_scenario("robot_args: {prefix: r1_}\n"
+                     "drive_joints: {left: r1_left_wheel_joint, right: r1_right_wheel_joint}"),
+      file_);
+  EXPECT_TRUE(prefixed.robot.urdf->getLink("r1_base_link"));
+  EXPECT_NEAR(prefixed.robot.track_width, 0.36, 1e-12);
+}
+
+TEST_F(ScenarioLoader, RobotArgsAreKeysOfTheRobotModelCache) {
+  RobotModelCache cache;
+  ScenarioLoadOptions options;
+  options.robot_cache = &cache;
+  const Scenario caster = parse_scenario(xacro_scenario(""), file_, options);
+  const Scenario skid =
+      parse_scenario(xacro_scenario("robot_args: {use_caster: false}"), file_, options);
+  const Scenario caster_again = parse_scenario(xacro_scenario(""), file_, options);
+  EXPECT_TRUE(caster.robot.urdf->getLink("caster"));
+  EXPECT_TRUE(skid.robot.urdf->getLink("skid"));
+  EXPECT_EQ(caster_again.robot.urdf, caster.robot.urdf);  // the same model, from the cache
+}
+
+TEST_F(ScenarioLoader, RobotArgsAreSweepableKeys) {
+  EXPECT_FALSE(scenario_key_problem({"robot_args", "payload_mass"}));
+  EXPECT_EQ(scenario_key_problem({"robot_args", "payload_mass", "x"})->message,
+            "payload_mass is a number, string or boolean, not a map");
+}
+
+TEST_F(ScenarioLoader, BadRobotArgs) {
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: [use_caster]")),
+            "s.yaml:14:13: robot_args: expected a map (got [use_caster])");
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: {use_caster: [1, 2]}")),
+            "s.yaml:14:26: robot_args.use_caster: expected a number, string or boolean "
+            "(got [1, 2])");
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: {prefix: ~}")),
+            "s.yaml:14:22: robot_args.prefix: expected a number, string or boolean (got null)");
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: {\"\": r1_}")),
+            "s.yaml:14:14: robot_args: expected an arg name (got an empty string)");
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: {use_caster: false, use_caster: true}")),
+            "s.yaml:14:33: robot_args.use_caster: duplicate key (got use_caster)");
+  // xacro would ignore an arg the file does not declare; a misspelt one is an error here.
+  EXPECT_EQ(error_of(xacro_scenario("robot_args: {use_caster: false, use_castor: false}")),
+            "s.yaml:14:33: robot_args.use_castor: " + kXacroRobot +
+                ": no <xacro:arg name=\"use_castor\"> (it declares prefix, use_caster, "
+                "payload_mass) (got use_castor)");
+  EXPECT_EQ(error_of(with_extra("robot_args: {use_caster: false}")),
+            "s.yaml:13:14: robot_args.use_caster: " + kRobot +
+                ": not xacro, so it takes no arg 'use_caster' (got use_caster)");
 }
 
 TEST_F(ScenarioLoader, YamlSyntaxError) {

@@ -93,17 +93,21 @@ TEST(ScenarioKeyPath, APluginParameterIsANumber) {
             "unknown key, expected one of gains, library, limits, parameters, period, type");
 }
 
-TEST(ScenarioSchema, PluginParametersAreOneSectionOfFreeNames) {
-  std::size_t open_sections = 0;
+TEST(ScenarioSchema, PluginParametersAndRobotArgsAreTheSectionsOfFreeNames) {
+  std::vector<std::string> open_sections;
   for (const SectionDoc& s : scenario_schema()) {
     if (!s.any_key) continue;
-    ++open_sections;
-    EXPECT_EQ(s.path, "controller.parameters");
-    EXPECT_EQ(s.variant, "plugin");
+    open_sections.push_back(s.path);
     ASSERT_EQ(s.keys.size(), 1u);
-    EXPECT_EQ(s.keys.front().type, "number");
+    if (s.path == "controller.parameters") {
+      EXPECT_EQ(s.variant, "plugin");
+      EXPECT_EQ(s.keys.front().type, "number");
+    } else {
+      EXPECT_EQ(s.variant, "");
+      EXPECT_EQ(s.keys.front().type, "number, string or boolean");
+    }
   }
-  EXPECT_EQ(open_sections, 1u);
+  EXPECT_EQ(open_sections, (std::vector<std::string>{"controller.parameters", "robot_args"}));
 }
 
 TEST(ScenarioSchema, EveryRegisteredLawAndPathHasItsOwnSection) {
