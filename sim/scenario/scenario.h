@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,7 +33,7 @@ namespace wmr {
 
 /// A scenario, as loaded and validated from YAML. Plain data: each section is the
 /// parameter struct of the component it configures (with its units and defaults);
-/// the keys, bounds and docs are declared once in sim/scenario/scenario_schema.cc and
+/// the keys, bounds and docs are declared once in sim/scenario/scenario_schema*.cc and
 /// listed in scenarios/REFERENCE.md.
 
 enum class PlantMode { kKinematic, kPhysics };
@@ -81,7 +82,9 @@ struct RenderConfig {
 struct Scenario {
   std::filesystem::path source;  // the YAML file
   std::string name;
-  std::filesystem::path robot_file;  // resolved against the scenario's folder
+  std::filesystem::path robot_file;               // resolved against the scenario's folder
+  std::map<std::string, std::string> robot_args;  // a xacro robot's args, each value's text
+                                                  // as written (RobotLoadOptions::xacro_args)
   DriveJointNames drive_joints;
   std::vector<std::filesystem::path> package_paths;  // searched for package:// meshes first
   RobotModel robot;
