@@ -18,7 +18,12 @@ option(WMRSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 # own library and nothing else: executables do not relink when a library they load
 # changes (its interface is in headers, whose changes recompile the dependents anyway).
 # `cmake --install` puts them in lib/wmrsim/, found through each binary's RUNPATH.
+# Sanitizer and fuzzing builds stay static (the asan preset sets it OFF): one instrumented
+# binary per target, as they have always been run.
 option(WMRSIM_SHARED_LIBS "Build wmrsim's own libraries as shared objects" ON)
+if(WMRSIM_FUZZ)
+  set(WMRSIM_SHARED_LIBS OFF)
+endif()
 set(BUILD_SHARED_LIBS ${WMRSIM_SHARED_LIBS})
 set(CMAKE_LINK_DEPENDS_NO_SHARED ${WMRSIM_SHARED_LIBS})
 # Inline functions (templates and header bodies) stay private to each object: fewer
