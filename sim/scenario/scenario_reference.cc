@@ -26,7 +26,7 @@ std::string sentence(std::string text) {
 std::string scenario_reference_markdown() {
   std::string md =
       "# Scenario reference\n\n"
-      "Generated from the declared schema (`sim/scenario/scenario_schema.cc` and the\n"
+      "Generated from the declared schema (`sim/scenario/scenario_schema*.cc` and the\n"
       "registered controllers and trajectories) by `wmrsim reference`; do not edit by hand.\n"
       "Scenario files are strict: an unknown, duplicate or missing required key, a wrong\n"
       "type or a value out of its bounds is an error naming the file, line, column, key\n"
