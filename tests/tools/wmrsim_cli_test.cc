@@ -87,6 +87,26 @@ TEST_F(WmrsimCli, RunWritesLogAndSummaryAndNoTemporaries) {
   }
 }
 
+// A rerun without --frames leaves no frame of the previous run: frames/NNNNNN.png go, and
+// frames/ with them when nothing else is in it; a file of the user's stays.
+TEST_F(WmrsimCli, ARerunRemovesThePreviousRunsFrames) {
+  const std::string run =
+      "run " + (kSource / "scenarios/paper_circle_kinematic.yaml").string() + " --quiet --out ";
+  for (const char* name : {"a", "b"}) {
+    fs::create_directories(dir_ / name / "frames");
+    for (const char* frame : {"000000.png", "000001.png"}) {
+      std::ofstream(dir_ / name / "frames" / frame) << "old";
+    }
+  }
+  std::ofstream(dir_ / "b/frames/notes.txt") << "mine";
+  ASSERT_EQ(wmrsim(run + (dir_ / "a").string()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "a/frames"));
+  ASSERT_EQ(wmrsim(run + (dir_ / "b").string()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "b/frames/000000.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "b/frames/000001.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "b/frames/notes.txt"));
+}
+
 TEST_F(WmrsimCli, MissedThresholdExitsOne) {
   const fs::path scenario =
       write_scenario("strict.yaml", circle_scenario("  max_position_error_m: {max: 1.0e-9}\n"));
