@@ -188,8 +188,46 @@ bool YamlMap::has(const std::string& key) const {
   return false;
 }
 
+namespace {
+
+/// Levenshtein distance of a and b, stopping early past `limit` (returns limit + 1).
+std::size_t edit_distance(const std::string& a, const std::string& b, std::size_t limit) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > limit) return limit + 1;
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    std::size_t best = row[0];
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+      best = std::min(best, row[j]);
+    }
+    if (best > limit) return limit + 1;
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 YAML::Node YamlMap::required(const std::string& key) {
   if (auto value = optional(key)) return *value;
+  // A key a typo away (duraton, k_theta) is reported at its own line, not as the required
+  // one missing at the map's. Short names are left out: kx and ky are both real gains.
+  constexpr std::size_t kMinNameForTypos = 4;
+  constexpr std::size_t kMaxTypoEdits = 2;
+  if (key.size() >= kMinNameForTypos) {
+    for (const auto& entry : node_) {
+      const std::string& written = entry.first.Scalar();
+      if (read_.count(written) != 0 || written.size() < kMinNameForTypos) continue;
+      if (edit_distance(written, key, kMaxTypoEdits) <= kMaxTypoEdits) {
+        throw InputError(located(file_, entry.first.Mark(), path_of(written),
+                                 "unknown key, did you mean " + key + "?", written));
+      }
+    }
+  }
   throw InputError(
       located(file_, node_.Mark(), path_of(key), "missing required key",
               path_.empty() ? std::string("a document without it") : path_ + " without it"));

@@ -166,6 +166,14 @@ TEST_F(ScenarioLoader, NotANumber) {
             "s.yaml:4:11: duration: must be finite (got .inf)");
 }
 
+// A misspelt required key is reported at its own line as the key it was meant to be; it
+// was "s.yaml:1:1: duration: missing required key". Names under four characters are
+// never guessed (kx and ky are both real).
+TEST_F(ScenarioLoader, AMisspeltRequiredKeyIsNamedAtItsOwnLine) {
+  EXPECT_EQ(error_of(with_line(4, "duraton: 2.0")),
+            "s.yaml:4:1: duraton: unknown key, did you mean duration? (got duraton)");
+}
+
 TEST_F(ScenarioLoader, UnknownTypes) {
   EXPECT_EQ(error_of(with_line(10, "  type: pid")),
             "s.yaml:10:9: controller.type: expected one of " + testing::controller_types() +
