@@ -1,9 +1,12 @@
 #include "sim/bullet/robot_placement.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/world/terrain_surface.h"
 
@@ -16,8 +19,33 @@ constexpr double kSettleSpeed = 1e-4;   // [m/s]
 constexpr double kSettleRate = 1e-3;    // [rad/s]
 constexpr long kSettleQuietSteps = 20;  // [-]
 constexpr double kMaxSettleTime = 1.0;  // [s]
-// On a heightfield the robot starts this far above the highest terrain under it [m].
+// On a heightfield or an obstacle the robot starts this far above the highest point under
+// it [m], then settles onto it.
 constexpr double kHeightfieldClearance = 2e-3;
+
+// Every hit of a vertical ray on an obstacle (not the terrain, not the robot), keeping
+// the highest.
+struct ObstacleTopCallback : btCollisionWorld::RayResultCallback {
+  ObstacleTopCallback(const UrdfMultibody& robot, const btCollisionObject& ground,
+                      const btVector3& from, const btVector3& to)
+      : robot_(robot), ground_(ground), from_(from), to_(to) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    return object != &ground_ && !robot_.link_of_collider(object).has_value();
+  }
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& result, bool) override {
+    const double z = from_.z() + (to_.z() - from_.z()) * result.m_hitFraction;
+    highest = highest ? std::max(*highest, z) : z;
+    m_collisionObject = result.m_collisionObject;
+    return 1.0;  // every hit along the ray, not only the nearest
+  }
+  std::optional<double> highest;
+
+ private:
+  const UrdfMultibody& robot_;
+  const btCollisionObject& ground_;
+  btVector3 from_, to_;
+};
 
 }  // namespace
 
@@ -28,7 +56,9 @@ RobotPlacement::RobotPlacement(UrdfMultibody& robot, GroundWorld& world,
 btTransform RobotPlacement::axle_frame_on_terrain(const Pose2& pose) const {
   const TerrainConfig& terrain = world_.physics().terrain;
   if (terrain.type == TerrainConfig::Type::kFlat) {
-    return btTransform(btQuaternion(btVector3(0, 0, 1), pose.theta), btVector3(pose.x, pose.y, 0));
+    const std::optional<double> highest = highest_ground_in_reach(pose, 0.0);
+    return btTransform(btQuaternion(btVector3(0, 0, 1), pose.theta),
+                       btVector3(pose.x, pose.y, highest ? *highest + kHeightfieldClearance : 0.0));
   }
   // z along the normal n; x the tangent whose projection on the ground points along theta:
   // (cos th, sin th, s) with n . x = 0.
@@ -39,27 +69,45 @@ btTransform RobotPlacement::axle_frame_on_terrain(const Pose2& pose) const {
   const btVector3 left = up.cross(forward);
   const btMatrix3x3 basis(forward.x(), left.x(), up.x(), forward.y(), left.y(), up.y(), forward.z(),
                           left.z(), up.z());
-  double z = terrain_height(terrain, pose.x, pose.y);
-  if (terrain.type == TerrainConfig::Type::kHeightfield) {
-    // Clear the highest terrain within the robot's reach: its farthest joint pivot from the
-    // axle centre plus a wheel radius, sampled on a 17 x 17 grid.
-    double reach = 0.0;
-    for (int link = 0; link < robot_.body().getNumLinks(); ++link) {
-      const btVector3 d = robot_.joint_pivot_in_base(link) - axle_centre_;
-      reach = std::max(reach, std::hypot(d.x(), d.y()));
-    }
-    reach += wheel_radius_;
-    double highest = z;
-    for (int i = -8; i <= 8; ++i) {
-      for (int j = -8; j <= 8; ++j) {
-        highest = std::max(
-            highest, terrain_height(terrain, pose.x + reach * i / 8.0, pose.y + reach * j / 8.0));
+  const double z = terrain_height(terrain, pose.x, pose.y);
+  const std::optional<double> highest = highest_ground_in_reach(pose, z);
+  if (!highest) return btTransform(basis, btVector3(pose.x, pose.y, z));
+  return btTransform(
+      basis, btVector3(pose.x, pose.y, z) + up * ((*highest - z) / up.z() + kHeightfieldClearance));
+}
+
+std::optional<double> RobotPlacement::highest_ground_in_reach(const Pose2& pose,
+                                                              double terrain_z) const {
+  const TerrainConfig& terrain = world_.physics().terrain;
+  const bool heightfield = terrain.type == TerrainConfig::Type::kHeightfield;
+  if (!heightfield && world_.physics().obstacles.empty()) return std::nullopt;
+  // The robot's reach: its farthest joint pivot from the axle centre plus a wheel radius,
+  // sampled on a 17 x 17 grid.
+  double reach = 0.0;
+  for (int link = 0; link < robot_.body().getNumLinks(); ++link) {
+    const btVector3 d = robot_.joint_pivot_in_base(link) - axle_centre_;
+    reach = std::max(reach, std::hypot(d.x(), d.y()));
+  }
+  reach += wheel_radius_;
+  double highest = terrain_z;
+  bool raised = heightfield;  // a heightfield always clears its highest point
+  for (int i = -8; i <= 8; ++i) {
+    for (int j = -8; j <= 8; ++j) {
+      const double x = pose.x + reach * i / 8.0, y = pose.y + reach * j / 8.0;
+      const double ground = terrain_height(terrain, x, y);
+      if (heightfield) highest = std::max(highest, ground);
+      if (world_.physics().obstacles.empty()) continue;
+      // An obstacle's top under the robot (above the terrain there): the robot starts on it.
+      const btVector3 from(x, y, ground + 2.0 * kMaxGroundExtent), to(x, y, ground);
+      ObstacleTopCallback hits(robot_, world_.ground(), from, to);
+      world_.world().rayTest(from, to, hits);
+      if (hits.highest && *hits.highest > ground) {
+        highest = std::max(highest, *hits.highest);
+        raised = true;
       }
     }
-    return btTransform(basis, btVector3(pose.x, pose.y, z) +
-                                  up * ((highest - z) / up.z() + kHeightfieldClearance));
   }
-  return btTransform(basis, btVector3(pose.x, pose.y, z));
+  return raised ? std::optional<double>(highest) : std::nullopt;
 }
 
 btTransform RobotPlacement::root_pose_for(const Pose2& axle_pose) const {

@@ -3,6 +3,7 @@
 #include <LinearMath/btTransform.h>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "controller/pose.h"
@@ -13,9 +14,9 @@
 namespace wmr {
 
 /// Puts the robot at its initial pose and velocity before t = 0 (PhysicsPlant's header,
-/// "Initial state"): the axle centre on the terrain, settled onto its contacts with the
-/// wheels held, moved back to the initial x, y and heading; swivels trailing; wheels
-/// rolling with the initial velocity.
+/// "Initial state"): the axle centre on the terrain (or on an obstacle under it), settled onto its
+/// contacts with the wheels held, moved back to the initial x, y and heading; swivels trailing;
+/// wheels rolling with the initial velocity.
 class RobotPlacement {
  public:
   /// `axle_centre` in the root link's frame [m]; `wheel_radius` nominal [m].
@@ -36,6 +37,10 @@ class RobotPlacement {
 
  private:
   btTransform axle_frame_on_terrain(const Pose2& pose) const;
+  /// The highest point of a heightfield or an obstacle top within the robot's reach of
+  /// `pose` [m]; nullopt on a plane or slope with nothing on it there (`terrain_z`: the
+  /// terrain's height at pose).
+  std::optional<double> highest_ground_in_reach(const Pose2& pose, double terrain_z) const;
   btTransform root_pose_for(const Pose2& axle_pose) const;
 
   UrdfMultibody& robot_;

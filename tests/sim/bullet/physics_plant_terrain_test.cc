@@ -186,6 +186,29 @@ TEST(PhysicsPlantTerrain, AWallStopsTheRobot) {
   EXPECT_GT(plant.state().pose.x, 0.3);  // it did drive up to the wall
 }
 
+TEST(PhysicsPlantTerrain, StartsRestingOnALowObstacleUnderIt) {
+  // A 3 cm slab under the start pose: the robot starts above it and settles onto its top
+  // (it started inside the box, was thrown 1.1 m up and ended ok). Its axle ground point
+  // then lies on the top, z = 0.03 (within 5 mm: the wheels touch beside the axle centre's
+  // point), and standing for 1 s it never rises past it by more than a centimetre.
+  ObstacleConfig slab;
+  slab.size = {4.0, 4.0, 0.03};
+  slab.position = {-0.2, -0.1, 0.015};
+  PhysicsPlantConfig config = physics_test::paper_plant_config(0.9);
+  config.physics.obstacles = {slab};
+  PhysicsPlant plant(config);
+  EXPECT_NEAR(plant.state().z, 0.03, 0.005);
+  EXPECT_NEAR(plant.state().pose.x, 0.0, 2e-3);
+  EXPECT_LT(plant.state().tilt, 0.01);
+  double highest = plant.state().z;
+  for (int i = 0; i < 1000; ++i) {
+    plant.step();
+    highest = std::max(highest, plant.state().z);
+  }
+  EXPECT_LT(highest, 0.04);
+  EXPECT_TRUE(plant.state().contact_l && plant.state().contact_r);
+}
+
 TEST(PhysicsPlantTerrain, EachObstacleGivesItsOwnFriction) {
   // All obstacles form one compound body: a contact must take the friction of the box it
   // touches. The robot stands on a slab 1 mm above the plane (the second box; the first,
