@@ -240,9 +240,9 @@ TEST_F(PluginCommand, ASweepRunWhosePluginExitsIsOneCrashedRow) {
   ASSERT_EQ(rows.size(), 3u) << r.err;
   EXPECT_EQ(rows[1].substr(rows[1].rfind(',')), ",crashed") << rows[1];
   EXPECT_EQ(rows[2].substr(rows[2].rfind(',')), ",error") << rows[2];  // it threw
-  EXPECT_NE(r.err.find("run 0: worker exited with code 0 without writing its row"),
-            std::string::npos)
-      << r.err;
+  // Code 0 as the plugin asked, or a sanitizer's own at exit: either way no row.
+  EXPECT_NE(r.err.find("run 0: worker exited with code "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" without writing its row"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("run the same command again"), std::string::npos) << r.err;
 }
 
