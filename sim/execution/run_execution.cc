@@ -7,8 +7,8 @@
 
 #include "sim/execution/plant_factory.h"
 #include "sim/io/atomic_file.h"
-#include "sim/outputs/log_writer.h"
 #include "sim/io/output_folder.h"
+#include "sim/outputs/log_writer.h"
 #include "sim/run/metrics_observer.h"
 #include "sim/run/path_progress.h"
 

@@ -1,7 +1,7 @@
 #include "sim/outputs/log_writer.h"
 
-#include "sim/outputs/log_columns.h"
 #include "sim/io/number_text.h"
+#include "sim/outputs/log_columns.h"
 
 namespace wmr {
 

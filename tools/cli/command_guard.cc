@@ -5,8 +5,8 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
-#include "sim/run/simulation.h"
 #include "sim/run/run_status.h"
+#include "sim/run/simulation.h"
 
 namespace wmr {
 

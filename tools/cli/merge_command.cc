@@ -7,9 +7,9 @@
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
 #include "sim/io/output_folder.h"
+#include "sim/run/run_status.h"
 #include "sim/scenario/sweep_results.h"
 #include "tools/cli/command_guard.h"
-#include "sim/run/run_status.h"
 
 namespace wmr {
 namespace {

@@ -2,9 +2,9 @@
 // its own tools/<name>_command.cc and sets the exit code.
 #include <CLI/CLI.hpp>
 
+#include "sim/run/run_status.h"
 #include "tools/cli/check_command.h"
 #include "tools/cli/compare_command.h"
-#include "sim/run/run_status.h"
 #include "tools/cli/merge_command.h"
 #include "tools/cli/reference_command.h"
 #include "tools/cli/run_command.h"
