@@ -36,7 +36,6 @@ struct ObstacleTopCallback : btCollisionWorld::RayResultCallback {
   btScalar addSingleResult(btCollisionWorld::LocalRayResult& result, bool) override {
     const double z = from_.z() + (to_.z() - from_.z()) * result.m_hitFraction;
     highest = highest ? std::max(*highest, z) : z;
-    m_collisionObject = result.m_collisionObject;
     return 1.0;  // every hit along the ray, not only the nearest
   }
   std::optional<double> highest;

@@ -475,19 +475,25 @@ class Expander {
     // Comments, declarations and unknown nodes are not kept.
   }
 
+  /// `e` as an element called `name` in `out`: its attributes but `skipped` substituted,
+  /// its children expanded.
+  void copy_element(const XMLElement& e, const std::string& name, const Place& at,
+                    const char* skipped, XMLNode& out, Scope& scope) {
+    XMLElement* copy = output_.NewElement(name.c_str());
+    origins_[copy] = at;
+    count_output(at, name.size(), true);
+    for (const XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+      if (std::strcmp(a->Name(), skipped) == 0) continue;
+      set_attribute(*copy, a->Name(), a->Value(), attribute_place(e, *a), scope);
+    }
+    out.InsertEndChild(copy);
+    expand_children(e, *copy, scope);
+  }
+
   void expand_element(const XMLElement& e, XMLNode& out, Scope& scope) {
     const std::string name = e.Name();
     if (!name.starts_with(kXacroPrefix)) {
-      const Place at = place_of(e);
-      XMLElement* copy = output_.NewElement(name.c_str());
-      origins_[copy] = at;
-      count_output(at, name.size(), true);
-      for (const XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
-        if (std::strcmp(a->Name(), "xmlns:xacro") == 0) continue;
-        set_attribute(*copy, a->Name(), a->Value(), attribute_place(e, *a), scope);
-      }
-      out.InsertEndChild(copy);
-      expand_children(e, *copy, scope);
+      copy_element(e, name, place_of(e), "xmlns:xacro", out, scope);
       return;
     }
     const std::string tag = name.substr(kXacroPrefix.size());
@@ -831,15 +837,7 @@ class Expander {
     if (name.starts_with(kXacroPrefix)) {
       throw error(at, tag_of(e) + ": cannot make a xacro element ('" + name + "')");
     }
-    XMLElement* copy = output_.NewElement(name.c_str());
-    origins_[copy] = at;
-    count_output(at, name.size(), true);
-    for (const XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
-      if (std::strcmp(a->Name(), "xacro:name") == 0) continue;
-      set_attribute(*copy, a->Name(), a->Value(), attribute_place(e, *a), scope);
-    }
-    out.InsertEndChild(copy);
-    expand_children(e, *copy, scope);
+    copy_element(e, name, at, "xacro:name", out, scope);
   }
 
   void attribute(const XMLElement& e, XMLNode& out, Scope& scope) {
