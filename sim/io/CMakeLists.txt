@@ -3,6 +3,7 @@
 add_library(wmr_io
   atomic_file.cc
   file_descriptor_buffer.cc
+  message_text.cc
   number_text.cc
   output_folder.cc
   text_file.cc

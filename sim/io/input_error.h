@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/io/message_text.h"
+
 namespace wmr {
 
 /// Where in an input file something is wrong, and what.
@@ -38,10 +40,12 @@ class InputError : public std::runtime_error {
     return where.file.string() + ":" + std::to_string(where.line) + ":" +
            std::to_string(where.column);
   }
-  /// "key.path: message (got value)": the error without its place.
+  /// "key.path: message (got value)": the error without its place; the value escaped and
+  /// bounded (quoted_text), as read from a file it may be anything.
   static std::string unplaced(const InputLocation& where) {
     return (where.key_path.empty() ? std::string("(document)") : where.key_path) + ": " +
-           where.message + (where.value ? " (got " + *where.value + ")" : std::string());
+           where.message +
+           (where.value ? " (got " + quoted_text(*where.value) + ")" : std::string());
   }
 
  private:

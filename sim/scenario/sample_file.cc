@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "sim/io/input_error.h"
+#include "sim/io/message_text.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
 #include "sim/io/utf8.h"
@@ -17,7 +18,8 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& what,
                        const std::string& got) {
-  throw InputError(file.string() + ":" + std::to_string(line) + ": " + what + " (got " + got + ")");
+  throw InputError(file.string() + ":" + std::to_string(line) + ": " + what + " (got " +
+                   quoted_text(got) + ")");
 }
 
 std::string_view trimmed(std::string_view text) {

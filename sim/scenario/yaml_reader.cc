@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/io/input_error.h"
+#include "sim/io/message_text.h"
 #include "sim/io/number_text.h"
 #include "sim/io/utf8.h"
 
@@ -42,19 +43,7 @@ bool is_control(char c) {
 
 }  // namespace
 
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (!is_control(c)) {
-      out += c;
-      continue;
-    }
-    char escaped[8];
-    std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned char>(c));
-    out += escaped;
-  }
-  return out;
-}
+std::string printable(const std::string& text) { return escaped_controls(text); }
 
 std::string shown_value(const YAML::Node& node) {
   switch (node.Type()) {

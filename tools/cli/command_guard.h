@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string_view>
 
 namespace wmr {
 
@@ -10,5 +11,9 @@ namespace wmr {
 /// else prints "wmrsim: internal error: ..." and gives 4. Otherwise returns the
 /// body's exit code.
 int guarded_exit_code(const std::function<int()>& body);
+
+/// Prints "wmrsim: error: MESSAGE" on stderr as one bounded line (message_line: control
+/// characters escaped), whatever bytes of a file the message quotes.
+void print_error(std::string_view message);
 
 }  // namespace wmr

@@ -151,7 +151,7 @@ int compare(const CompareOptions& options) {
         write_comparison_plots(out, runs);
         plotted = true;
       } catch (const PlotError& e) {
-        std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        print_error(e.what());
         code = worse_exit_code(code, kExitInternalError);
       }
     }
@@ -173,7 +173,7 @@ ControllerConfig comparison_controller(const Scenario& scenario, const std::stri
   ControllerConfig config = scenario.controller;
   if (type == scenario.controller.type) return config;
   config.type = type;
-  config.gains = comparison_gains(*controller_registry().find(type));
+  config.gains = default_gains(*controller_registry().find(type));
   config.plugin.reset();
   return config;
 }

@@ -93,7 +93,7 @@ int run(const RunOptions& options) {
         write_run_plots(out);
       } catch (const PlotError& e) {
         // The tracking verdict stands; missing plots only turn success into failure.
-        std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        print_error(e.what());
         if (code == kExitOk) code = kExitInternalError;
       }
     }

@@ -5,9 +5,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/message_text.h"
 #include "sim/io/text_file.h"
 
 namespace wmr {
@@ -122,7 +124,16 @@ std::vector<CheckedScenario> read_check_baseline(const fs::path& root) {
       if (s.folder.empty() || fs::path(s.folder).is_absolute() ||
           s.folder.find("..") != std::string::npos) {
         throw InputError(record.string() + ": " + where + "folder: expected a folder name (got \"" +
-                         s.folder + "\")");
+                         quoted_text(s.folder) + "\")");
+      }
+      // Names reach the terminal and the reports: as a scenario's own name, no control
+      // characters (an ESC from a baseline's check.json drove the terminal).
+      for (const auto& [key, text] : {std::pair{"name", &s.name}, {"folder", &s.folder}}) {
+        if (escaped_controls(*text) != *text) {
+          throw InputError(record.string() + ": " + where + key +
+                           ": must not hold control characters (got \"" + quoted_text(*text) +
+                           "\")");
+        }
       }
       if (fs::exists(root / s.folder / "summary.json", ec)) read_summary(root, s);
       scenarios.push_back(std::move(s));

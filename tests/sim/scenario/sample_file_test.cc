@@ -75,6 +75,22 @@ TEST_F(SampleFile, RefusesValuesThatAreNotFiniteNumbers) {
                                                "(got 3)");
 }
 
+// CR-only line endings make the whole file one line: the message quotes 80 bytes of it,
+// escaped, not 4.8 MB of raw CRs; an ESC in a value reaches no terminal.
+TEST_F(SampleFile, AMessageQuotesAtMostEightyBytesEscaped) {
+  std::string crs = "s,v";
+  for (int i = 0; i < 200000; ++i) crs += "\r" + std::to_string(i) + ",0";
+  const std::string message = error_of(crs);
+  EXPECT_EQ(
+      message.rfind(at(1) + "expected the header s,v or s,v,a or s,v,a,b (got s,v\\x0D0,0", 0), 0u)
+      << message.substr(0, 200);
+  EXPECT_NE(message.find(" bytes))"), std::string::npos) << message.substr(0, 200);
+  EXPECT_LT(message.size(), at(1).size() + 160);
+  EXPECT_EQ(message.find('\r'), std::string::npos);
+  EXPECT_EQ(error_of("s,v\n0,0\n1,\x1b[31m\n"),
+            at(3) + "column v: expected a number (got \\x1B[31m)");
+}
+
 TEST_F(SampleFile, NeedsEnoughRowsAndAnIncreasingFirstColumn) {
   EXPECT_EQ(error_of("# one row\ns,v\n0,0\n"),
             at(2) + "expected at least 2 rows of samples after the header (got 1)");
