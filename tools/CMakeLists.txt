@@ -1,7 +1,9 @@
 # The wmrsim command line (cli/: one file per subcommand) and its reports (report/).
 add_library(wmr_tools
   cli/async_frame_recording.cc
+  cli/available_cpus.cc
   cli/check_command.cc
+  cli/check_result_wire.cc
   cli/command_guard.cc
   cli/compare_command.cc
   cli/comparison_table.cc
@@ -9,6 +11,7 @@ add_library(wmr_tools
   cli/merge_command.cc
   cli/mode_option.cc
   cli/plot_script.cc
+  cli/process_per_task.cc
   cli/reference_command.cc
   cli/render_module.cc
   cli/run_command.cc

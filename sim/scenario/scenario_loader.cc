@@ -179,6 +179,16 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   return sc;
 }
 
+std::optional<std::string> declared_scenario_name(const std::filesystem::path& file) {
+  try {
+    const YAML::Node document = parse_yaml_document(read_text_file(file), file, "scenario");
+    if (!document.IsMap() || !document["name"]) return std::nullopt;
+    return as_plain_name(file, document["name"], "name");
+  } catch (const std::exception&) {  // InputError or YAML's: load_scenario says which
+    return std::nullopt;
+  }
+}
+
 Scenario load_scenario(const std::filesystem::path& file, const ScenarioLoadOptions& options) {
   return parse_scenario(read_text_file(file), file, options);
 }

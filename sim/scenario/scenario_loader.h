@@ -31,6 +31,12 @@ inline constexpr double kMaxLogBytes = 8.0 * (1ull << 30);
 /// scenario's folder. Loads the robot's URDF too.
 Scenario load_scenario(const std::filesystem::path& file, const ScenarioLoadOptions& options = {});
 
+/// The name a scenario file declares (its `name:`, checked as load_scenario checks it),
+/// read without loading anything else; nullopt when the file cannot be read or holds no
+/// valid name, for which load_scenario gives the error. For naming output folders before
+/// the scenarios run.
+std::optional<std::string> declared_scenario_name(const std::filesystem::path& file);
+
 /// One value to put at a key path before loading: `key` dotted as a sweep writes it
 /// ("physics.ground_friction", "initial_pose.1"), `value` a YAML value ("0.3", "[0, 1, 0]",
 /// "{v: 1.0}").

@@ -433,9 +433,10 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
     }
     // So is a heightfield's grid (read from an image) and a plugin law's library: a
     // rebuilt plugin computes other numbers. Each distinct one is hashed once.
-    const std::shared_ptr<const HeightGrid>& grid = scenario.physics.terrain.grid;
-    if (grid && grids_seen.insert(grid.get()).second) {
-      for (const double h : grid->height) fingerprint = fnv1a_field(fingerprint, shortest_text(h));
+    const std::shared_ptr<const HeightGrid>& heights = scenario.physics.terrain.grid;
+    if (heights && grids_seen.insert(heights.get()).second) {
+      for (const double h : heights->height)
+        fingerprint = fnv1a_field(fingerprint, shortest_text(h));
     }
     if (const auto& plugin = scenario.controller.plugin;
         plugin && plugins_seen.insert(plugin->library).second) {

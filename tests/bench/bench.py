@@ -2,7 +2,7 @@
 """wmrsim's performance figures (README "Performance"), each a ratio against a baseline
 measured in the same run, side by side, so that the machine's load hurts both alike.
 
-    tools/dev/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000]
+    tools/dev/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000] [check]
 
 Each figure times whole processes (what a user or CI waits for) and keeps the best of
 several interleaved repeats; it prints wall time and CPU time (user + system, which a
@@ -188,8 +188,28 @@ def sweep_1000(out):
     sweep(out, "sweep_1000", [2], report)
 
 
+def check_scaling(out):
+    jobs = os.cpu_count() or 1
+    print(f"check scaling: wmrsim check scenarios/, --jobs 1 vs --jobs {jobs} (each scenario in a process of its own)")
+    scenarios = os.path.join(ROOT, "scenarios")
+    best = {}
+    for _ in range(2):  # interleaved, best of two
+        for n in (1, jobs):
+            t = timed([WMRSIM, "check", scenarios, "--jobs", str(n), "--out", os.path.join(out, f"j{n}")])
+            best[n] = t if n not in best else min(best[n], t, key=lambda x: x.wall)
+    records = [open(os.path.join(out, f"j{n}", "check.json")).read() for n in (1, jobs)]
+    logs_same = all(
+        open(os.path.join(out, "j1", d, "log.csv"), "rb").read() == open(os.path.join(out, f"j{jobs}", d, "log.csv"), "rb").read()
+        for d in os.listdir(os.path.join(out, "j1")) if os.path.isfile(os.path.join(out, "j1", d, "log.csv")))
+    speedup = best[1].wall / best[jobs].wall
+    verdict = "meets" if speedup >= 1.7 else "MISSES"
+    print(f"  --jobs 1 {best[1].wall:.2f} s, --jobs {jobs} {best[jobs].wall:.2f} s: {speedup:.2f}x "
+          f"(target >= 1.7 on 2 cores: {verdict}); check.json {'identical' if records[0] == records[1] else 'DIFFERS'}, "
+          f"logs {'byte-identical' if logs_same else 'DIFFER'}")
+
+
 SECTIONS = {"startup": startup, "rss": rss, "stepping": stepping, "frames": frames,
-            "sweep": sweep_scaling, "sweep1000": sweep_1000}
+            "sweep": sweep_scaling, "sweep1000": sweep_1000, "check": check_scaling}
 
 
 def main():

@@ -181,6 +181,65 @@ TEST_F(CheckCommand, ScenarioNamesNeverShareAnOutputFolder) {
             std::string::npos);
 }
 
+// A scenario named as a file the check writes at its root keeps apart from it: it ran,
+// then check failed writing its own report ("out/index.html: is a folder").
+TEST_F(CheckCommand, AScenarioNamedAsTheChecksOwnFilesGetsAFolderBeside) {
+  for (const char* name : {"index.html", "check.md", "check.json", "junit.xml"}) {
+    const auto path =
+        circle_scenario(std::string(name) + ".yaml", 1.0, "{rms_position_error_m: {max: 1.0}}");
+    std::string text = wmr::testing::slurp(path);
+    text.replace(0, text.find('\n'), std::string("name: ") + name);
+    std::ofstream(path) << text;
+  }
+  const auto r = wmrsim(
+      "check index.html.yaml check.md.yaml check.json.yaml junit.xml.yaml --out o --junit "
+      "o/junit.xml");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* file : {"index.html", "check.md", "check.json", "junit.xml"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "o" / file)) << file;
+    EXPECT_TRUE(
+        std::filesystem::is_regular_file(dir_ / "o" / (std::string(file) + "_2") / "log.csv"))
+        << file;
+  }
+}
+
+// Scenarios run each in a process of their own, --jobs at once: the lines, the logs and
+// check.json are the same for any --jobs (only wall times differ).
+TEST_F(CheckCommand, TheOutputsAreTheSameForAnyNumberOfJobs) {
+  circle_scenario("suite/a.yaml", 1.0, "{rms_position_error_m: {max: 1.0}}");
+  circle_scenario("suite/b.yaml", 2.0, "{rms_position_error_m: {max: 1e-9}}");  // misses
+  circle_scenario("suite/c.yaml", 0.5, "{rms_position_error_m: {max: 1.0}}");
+  std::ofstream(dir_ / "suite/d.yaml") << "name: d\nduraton: 1\n";  // bad input
+  const auto without_times = [](std::string text) {
+    std::string kept;
+    std::istringstream lines(text);
+    // Each scenario's line: verdict and name, then its wall time, then the rest.
+    for (std::string line; std::getline(lines, line);) {
+      const auto seconds = line.find(" s  ");
+      if (line.rfind("  ", 0) == 0 && seconds != std::string::npos) {
+        line = line.substr(0, 40) + line.substr(seconds + 4);
+      }
+      if (line.rfind("wmrsim check:", 0) == 0) line = line.substr(0, line.rfind(" in "));
+      if (line.rfind("wrote ", 0) == 0) line = "wrote (the report)";
+      kept += line + "\n";
+    }
+    return kept;
+  };
+  const auto one = wmrsim("check suite --out o1 --jobs 1");
+  const auto three = wmrsim("check suite --out o3 --jobs 3");
+  EXPECT_EQ(one.exit_code, 2) << one.out << one.err;  // bad input outranks the miss
+  EXPECT_EQ(three.exit_code, one.exit_code);
+  EXPECT_EQ(without_times(three.out), without_times(one.out)) << one.out;
+  EXPECT_EQ(three.err, one.err);
+  EXPECT_NE(one.out.find("4 scenarios: 2 passed, 1 failed, 0 diverged, 1 errors"),
+            std::string::npos)
+      << one.out;
+  for (const char* file : {"a/log.csv", "b/log.csv", "c/log.csv", "check.json"}) {
+    EXPECT_EQ(wmr::testing::slurp(dir_ / "o3" / file), wmr::testing::slurp(dir_ / "o1" / file))
+        << file;
+  }
+}
+
 TEST(ExpandScenarioInputs, KeepsFilesInOrderAndSortsFolders) {
   const auto files = expand_scenario_inputs({(kSource / "scenarios").string(), "x.yaml"});
   ASSERT_GE(files.size(), 3u);

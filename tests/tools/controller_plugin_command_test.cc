@@ -188,6 +188,49 @@ TEST_F(PluginCommand, AnUpdateThatThrowsIsAJunitErrorInCheckAndTheOthersStillRun
   EXPECT_EQ(c->FirstChildElement(), nullptr);
 }
 
+// A plugin that calls exit(0) or crashes in update() takes down its scenario's process
+// only: check reports that scenario as crashed (JUnit error, exit 4) and checks the rest.
+// It was exit 0 with nothing printed and no JUnit (exit), or the whole check dying of
+// signal 11 (crash), the other scenarios never run.
+TEST_F(PluginCommand, ACheckWhosePluginExitsOrCrashesReportsItAndChecksTheRest) {
+  fs::create_directories(dir_ / "suite");
+  plugin_scenario("suite/a_exits.yaml",
+                  plugin_block("../plugins/libthrowing_plugin.so", "{exit_code: 0}"));
+  plugin_scenario("suite/b_plugin.yaml",
+                  plugin_block("../plugins/libkanayama_plugin.so", "{kx: 1, ky: 1, ktheta: 2}"),
+                  "{rms_position_error_m: {max: 1.0}}");
+  plugin_scenario("suite/c_crashes.yaml",
+                  plugin_block("../plugins/libthrowing_plugin.so", "{signal: 11}"));
+  for (const char* jobs : {"1", "2"}) {
+    SCOPED_TRACE(jobs);
+    const auto r = wmrsim(std::string("check suite --junit o/junit.xml --out o --jobs ") + jobs);
+    EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+    const auto out = lines(r.out);
+    ASSERT_GE(out.size(), 4u) << r.out;
+    EXPECT_EQ(out[0].rfind("  ERROR    a_exits ", 0), 0u) << out[0];
+    // Code 0 as the plugin asked, or a sanitizer's own at exit: either way no result.
+    EXPECT_NE(out[0].find("crashed: the scenario's process exited with code "), std::string::npos)
+        << out[0];
+    EXPECT_EQ(out[1].rfind("  pass     b_plugin ", 0), 0u) << out[1];
+    EXPECT_EQ(out[2].rfind("  ERROR    c_crashes ", 0), 0u) << out[2];
+    EXPECT_NE(out[2].find("crashed: the scenario's process "), std::string::npos) << out[2];
+    EXPECT_NE(r.out.find("3 scenarios: 1 passed, 0 failed, 0 diverged, 2 errors"),
+              std::string::npos)
+        << r.out;
+
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.LoadFile((dir_ / "o/junit.xml").c_str()), tinyxml2::XML_SUCCESS);
+    const auto* suites = doc.FirstChildElement("testsuites");
+    EXPECT_EQ(suites->IntAttribute("tests"), 3);
+    EXPECT_EQ(suites->IntAttribute("errors"), 2);
+    const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+    ASSERT_NE(c->FirstChildElement("error"), nullptr);
+    EXPECT_STREQ(c->FirstChildElement("error")->Attribute("type"), "crashed");
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "o/index.html"));
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "o/b_plugin/log.csv"));
+  }
+}
+
 TEST_F(PluginCommand, SweepsSetItsParametersAndAThrowIsOneErrorRow) {
   plugin_scenario("base.yaml", plugin_block("plugins/libthrowing_plugin.so", "{fail_at: 3}"));
   std::ofstream(dir_ / "sweep.yaml")

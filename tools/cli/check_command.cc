@@ -12,12 +12,17 @@
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/message_text.h"
 #include "sim/io/output_folder.h"
 #include "sim/run/run_status.h"
 #include "sim/scenario/scenario_loader.h"
+#include "tools/cli/available_cpus.h"
+#include "tools/cli/check_result_wire.h"
+#include "tools/cli/command_guard.h"
 #include "tools/cli/junit_report.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
+#include "tools/cli/process_per_task.h"
 #include "tools/cli/run_output_folder.h"
 #include "tools/cli/run_report.h"
 #include "tools/cli/run_with_frames.h"
@@ -50,6 +55,7 @@ struct CheckOptions {
   std::string baseline;                      // empty: no comparison
   std::optional<double> fail_on_regression;  // [%]; unset: regressions are reported only
   double same_within{1.0};                   // [%]
+  int jobs{0};                               // scenarios at once; 0: one per CPU
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -59,10 +65,30 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // One output folder per scenario: its name, or for a name already given out the first
 // free "<name>_N" (N = 2, 3, ...), never a folder that another scenario (say one named
 // "x_2") already has.
-fs::path output_folder(const fs::path& root, const std::string& name, std::set<std::string>& used) {
+std::string output_folder(const std::string& name, std::set<std::string>& used) {
   std::string folder = name;
   for (int n = 2; !used.insert(folder).second; ++n) folder = name + "_" + std::to_string(n);
-  return root / folder;
+  return folder;
+}
+
+// Every scenario's output folder under the check's root, named before any runs (each runs
+// in a process of its own): from the names the files declare, in the order given, never
+// the name of a file the check itself writes there (a scenario named index.html gets
+// index.html_2). Empty for a file that declares no valid name: it will not load.
+std::vector<std::string> output_folders(const std::vector<fs::path>& files,
+                                        const CheckOptions& options) {
+  std::set<std::string> used{"index.html", "check.md", "check.json"};
+  if (!options.junit.empty() &&
+      fs::absolute(fs::path(options.junit)).lexically_normal().parent_path() ==
+          fs::absolute(fs::path(options.out) / "").lexically_normal().parent_path()) {
+    used.insert(fs::path(options.junit).filename().string());
+  }
+  std::vector<std::string> folders;
+  for (const fs::path& file : files) {
+    const std::optional<std::string> name = declared_scenario_name(file);
+    folders.push_back(name ? output_folder(*name, used) : std::string());
+  }
+  return folders;
 }
 
 std::string check_lines(const std::vector<ExpectationResult>& checks) {
@@ -109,10 +135,12 @@ void set_status(RunStatus status, JunitTestCase& test_case, ScenarioReport& scen
   test_case.type = status == RunStatus::kOk ? "" : to_string(status);
 }
 
-// Runs one scenario into `test_case` and `scenario_report` and returns its exit code.
-int check_one(const fs::path& file, const CheckOptions& options, const std::atomic<bool>* stop,
-              std::set<std::string>& used_names, JunitTestCase& test_case,
-              ScenarioReport& scenario_report) {
+// Runs one scenario into its output folder `folder` under the check's root.
+CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_name,
+                                const CheckOptions& options, const std::atomic<bool>* stop) {
+  CheckedScenarioResult result;
+  JunitTestCase& test_case = result.test_case;
+  ScenarioReport& scenario_report = result.report;
   const auto started = std::chrono::steady_clock::now();
   test_case.file = file.string();
   test_case.name = file.stem().string();
@@ -127,8 +155,9 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     const Scenario scenario = load_scenario(file, load_options);
     test_case.name = scenario.name;
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
-    const fs::path out = output_folder(options.out, scenario.name, used_names);
-    scenario_report.run.folder = out.filename().string();
+    if (folder_name.empty()) throw std::runtime_error(file.string() + " changed while checked");
+    const fs::path out = fs::path(options.out) / folder_name;
+    scenario_report.run.folder = folder_name;
     const RunOutputFolder folder(out);
     const RunOutcome outcome =
         execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video}, stop);
@@ -157,7 +186,7 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
         write_run_plots(out);
       } catch (const PlotError& e) {
         // The verdict stands; the missing plots are this tool's failure.
-        std::fprintf(stderr, "wmrsim: error: %s: %s\n", file.string().c_str(), e.what());
+        print_error(file.string() + ": " + e.what());
         code = worse_exit_code(code, kExitInternalError);
       }
     }
@@ -182,7 +211,31 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
   }
   scenario_report.run.name = test_case.name;
   scenario_report.message = test_case.message;
-  return code;
+  result.exit_code = code;
+  return result;
+}
+
+// The result of a scenario whose process ended without reporting one: a plugin that
+// crashed or called exit(), or a process killed from outside.
+CheckedScenarioResult crashed_result(const fs::path& file, const std::string& folder_name,
+                                     const TaskProcessResult& process) {
+  CheckedScenarioResult result;
+  JunitTestCase& test_case = result.test_case;
+  ScenarioReport& scenario_report = result.report;
+  const std::optional<std::string> name = declared_scenario_name(file);
+  test_case.file = file.string();
+  test_case.name = name ? *name : file.stem().string();
+  test_case.classname = "wmrsim";
+  test_case.time = process.wall_time;
+  set_status(RunStatus::kCrashed, test_case, scenario_report);
+  test_case.message = "crashed: the scenario's process " + process.ending;
+  test_case.details = test_case.message + "\n";
+  scenario_report.run.file = file.string();
+  scenario_report.run.folder = folder_name.empty() ? test_case.name : folder_name;
+  scenario_report.run.name = test_case.name;
+  scenario_report.message = test_case.message;
+  result.exit_code = exit_code_for(RunStatus::kCrashed);
+  return result;
 }
 
 const char* verdict_word(const JunitTestCase& c, RunStatus status) {
@@ -256,7 +309,7 @@ int check(const CheckOptions& options) {
     // Read before anything runs: --baseline may name the folder this check overwrites.
     if (!options.baseline.empty()) baseline = read_check_baseline(options.baseline);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    print_error(e.what());
     return kExitBadInput;
   }
 
@@ -270,13 +323,31 @@ int check(const CheckOptions& options) {
     report.baseline = settings;
   }
   int code = kExitOk;
-  std::set<std::string> used_names;
+  const std::vector<std::string> folders = output_folders(files, options);
+  bool interrupted = false;
+  std::size_t handed = 0;
   {
     StopOnSignal stop;
-    for (const fs::path& file : files) {
-      JunitTestCase test_case;
-      ScenarioReport scenario_report;
-      int one = check_one(file, options, stop.flag(), used_names, test_case, scenario_report);
+    const auto run_one = [&](std::size_t i) {
+      return encode_check_result(check_one(files[i], folders[i], options, stop.flag()));
+    };
+    const auto take_result = [&](std::size_t i, TaskProcessResult&& process) {
+      const fs::path& file = files[i];
+      std::fputs(process.err.c_str(), stderr);
+      std::fputs(process.out.c_str(), stdout);
+      CheckedScenarioResult result;
+      try {
+        result = process.reported ? decode_check_result(process.bytes)
+                                  : crashed_result(file, folders[i], process);
+      } catch (const std::runtime_error& e) {
+        TaskProcessResult garbled = process;
+        garbled.ending = std::string("reported a result that could not be read (") + e.what() + ")";
+        result = crashed_result(file, folders[i], garbled);
+      }
+      if (interrupted) return;  // as a check run in one process stops at the first
+      JunitTestCase& test_case = result.test_case;
+      ScenarioReport& scenario_report = result.report;
+      int one = result.exit_code;
       // Compared before its line is printed: a regressed scenario's line says so.
       if (report.baseline) {
         compare_scenario_with_baseline(scenario_report, baseline, *report.baseline);
@@ -287,15 +358,23 @@ int check(const CheckOptions& options) {
       const std::string detail =
           test_case.outcome == Outcome::kPassed ? file.string() : test_case.message;
       std::printf("  %-8s %-28s %7.2f s  %s\n", verdict_word(test_case, status),
-                  test_case.name.c_str(), test_case.time, detail.c_str());
+                  test_case.name.c_str(), test_case.time, message_line(detail).c_str());
       if (!scenario_report.ran && status != RunStatus::kInterrupted) {
-        std::fprintf(stderr, "wmrsim: error: %s\n", test_case.message.c_str());
+        print_error(test_case.message);
       }
       std::fflush(stdout);
       junit.test_cases.push_back(std::move(test_case));
       report.scenarios.push_back(std::move(scenario_report));
-      if (status == RunStatus::kInterrupted) break;
-    }
+      if (status == RunStatus::kInterrupted) interrupted = true;
+    };
+    const int jobs = options.jobs == 0 ? available_cpus() : options.jobs;
+    handed = run_each_in_own_process(files.size(), jobs, stop.flag(), run_one, take_result);
+    interrupted = interrupted || stop.flag()->load();
+  }
+  if (handed < files.size() && !interrupted) {
+    std::fprintf(stderr, "wmrsim: error: %zu of %zu scenarios could not be started\n",
+                 files.size() - handed, files.size());
+    code = worse_exit_code(code, kExitInternalError);
   }
   if (report.baseline) report.missing = std::move(baseline);
 
@@ -323,10 +402,10 @@ int check(const CheckOptions& options) {
     std::printf("wrote %s and %s\n", (fs::path(options.out) / "index.html").string().c_str(),
                 (fs::path(options.out) / "check.md").string().c_str());
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    print_error(e.what());
     code = worse_exit_code(code, kExitOutputFailed);
   } catch (const fs::filesystem_error& e) {
-    std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+    print_error(e.what());
     code = worse_exit_code(code, kExitOutputFailed);
   }
   if (!options.junit.empty()) {
@@ -334,7 +413,7 @@ int check(const CheckOptions& options) {
       create_output_folder(fs::absolute(fs::path(options.junit)).parent_path());
       write_file_atomically(options.junit, junit_xml(junit));
     } catch (const OutputError& e) {
-      std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+      print_error(e.what());
       code = worse_exit_code(code, kExitOutputFailed);
     }
   }
@@ -402,6 +481,10 @@ void add_check_command(CLI::App& app, int& exit_code) {
       ->type_name("PCT")
       ->check(CLI::Range(0.0, kMaxPercent))
       ->capture_default_str();
+  cmd->add_option("--jobs,-j", options->jobs,
+                  "Scenarios checked at once, each in a process of its own (default: the CPUs "
+                  "this process may use); the outputs are the same for any number")
+      ->check(CLI::PositiveNumber);
   cmd->final_callback([options, &exit_code] { exit_code = check(*options); });
 }
 

@@ -1,6 +1,5 @@
 #include "tools/cli/sweep_command.h"
 
-#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +23,7 @@
 #include "sim/run/simulation.h"
 #include "sim/scenario/sweep_loader.h"
 #include "sim/scenario/sweep_results.h"
+#include "tools/cli/available_cpus.h"
 #include "tools/cli/command_guard.h"
 #include "tools/cli/shard_selection.h"
 #include "tools/cli/stop_on_signal.h"
@@ -51,12 +51,6 @@ constexpr int kWorkerFailed = 1;       // diverged or error: a row was written (
 constexpr int kWorkerInterrupted = 2;  // stopped by a signal: no row, rerun to finish
 constexpr int kWorkerNoRow = 3;        // the row could not be written
 
-int available_cpus() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return 1;
-}
-
 /// Runs one scenario in a forked worker and writes its row; returns the worker's exit
 /// code. Never throws: a run that fails is a row with status "error".
 int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem::path& out,
@@ -77,14 +71,14 @@ int run_in_worker(const Sweep& sweep, const SweepRun& run, const std::filesystem
     status = outcome.result.status;
     metrics = outcome.metrics;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
-                 static_cast<unsigned long long>(run.index), e.what());
+    std::fputc('\n', stderr);
+    print_error("run " + std::to_string(run.index) + ": " + e.what());
   }
   try {
     write_run_row(out, run.index, results_row(run, metrics, status), manifest);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nwmrsim: error: run %llu: %s\n",
-                 static_cast<unsigned long long>(run.index), e.what());
+    std::fputc('\n', stderr);
+    print_error("run " + std::to_string(run.index) + ": " + e.what());
     return kWorkerNoRow;
   }
   return facts_of(status).junit != JunitKind::kError ? kWorkerOk : kWorkerFailed;
@@ -201,7 +195,7 @@ bool run_pending(const Sweep& sweep, const SweepManifest& manifest,
             manifest);
         progress.run_finished(true);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "wmrsim: error: %s\n", e.what());
+        print_error(e.what());
         any_no_row = true;
       }
     }
