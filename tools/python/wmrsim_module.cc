@@ -6,7 +6,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -90,15 +92,34 @@ struct PythonResult {
   }
 };
 
+/// Lets Python's signal handlers run while a run steps (the GIL is held throughout): a
+/// Ctrl-C stops the run as the command-line tool's does, and run() then raises Python's
+/// KeyboardInterrupt. It arrived only after the whole run.
+class PythonSignalCheck final : public RunObserver {
+ public:
+  void on_step(const StepRecord&) override {
+    // Every 256 steps: a check costs about a microsecond, a step more than that.
+    if (++steps_ % 256 != 0 || stop_.load()) return;
+    if (PyErr_CheckSignals() != 0) stop_ = true;  // the exception stays set for the caller
+  }
+  const std::atomic<bool>* flag() const { return &stop_; }
+
+ private:
+  std::uint64_t steps_{0};
+  std::atomic<bool> stop_{false};
+};
+
 PythonResult run_scenario(const Scenario& scenario, const py::object& controller,
                           const std::optional<std::filesystem::path>& out) {
   auto log = std::make_shared<LogRecorder>(scenario.log.rate);
-  RunObserver* observers[] = {log.get()};
+  PythonSignalCheck signals;
+  RunObserver* observers[] = {log.get(), &signals};
   std::unique_ptr<TrackingController> law;
   if (!controller.is_none()) law = std::make_unique<PythonController>(controller);
   PythonResult result;
-  result.outcome = execute_run(scenario, out.value_or(std::filesystem::path()), observers, nullptr,
-                               std::move(law));
+  result.outcome = execute_run(scenario, out.value_or(std::filesystem::path()), observers,
+                               signals.flag(), std::move(law));
+  if (signals.flag()->load()) throw py::error_already_set();  // KeyboardInterrupt, say
   result.log = log;
   return result;
 }
