@@ -83,12 +83,22 @@ void add_kanayama(ControllerRegistry& registry) {
 
 }  // namespace
 
-ParameterValues comparison_gains(const ControllerEntry& entry) {
+ParameterValues default_gains(const ControllerEntry& entry) {
   ParameterValues gains;
   for (const ParameterSchema& p : entry.gains) {
     if (p.default_value) gains.set(p.name, *p.default_value);
   }
-  for (const auto& [name, value] : entry.comparison_gains.entries()) gains.set(name, value);
+  for (const auto& [name, value] : entry.default_gains.entries()) gains.set(name, value);
+  return gains;
+}
+
+std::vector<ParameterSchema> gains_with_defaults(const ControllerEntry& entry) {
+  std::vector<ParameterSchema> gains = entry.gains;
+  for (ParameterSchema& p : gains) {
+    if (!p.default_value && entry.default_gains.has(p.name)) {
+      p.default_value = entry.default_gains.number(p.name);
+    }
+  }
   return gains;
 }
 

@@ -121,9 +121,13 @@ void read_controller(const YAML::Node& node, const std::string& path,
       parameters.finish();
     }
   } else {
-    YamlMap gains(map.required("gains"), map.path_of("gains"), file);
+    // Every gain left out (or the whole map) takes the law's default: a first scenario
+    // needs only `type` and `period`.
+    const std::optional<YAML::Node> gains_node = map.optional("gains");
+    YamlMap gains(gains_node ? *gains_node : YAML::Node(YAML::NodeType::Map), map.path_of("gains"),
+                  file);
     PathParameters values;  // a law declares numbers only: its gains are the numbers read
-    read_parameters(gains, registry.entries()[type].gains, values);
+    read_parameters(gains, gains_with_defaults(registry.entries()[type]), values);
     c.gains = values;
     gains.finish();
   }
@@ -203,8 +207,10 @@ SectionDoc controller_section_doc() {
                   "a registered law, or plugin"},
            KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",
                   "control period h (paper: 0.1)"},
-           section_key("gains", "controller.gains", "a registered law's gains (below, per law)",
-                       "map", "required unless plugin"),
+           section_key("gains", "controller.gains",
+                       "a registered law's gains (below, per law); each one left out takes its "
+                       "default",
+                       "map", "the law's defaults"),
            KeyDoc{"library", "string", "", "required for plugin", "",
                   "type plugin: the shared library built with WMRSIM_CONTROLLER_PLUGIN, "
                   "relative to the scenario file"},

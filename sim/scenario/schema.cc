@@ -45,7 +45,7 @@ std::vector<SectionDoc> scenario_schema() {
   sections.push_back(controller_section_doc());
   for (const ControllerEntry& c : controller_registry().entries()) {
     SectionDoc s{"controller.gains", c.name, c.doc, {}};
-    for (const ParameterSchema& p : c.gains) s.keys.push_back(parameter_doc(p));
+    for (const ParameterSchema& p : gains_with_defaults(c)) s.keys.push_back(parameter_doc(p));
     sections.push_back(s);
   }
   sections.push_back(controller_parameters_section_doc());

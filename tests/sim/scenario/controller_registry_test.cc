@@ -119,7 +119,7 @@ TEST(ControllerRegistry, NamesAreUniqueAndListedInRegistrationOrder) {
 }
 
 TEST(ControllerRegistry, ComparisonGainsFillTheDeclaredDefaults) {
-  const ParameterValues gains = comparison_gains(*controller_registry().find("improved_smc"));
+  const ParameterValues gains = default_gains(*controller_registry().find("improved_smc"));
   EXPECT_DOUBLE_EQ(gains.number("c"), 1.0);
   EXPECT_DOUBLE_EQ(gains.number("lookahead"), 0.0);
   EXPECT_DOUBLE_EQ(gains.number("denominator_min"), 1e-3);

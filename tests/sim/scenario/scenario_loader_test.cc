@@ -119,9 +119,30 @@ TEST_F(ScenarioLoader, UnknownKey) {
 TEST_F(ScenarioLoader, MissingKey) {
   EXPECT_EQ(error_of(with_line(4, "seed: 3")),
             "s.yaml:1:1: duration: missing required key (got a document without it)");
-  EXPECT_EQ(error_of(with_line(12, "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0}")),
-            "s.yaml:12:10: controller.gains.h2: missing required key (got controller.gains "
-            "without it)");
+}
+
+// A gain left out, or the whole gains map, takes the law's registered default (the
+// paper's choice for improved_smc, every gain 1, section 3.2); each one written is read.
+TEST_F(ScenarioLoader, GainsLeftOutTakeTheLawsDefaults) {
+  const Scenario some = parse_scenario(
+      with_line(12, "  gains: {c: 0.5, k: 2.0, eps1: 1.0, eps2: 1.0, h1: 1.0}"), file_);
+  EXPECT_EQ(some.controller.gains.number("c"), 0.5);
+  EXPECT_EQ(some.controller.gains.number("k"), 2.0);
+  EXPECT_EQ(some.controller.gains.number("h2"), 1.0);
+  auto lines = base_lines();
+  lines.pop_back();  // no gains: at all
+  const Scenario none = parse_scenario(text(lines), file_);
+  for (const char* gain : {"c", "k", "eps1", "eps2", "h1", "h2"}) {
+    EXPECT_EQ(none.controller.gains.number(gain), 1.0) << gain;
+  }
+  EXPECT_EQ(none.controller.gains.number("lookahead"), 0.0);
+  lines[9] = "  type: kanayama";  // critically damped: ktheta = 2 sqrt(ky)
+  const Scenario kanayama = parse_scenario(text(lines), file_);
+  EXPECT_EQ(kanayama.controller.gains.number("kx"), 1.0);
+  EXPECT_EQ(kanayama.controller.gains.number("ky"), 1.0);
+  EXPECT_EQ(kanayama.controller.gains.number("ktheta"), 2.0);
+  EXPECT_EQ(error_of(with_line(12, "  gains: {c: -1}")),
+            "s.yaml:12:14: controller.gains.c: must be >= 0 (got -1)");
 }
 
 TEST_F(ScenarioLoader, DuplicateKey) {

@@ -9,4 +9,4 @@ initial_pose: [0.0, -0.5, 0.0]
 controller:
   type: improved_smc
   period: 0.1
-  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0}
+  gains: {c: 1.0, k: 1.0, epsilon1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}
