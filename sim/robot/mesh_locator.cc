@@ -89,6 +89,7 @@ MeshLocator::MeshLocator(std::vector<fs::path> extra_roots, const fs::path& urdf
   for (int level = 0; !ec && level < kMaxCrawlDepth && up.has_relative_path(); ++level) {
     if (is_file(up / "package.xml")) {
       allow(up);
+      own_package_ = {package_name(up), up};
       break;
     }
     up = up.parent_path();
@@ -205,6 +206,9 @@ std::optional<fs::path> MeshLocator::find_package(const std::string& name) {
       }
     }
   }
+  // A description package names its own meshes package://NAME/...: with no root that
+  // has NAME they resolve where the URDF lies, as a workspace holding it would.
+  if (!result && !name.empty() && name == own_package_.first) result = own_package_.second;
   packages_.emplace(name, result);
   return result;
 }

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wmr {
@@ -17,7 +18,10 @@ namespace wmr {
 ///   $AMENT_PREFIX_PATH's share/NAME as ament installs them), depth first in name order;
 ///   a folder holding a package.xml is a package and is not descended further; folders
 ///   holding CATKIN_IGNORE, COLCON_IGNORE or AMENT_IGNORE, and hidden folders, are
-///   skipped. The first root that has the package wins.
+///   skipped. The first root that has the package wins. When none has it (nor an ament
+///   prefix), the package that holds the URDF (the nearest folder above it with a package.xml) is
+///   NAME when its package.xml says so: a description package finds its own meshes with no root
+///   set.
 /// - `file:///abs/path`: that path;
 /// - anything else: a path, relative to the URDF's folder unless absolute.
 /// Other schemes (http://, model://) are not resolved.
@@ -68,6 +72,8 @@ class MeshLocator {
   std::vector<std::filesystem::path> allowed_folders_;  // canonical; see refusal()
   std::vector<std::filesystem::path> roots_;
   std::vector<std::filesystem::path> ament_prefixes_;
+  // The package holding the URDF: (its package.xml's name, its folder); ("", "") if none.
+  std::pair<std::string, std::filesystem::path> own_package_;
   std::map<std::string, std::optional<std::filesystem::path>> packages_;
   std::optional<std::map<std::string, std::filesystem::path>> crawled_;  // name -> folder
   bool crawl_cut_short_{false};  // kMaxCrawlFolders reached before every root was searched

@@ -265,7 +265,8 @@ TEST_F(MeshLocatorTest, TheCrawlStopsAfterItsFolderBudgetInAllRootsTogether) {
   const fs::path loops = scratch() / "loops";
   fs::create_directories(loops);
   for (int i = 0; i < 10; ++i) fs::create_directory_symlink(".", loops / ("l" + std::to_string(i)));
-  MeshLocator locator({loops, kWorkspace}, kUrdf);
+  // A URDF outside the package, which would otherwise resolve it as its own.
+  MeshLocator locator({loops, kWorkspace}, loops.parent_path() / "robot.urdf");
   const MeshLocator::Result result = locator.locate("package://wmr_test_description/x.stl");
   EXPECT_FALSE(result.file);
   EXPECT_EQ(result.why_not, "no package 'wmr_test_description' under the package roots (" +
@@ -281,6 +282,59 @@ TEST_F(MeshLocatorTest, AnOversizedPackageXmlIsNotRead) {
   EXPECT_EQ(package_name(root / "big"), "");
   write_package(root / "small", "wmr_small_description");
   EXPECT_EQ(package_name(root / "small"), "wmr_small_description");
+}
+
+TEST_F(MeshLocatorTest, TheUrdfsOwnPackageResolvesWithNoRootSet) {
+  // mesh_robot.urdf lies in wmr_test_description/urdf; its package.xml, one folder up, says
+  // wmr_test_description. No extra root, no ROS_PACKAGE_PATH (the fixture unset it).
+  MeshLocator locator({}, kUrdf);
+  ASSERT_TRUE(locator.roots().empty());
+  const MeshLocator::Result mesh =
+      locator.locate("package://wmr_test_description/meshes/wheel_octagon.stl");
+  ASSERT_TRUE(mesh.file) << mesh.why_not;
+  EXPECT_EQ(*mesh.file, fs::canonical(kTestPackage) / "meshes/wheel_octagon.stl");
+  EXPECT_EQ(locator.refusal(*mesh.file), std::nullopt);
+  // xacro's $(find NAME) goes through the same lookup.
+  const MeshLocator::Result package = locator.locate_package("wmr_test_description");
+  ASSERT_TRUE(package.file) << package.why_not;
+  EXPECT_EQ(*package.file, fs::canonical(kTestPackage));
+  // Only its own name: another package still needs a root.
+  EXPECT_EQ(locator.locate("package://wmr_absent_description/meshes/base.stl").why_not,
+            "no package 'wmr_absent_description' under the package roots (none: set "
+            "ROS_PACKAGE_PATH or package_paths)");
+}
+
+TEST_F(MeshLocatorTest, ARootThatHoldsThePackageStillWinsOverTheUrdfsOwn) {
+  MeshLocator locator({kOverlay}, kUrdf);
+  EXPECT_EQ(locator.locate("package://wmr_test_description/meshes/box_ascii.stl").file,
+            kForkPackage / "meshes/box_ascii.stl");
+}
+
+TEST_F(MeshLocatorTest, TheUrdfsOwnPackageKeepsTheContainmentRules) {
+  // A package whose mesh links to a file outside it: resolved, then refused as before.
+  const fs::path root = scratch();
+  const fs::path package = root / "wmr_own_description";
+  write_package(package, "wmr_own_description");
+  fs::create_directories(package / "urdf");
+  fs::create_directories(package / "meshes");
+  std::ofstream(root / "secret.stl") << "solid s\nendsolid s\n";
+  fs::create_symlink(root / "secret.stl", package / "meshes" / "link.stl");
+  MeshLocator locator({}, package / "urdf" / "robot.urdf");
+  const MeshLocator::Result escaped =
+      locator.locate("package://wmr_own_description/meshes/link.stl");
+  ASSERT_TRUE(escaped.file) << escaped.why_not;
+  const std::optional<std::string> refused = locator.refusal(*escaped.file);
+  ASSERT_TRUE(refused);
+  EXPECT_NE(refused->find("outside the robot's folder, its package and the package roots"),
+            std::string::npos)
+      << *refused;
+  // A package.xml without a <name> gives no package.
+  const fs::path nameless = root / "nameless";
+  fs::create_directories(nameless / "urdf");
+  std::ofstream(nameless / "package.xml") << "<package format=\"3\"></package>\n";
+  MeshLocator unnamed({}, nameless / "urdf" / "robot.urdf");
+  EXPECT_FALSE(unnamed.locate_package("").file);
+  EXPECT_FALSE(unnamed.locate("package://nameless/meshes/a.stl").file);
 }
 
 TEST_F(MeshLocatorTest, APackageUriWithoutAPathIsRefused) {

@@ -4,10 +4,13 @@
 // the xacro file and line.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/io/input_error.h"
 #include "sim/robot/robot_model.h"
@@ -67,6 +70,22 @@ TEST(XacroRobot, TheExpandedRobotEqualsTheHandWrittenUrdf) {
             (std::vector<fs::path>{kUrdfFolder / "wheel.xacro", kUrdfFolder / "inertia.xacro",
                                    kPackageRoot / "wmr_xacro_description/config/dimensions.yaml"}));
   EXPECT_TRUE(urdf.xacro_files.empty());
+}
+
+TEST(XacroRobot, FindOfTheFilesOwnPackageNeedsNoPackageRoot) {
+  // $(find wmr_xacro_description) in the package's own files: the package.xml above the
+  // xacro names it, so no package_paths and no ROS_PACKAGE_PATH are needed.
+  std::vector<std::pair<std::string, std::string>> saved;
+  for (const char* name : {"ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH"}) {
+    if (const char* value = std::getenv(name)) saved.emplace_back(name, value);
+    ::unsetenv(name);
+  }
+  const RobotModel own = load_robot_model(kUrdfFolder / "diffbot.urdf.xacro", RobotLoadOptions{});
+  for (const auto& [name, value] : saved) ::setenv(name.c_str(), value.c_str(), 1);
+  EXPECT_NEAR(own.total_mass, 11.2, 1e-12);  // dimensions.yaml was found and read
+  ASSERT_EQ(own.xacro_files.size(), 3u);
+  EXPECT_EQ(own.xacro_files.back(),
+            fs::canonical(kPackageRoot / "wmr_xacro_description/config/dimensions.yaml"));
 }
 
 TEST(XacroRobot, ArgsChangeTheRobot) {
@@ -139,7 +158,7 @@ TEST_F(XacroRobotErrors, ACheckAfterExpansionNamesTheXacroLine) {
                               "  <xacro:wheel side=\"left\" r=\"0.1\"/>\n"
                               "  <xacro:wheel side=\"right\" r=\"${-0.1}\"/>\n"
                               "</robot>\n");
-  EXPECT_EQ(error_of(file), file.string() + ":4: <cylinder radius>: must be > 0 (got '-0.1')");
+  EXPECT_EQ(error_of(file), file.string() + ":4: <cylinder radius>: must be >= 0 (got '-0.1')");
 }
 
 TEST_F(XacroRobotErrors, AnExpressionErrorInTheRobotFileNamesItsLine) {
