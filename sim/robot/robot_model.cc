@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -137,6 +138,34 @@ void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& 
                        readable_text(joint->limits->lower) + " to " +
                        readable_text(joint->limits->upper) +
                        "); declare the joint continuous, or fixed");
+    }
+  }
+}
+
+/// Drops every zero-size box, cylinder or sphere from the parsed model (urdfdom keeps a
+/// link's <visual>s and <collision>s in file order) and says so in `warnings`: the
+/// renderer and the collider builder then never see it.
+void drop_degenerate_geometry(const UrdfDocument& document, urdf::ModelInterface& model,
+                              std::vector<std::string>& warnings) {
+  const std::vector<DegenerateGeometry>& found = document.degenerate_geometry();
+  for (const DegenerateGeometry& geometry : found) {
+    warnings.push_back(document.at_line(geometry.line) + "link '" + geometry.link + "': <" +
+                       (geometry.collision ? "collision" : "visual") + "> " + geometry.element +
+                       ": zero size, skipped (it draws and collides nothing)");
+  }
+  // Last first, so that each index still names its element.
+  for (auto it = found.rbegin(); it != found.rend(); ++it) {
+    const urdf::LinkSharedPtr link = model.links_.at(it->link);
+    const std::size_t count =
+        it->collision ? link->collision_array.size() : link->visual_array.size();
+    if (it->index >= count) throw std::logic_error("urdfdom dropped a <visual> or <collision>");
+    if (it->collision) {
+      link->collision_array.erase(link->collision_array.begin() +
+                                  static_cast<std::ptrdiff_t>(it->index));
+      link->collision = link->collision_array.empty() ? nullptr : link->collision_array.front();
+    } else {
+      link->visual_array.erase(link->visual_array.begin() + static_cast<std::ptrdiff_t>(it->index));
+      link->visual = link->visual_array.empty() ? nullptr : link->visual_array.front();
     }
   }
 }
@@ -410,6 +439,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
   check_joint_tags(document, *parsed);
 
   RobotModel model;
+  drop_degenerate_geometry(document, *parsed, model.warnings);
   model.name = parsed->getName();
   model.source = urdf_file;
   if (expansion) model.xacro_files = expansion->files_read;

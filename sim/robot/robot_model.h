@@ -91,7 +91,10 @@ struct RobotModel {
                                            // skid casters drawn as a box, cylinder or sphere
   std::map<std::string, double> joint_effort_limit;    // drive joint -> <limit effort> [N m]
   std::map<std::string, double> joint_velocity_limit;  // drive joint -> <limit velocity> [rad/s]
-  std::shared_ptr<const urdf::ModelInterface> urdf;    // the whole parsed model
+  std::shared_ptr<const urdf::ModelInterface> urdf;    // the whole parsed model, without the
+                                                       // zero-size geometry `warnings` name
+  std::vector<std::string> warnings;  // what the load let pass but a user should know, one
+                                      // line each ("FILE:LINE: link 'L': ..."), file order
 
   /// A <mesh filename> of `link`'s collisions or visuals, as resolved (and for a
   /// collision, read). REQUIRES: it is in `meshes`.
@@ -112,6 +115,9 @@ struct RobotModel {
 /// origin lies right of the axle centre); drive wheels of different radii or axes not
 /// along the robot's y axis; a link with invalid inertia; a body (a link and the links
 /// fixed to it) without mass; a mesh that cannot be resolved or read.
+/// A <visual> or <collision> whose box, cylinder or sphere has a zero size is dropped from
+/// `urdf` (it draws and collides nothing) and named in `warnings`; a negative size is an
+/// error.
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const RobotLoadOptions& options);
 

@@ -39,29 +39,29 @@ std::string joint_link(const std::string& where, const tinyxml2::XMLElement& joi
   return element->Attribute("link");
 }
 
-/// What a numeric attribute must hold: `count` numbers, finite, and with `positive`
-/// each > 0 (a size) or with `non_zero` each != 0 (a scale).
+/// What a numeric attribute must hold: `count` numbers, finite, and with `non_negative`
+/// each >= 0 (a size, a damping) or with `non_zero` each != 0 (a scale).
 struct NumberRule {
   const char* element;
   const char* attribute;
   int count;
-  bool positive;
+  bool non_negative;
   bool non_zero;
 };
 
 // The numbers urdfdom reads (it takes "abc" as 0 and "nan" as NaN without a word).
 constexpr NumberRule kNumberRules[] = {
-    {"origin", "xyz", 3, false, false},        {"origin", "rpy", 3, false, false},
-    {"axis", "xyz", 3, false, false},          {"mass", "value", 1, false, false},
-    {"inertia", "ixx", 1, false, false},       {"inertia", "ixy", 1, false, false},
-    {"inertia", "ixz", 1, false, false},       {"inertia", "iyy", 1, false, false},
-    {"inertia", "iyz", 1, false, false},       {"inertia", "izz", 1, false, false},
-    {"box", "size", 3, true, false},           {"cylinder", "radius", 1, true, false},
-    {"cylinder", "length", 1, true, false},    {"sphere", "radius", 1, true, false},
-    {"mesh", "scale", 3, false, true},         {"limit", "lower", 1, false, false},
-    {"limit", "upper", 1, false, false},       {"limit", "effort", 1, false, false},
-    {"limit", "velocity", 1, false, false},    {"dynamics", "damping", 1, false, false},
-    {"dynamics", "friction", 1, false, false},
+    {"origin", "xyz", 3, false, false},       {"origin", "rpy", 3, false, false},
+    {"axis", "xyz", 3, false, false},         {"mass", "value", 1, false, false},
+    {"inertia", "ixx", 1, false, false},      {"inertia", "ixy", 1, false, false},
+    {"inertia", "ixz", 1, false, false},      {"inertia", "iyy", 1, false, false},
+    {"inertia", "iyz", 1, false, false},      {"inertia", "izz", 1, false, false},
+    {"box", "size", 3, true, false},          {"cylinder", "radius", 1, true, false},
+    {"cylinder", "length", 1, true, false},   {"sphere", "radius", 1, true, false},
+    {"mesh", "scale", 3, false, true},        {"limit", "lower", 1, false, false},
+    {"limit", "upper", 1, false, false},      {"limit", "effort", 1, false, false},
+    {"limit", "velocity", 1, false, false},   {"dynamics", "damping", 1, true, false},
+    {"dynamics", "friction", 1, true, false},
 };
 
 /// The numbers of `text` separated by blanks, or nothing when one is not a number.
@@ -114,6 +114,7 @@ UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& 
   check_numbers(*root);
   check_joint_tree();
   read_meshes();
+  read_degenerate_geometry();
   read_gazebo_friction();
 }
 
@@ -178,7 +179,7 @@ void UrdfDocument::check_numbers(const tinyxml2::XMLElement& root) const {
       }
       for (const double v : *values) {
         if (!std::isfinite(v)) throw bad("expected finite numbers");
-        if (rule.positive && !(v > 0.0)) throw bad("must be > 0");
+        if (rule.non_negative && !(v >= 0.0)) throw bad("must be >= 0");
         if (rule.non_zero && v == 0.0) throw bad("must not be 0");
       }
     }
@@ -250,6 +251,46 @@ void UrdfDocument::read_meshes() {
         }
         meshes_.push_back({link_name ? link_name : "", mesh->GetLineNum(), uri,
                            std::strcmp(kind, "collision") == 0});
+      }
+    }
+  }
+}
+
+void UrdfDocument::read_degenerate_geometry() {
+  // The sizes were checked finite and >= 0 (check_numbers); a zero one has no volume.
+  const auto zero_size = [](const tinyxml2::XMLElement& shape) {
+    for (const char* attribute : {"size", "radius", "length"}) {
+      const char* text = shape.Attribute(attribute);
+      const std::optional<std::vector<double>> values =
+          text ? numbers_of(text) : std::optional<std::vector<double>>();
+      if (!values) continue;
+      for (const double v : *values) {
+        if (v == 0.0) return true;
+      }
+    }
+    return false;
+  };
+  const tinyxml2::XMLElement* robot = document_.RootElement();
+  for (const auto* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const char* link_name = link->Attribute("name");
+    for (const char* kind : {"visual", "collision"}) {
+      std::size_t index = 0;
+      for (const auto* part = link->FirstChildElement(kind); part != nullptr;
+           part = part->NextSiblingElement(kind), ++index) {
+        const auto* geometry = part->FirstChildElement("geometry");
+        const auto* shape = geometry ? geometry->FirstChildElement() : nullptr;
+        if (shape == nullptr) continue;
+        const std::string type = shape->Name();
+        if (type != "box" && type != "cylinder" && type != "sphere") continue;
+        if (!zero_size(*shape)) continue;
+        std::string element = "<" + type;
+        for (const tinyxml2::XMLAttribute* a = shape->FirstAttribute(); a != nullptr;
+             a = a->Next()) {
+          element += std::string(" ") + a->Name() + "=\"" + a->Value() + "\"";
+        }
+        degenerate_.push_back({link_name ? link_name : "", shape->GetLineNum(),
+                               std::strcmp(kind, "collision") == 0, index, element + ">"});
       }
     }
   }

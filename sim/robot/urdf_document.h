@@ -25,6 +25,17 @@ struct GazeboFriction {
   int line{0};      // of the <gazebo> element
 };
 
+/// A <visual> or <collision> whose box, cylinder or sphere has a zero size (`<box size="0 0
+/// 0">`, a cylinder of zero radius or length, a sphere of zero radius). RViz and Gazebo
+/// accept one; it draws and collides nothing, so the model drops it with a warning.
+struct DegenerateGeometry {
+  std::string link;       // the link it belongs to
+  int line{0};            // of the <box>, <cylinder> or <sphere> element
+  bool collision{false};  // a <collision> (else a <visual>)
+  std::size_t index{0};   // among the link's <collision>s (or <visual>s), in file order
+  std::string element;    // as written, e.g. <box size="0 0 0">
+};
+
 /// The most links (and the most joints) a URDF may have: a wheeled robot has a few
 /// dozen; a bound keeps every walk over the model (and Bullet's) short.
 inline constexpr std::size_t kMaxUrdfLinks = 1000;
@@ -39,8 +50,8 @@ class UrdfDocument {
   /// in an attribute or text: in a plain URDF xacro that was never expanded, in an
   /// expansion an unsupported form), at most kMaxUrdfLinks
   /// links and joints, numbers urdfdom would misread (every origin, axis, mass, inertia,
-  /// geometry size, mesh scale, limit and dynamics attribute finite; sizes > 0, scales
-  /// != 0), joints that form a tree
+  /// geometry size, mesh scale, limit and dynamics attribute finite; sizes >= 0, scales
+  /// != 0, damping and friction >= 0), joints that form a tree
   /// (each link the child of at most one joint, no self-joint, no cycle), and numeric
   /// Gazebo mu1/mu2.
   /// `line_origins`, when `xml` is a xacro expansion (XacroExpansion::line_origins):
@@ -55,12 +66,15 @@ class UrdfDocument {
 
   const std::vector<MeshElement>& meshes() const { return meshes_; }
   const std::map<std::string, GazeboFriction>& gazebo_friction() const { return friction_; }
+  /// Every zero-size box, cylinder or sphere, in file order.
+  const std::vector<DegenerateGeometry>& degenerate_geometry() const { return degenerate_; }
 
  private:
   void check_no_xacro(const tinyxml2::XMLElement& element) const;
   void check_numbers(const tinyxml2::XMLElement& root) const;
   void check_joint_tree() const;
   void read_meshes();
+  void read_degenerate_geometry();
   void read_gazebo_friction();
 
   std::filesystem::path file_;
@@ -69,6 +83,7 @@ class UrdfDocument {
   std::map<std::string, int> lines_;  // "tag:name" -> line
   std::vector<MeshElement> meshes_;
   std::map<std::string, GazeboFriction> friction_;
+  std::vector<DegenerateGeometry> degenerate_;
 };
 
 }  // namespace wmr

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <regex>
 
 #include "render/render_error.h"
@@ -81,6 +83,24 @@ TEST_F(RobotVisualsTest, MissingTextureNamesTheUrdfLinkMeshAndTexture) {
                    "texture image \\(No such file or directory\\)")))
         << e.what();
   }
+}
+
+TEST_F(RobotVisualsTest, ZeroSizeGeometryIsNotDrawn) {
+  // zero_size_geometry.urdf: an empty box on base_footprint, a zero cylinder before the
+  // laser's real one (r = 0.03, h = 0.04). Every part drawn has volume; the laser is one.
+  const std::filesystem::path package =
+      std::filesystem::path(WMRSIM_SOURCE_DIR) / "tests/data/robots/ws/src/wmr_test_description";
+  const RobotModel model = load_robot_model(package / "urdf/zero_size_geometry.urdf", {});
+  ASSERT_EQ(model.warnings.size(), 3u);
+  const RobotVisuals visuals(model);
+  ASSERT_FALSE(visuals.parts().empty());
+  int laser_sized = 0;
+  for (const VisualPart& part : visuals.parts()) {
+    const Eigen::Vector3d size = link_frame_bounds(part).sizes();
+    EXPECT_GT(size.minCoeff(), 0.01) << "part on link " << part.link;
+    if (std::abs(size.z() - 0.04) < 1e-6 && std::abs(size.x() - 0.06) < 1e-3) ++laser_sized;
+  }
+  EXPECT_EQ(laser_sized, 1);
 }
 
 TEST_F(RobotVisualsTest, RestBoundsOfThePaperRobotSpanItsChassisAndWheels) {

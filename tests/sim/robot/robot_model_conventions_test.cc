@@ -1,6 +1,7 @@
 // Tests what load_robot_model makes of URDFs written the way ROS description packages
 // publish them (tests/data/robots): the numbers a user reads off the file, and the one-line
 // message each common mistake gets.
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -199,6 +201,73 @@ TEST_F(RobotModelConventions, PackageMeshesResolveThroughRosPackagePathWithoutPa
   ::setenv("ROS_PACKAGE_PATH", kWorkspace.string().c_str(), 1);
   const RobotModel model = load_robot_model(urdf("mesh_robot.urdf"), RobotLoadOptions{});
   EXPECT_EQ(model.meshes.front().file, kPackage / "meshes/box_binary.stl");
+}
+
+TEST_F(RobotModelConventions, PackageMeshesOfTheUrdfsOwnPackageResolveWithNoSetting) {
+  // mesh_robot.urdf lies in wmr_test_description (its package.xml one folder up): neither
+  // package_paths nor ROS_PACKAGE_PATH is needed for its own package:// meshes.
+  const RobotModel model = load_robot_model(urdf("mesh_robot.urdf"), RobotLoadOptions{});
+  ASSERT_EQ(model.meshes.size(), 7u);
+  for (const RobotMesh& mesh : model.meshes) {
+    EXPECT_EQ(mesh.file.parent_path(), fs::canonical(kPackage / "meshes")) << mesh.uri;
+  }
+  // Read as through a root: the same wheel radius (the octagon's farthest point).
+  EXPECT_EQ(model.wheel_radius, load("mesh_robot.urdf").wheel_radius);
+}
+
+TEST_F(RobotModelConventions, ZeroSizeGeometryIsSkippedWithAWarningNamingFileLinkAndLine) {
+  // RViz and Gazebo accept such placeholders; they draw and collide nothing.
+  const std::string name = "zero_size_geometry.urdf";
+  const RobotModel model = load(name);
+  const std::string skipped = ": zero size, skipped (it draws and collides nothing)";
+  EXPECT_EQ(model.warnings,
+            (std::vector<std::string>{
+                at(name, "<box size=\"0 0 0\"/>") +
+                    "link 'base_footprint': <visual> <box size=\"0 0 0\">" + skipped,
+                at(name, "<cylinder radius=\"0\" length=\"0\"/>") +
+                    "link 'laser_link': <visual> <cylinder radius=\"0\" length=\"0\">" + skipped,
+                at(name, "<sphere radius=\"0\"/>") +
+                    "link 'imu_link': <collision> <sphere radius=\"0\">" + skipped}));
+  // Gone from the parsed model that the renderer and the collider builder read; the
+  // laser's second, real visual stays.
+  EXPECT_TRUE(model.urdf->getLink("base_footprint")->visual_array.empty());
+  EXPECT_EQ(model.urdf->getLink("base_footprint")->visual, nullptr);
+  const auto& laser = model.urdf->getLink("laser_link")->visual_array;
+  ASSERT_EQ(laser.size(), 1u);
+  EXPECT_EQ(static_cast<const urdf::Cylinder&>(*laser.front()->geometry).radius, 0.03);
+  EXPECT_TRUE(model.urdf->getLink("imu_link")->collision_array.empty());
+
+  // The base's first friction group (mu 1: base_link and imu_link) holds the chassis box
+  // alone; the caster (mu 0, a fixed caster) is the second group.
+  GroundWorld world(PhysicsConfig{});
+  const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
+                            MultibodyBuildOptions{}, world.world());
+  const auto* compound =
+      static_cast<const btCompoundShape*>(built.body().getBaseCollider()->getCollisionShape());
+  ASSERT_EQ(compound->getNumChildShapes(), 1);
+  EXPECT_EQ(compound->getChildShape(0)->getShapeType(), BOX_SHAPE_PROXYTYPE);
+  EXPECT_NEAR(built.total_mass(), 2.46, 1e-12);  // the IMU's mass stays: 2 + 0.01 + 0.4 + 0.05
+}
+
+TEST_F(RobotModelConventions, ANegativeOrNonFiniteSizeIsStillBadInput) {
+  const fs::path folder = fs::path(::testing::TempDir()) / "zero_size";
+  fs::create_directories(folder);
+  std::ifstream in(urdf("zero_size_geometry.urdf"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(), to);
+    const fs::path file = folder / "robot.urdf";
+    std::ofstream(file) << changed;
+    return file;
+  };
+  const int line = line_of(urdf("zero_size_geometry.urdf"), "<sphere radius=\"0\"/>");
+  const fs::path negative = with("<sphere radius=\"0\"/>", "<sphere radius=\"-0.01\"/>");
+  EXPECT_EQ(error_of(negative), negative.string() + ":" + std::to_string(line) +
+                                    ": <sphere radius>: must be >= 0 (got '-0.01')");
+  const fs::path infinite = with("<sphere radius=\"0\"/>", "<sphere radius=\"inf\"/>");
+  EXPECT_EQ(error_of(infinite), infinite.string() + ":" + std::to_string(line) +
+                                    ": <sphere radius>: expected finite numbers (got 'inf')");
 }
 
 TEST_F(RobotModelConventions, SkidSteerHasFourDriveWheelsAndTheTrackOfTheSidesMeans) {

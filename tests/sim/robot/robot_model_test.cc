@@ -277,7 +277,7 @@ TEST_F(BadRobot, ImpossibleGeometryIsRefusedAtItsLine) {
   };
   const auto negative = replaced("negative_radius.urdf", "radius=\"0.1\"", "radius=\"-0.1\"");
   EXPECT_EQ(error_of(negative),
-            negative.string() + ":2: <cylinder radius>: must be > 0 (got '-0.1')");
+            negative.string() + ":2: <cylinder radius>: must be >= 0 (got '-0.1')");
   const auto nan = replaced("nan_length.urdf", "length=\"0.02\"", "length=\"nan\"");
   EXPECT_EQ(error_of(nan),
             nan.string() + ":2: <cylinder length>: expected finite numbers (got 'nan')");
