@@ -2,7 +2,8 @@
 # the ground world with its terrain, obstacles and friction patches (ground_world), the
 # contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk)
 # and the physics plant, made of a component per job: the drive train's torques
-# (wheel_actuation), disturbance wrenches, the frame that turns with the robot
+# (wheel_actuation), the URDF's joint damping and friction (joint_dynamics), disturbance
+# wrenches, the frame that turns with the robot
 # (heading_frame), the initial placement (robot_placement) and the state read off after
 # each step (plant_state_readout). No YAML.
 add_library(wmr_bullet
@@ -11,6 +12,7 @@ add_library(wmr_bullet
   friction_disk.cc
   ground_world.cc
   heading_frame.cc
+  joint_dynamics.cc
   physics_plant.cc
   plant_state_readout.cc
   robot_placement.cc

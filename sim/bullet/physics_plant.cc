@@ -2,9 +2,11 @@
 
 #include <array>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/bullet/disturbance_wrenches.h"
 #include "sim/bullet/heading_frame.h"
+#include "sim/bullet/joint_dynamics.h"
 #include "sim/bullet/plant_state_readout.h"
 #include "sim/bullet/robot_placement.h"
 #include "sim/bullet/wheel_actuation.h"
@@ -13,7 +15,8 @@
 namespace wmr {
 
 // The plant is its components, each with one job (their headers): the drive train's
-// torques (WheelActuation), the disturbances' wrenches (DisturbanceWrenches), the frame
+// torques (WheelActuation), the URDF's joint damping and friction (JointDynamics), the
+// disturbances' wrenches (DisturbanceWrenches), the frame
 // that turns with the robot (HeadingFrame), the initial placement (RobotPlacement) and
 // the state read off after each step (PlantStateReadout). This file orders them.
 struct PhysicsPlant::Impl {
@@ -28,6 +31,7 @@ struct PhysicsPlant::Impl {
   PlantStateReadout readout;
   std::unique_ptr<UrdfMultibody> robot;
   std::unique_ptr<WheelActuation> actuation;
+  std::unique_ptr<JointDynamics> joint_dynamics;  // after `robot`: removed from the world first
   HeadingFrame frame;
   long step_count{0};
   PlantState state;
@@ -55,6 +59,10 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
   robot = std::make_unique<UrdfMultibody>(config.robot, config.payload, btTransform::getIdentity(),
                                           build, world.world());
   actuation = std::make_unique<WheelActuation>(config.motors, config.physics.dt, *robot);
+  std::vector<int> drive_links;
+  for (const DriveWheelLink& wheel : robot->drive_wheels()) drive_links.push_back(wheel.link);
+  joint_dynamics =
+      std::make_unique<JointDynamics>(*robot, drive_links, config.physics.dt, world.world());
   disturbances.attach(config.robot, *robot);
 
   RobotPlacement placement(*robot, world, axle_centre, wheel_radius);
@@ -93,6 +101,7 @@ void PhysicsPlant::step() {
   Impl& p = *impl_;
   p.readout.begin_step(*p.robot, p.frame.world_from_sim());
   p.actuation->apply(p.robot->body(), p.step_count);
+  p.joint_dynamics->apply(p.robot->body());
   p.disturbances.apply(p.step_count, p.frame.world_from_sim(), *p.robot, &p.state.disturbance_force,
                        &p.state.disturbance_torque);
   p.world.step();

@@ -340,6 +340,7 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
   joint_names_.resize(static_cast<std::size_t>(link_count));
   link_in_base_.resize(static_cast<std::size_t>(link_count));
   axis_in_joint_.resize(static_cast<std::size_t>(link_count));
+  joint_dynamics_.resize(static_cast<std::size_t>(link_count));
   for (int i = 1; i <= link_count; ++i) {
     const BodyPlan& plan = plans[static_cast<std::size_t>(i)];
     const BodyPlan& parent = plans[static_cast<std::size_t>(plan.parent)];
@@ -366,6 +367,9 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
                            offset_in_parent.getOrigin(), -offset_in_this.getOrigin(), true);
     }
     joint_names_[slot] = plan.joint->name;
+    if (plan.joint->dynamics) {
+      joint_dynamics_[slot] = {plan.joint->dynamics->damping, plan.joint->dynamics->friction};
+    }
     axis_in_joint_[slot] = axis;
     link_in_base_[slot] = (parent_link < 0 ? btTransform::getIdentity()
                                            : link_in_base_[static_cast<std::size_t>(parent_link)]) *
@@ -478,6 +482,10 @@ btVector3 UrdfMultibody::joint_pivot_in_base(int link) const {
 }
 
 int UrdfMultibody::parent_link(int link) const { return body_->getParent(link); }
+
+const UrdfJointDynamics& UrdfMultibody::joint_dynamics(int link) const {
+  return joint_dynamics_[static_cast<std::size_t>(link)];
+}
 
 std::optional<int> UrdfMultibody::link_of_collider(const btCollisionObject* object) const {
   const btMultiBodyLinkCollider* collider = btMultiBodyLinkCollider::upcast(object);

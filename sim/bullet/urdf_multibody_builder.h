@@ -60,6 +60,13 @@ struct DriveWheelLink {
                      // of the base), -1 when the URDF axis points the other way
 };
 
+/// A joint's URDF <dynamics>: viscous damping b and Coulomb friction f, both >= 0, for a
+/// revolute joint in N m s/rad and N m, for a prismatic one in N s/m and N.
+struct UrdfJointDynamics {
+  double damping{0.0};
+  double friction{0.0};
+};
+
 /// A URDF robot as a floating-base btMultiBody inside a world, owning its shapes,
 /// colliders and joint-limit constraints (removed from the world on destruction; the
 /// world must outlive this object).
@@ -88,7 +95,8 @@ struct DriveWheelLink {
 ///   URDF's Gazebo mu1/mu2, else 0 for a fixed caster (RobotModel::fixed_casters: an ideal
 ///   ball caster), else collider_friction): one collider per body and coefficient;
 /// - damping 0, no sleeping, self-collision off, restitution 0, no rolling friction.
-/// Joint <dynamics> (damping, friction) is ignored: motor friction lives in DcMotor.
+/// Joint <dynamics> (damping, friction) is kept per link (joint_dynamics()) for the plant
+/// to apply (JointDynamics, WheelActuation); the multibody itself has none.
 class UrdfMultibody {
  public:
   /// `base_link_in_world`: pose of the root link frame. Throws InputError naming the
@@ -122,6 +130,8 @@ class UrdfMultibody {
   btVector3 joint_pivot_in_base(int link) const;
   /// Parent Bullet link index (-1: base).
   int parent_link(int link) const;
+  /// The URDF <dynamics> of a link's joint (zeros when it has none).
+  const UrdfJointDynamics& joint_dynamics(int link) const;
 
   /// Bullet link index (-1: base) when `object` is one of this robot's colliders.
   std::optional<int> link_of_collider(const btCollisionObject* object) const;
@@ -141,10 +151,11 @@ class UrdfMultibody {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
-  std::vector<std::string> joint_names_;   // per Bullet link
-  std::vector<btTransform> link_in_base_;  // per Bullet link: its joint frame in the root
-                                           // link frame at zero joint positions
-  std::vector<btVector3> axis_in_joint_;   // per Bullet link: joint axis in its joint frame
+  std::vector<std::string> joint_names_;           // per Bullet link
+  std::vector<btTransform> link_in_base_;          // per Bullet link: its joint frame in the root
+                                                   // link frame at zero joint positions
+  std::vector<btVector3> axis_in_joint_;           // per Bullet link: joint axis in its joint frame
+  std::vector<UrdfJointDynamics> joint_dynamics_;  // per Bullet link
   btTransform base_inertial_frame_;
   std::vector<DriveWheelLink> drive_wheels_;
   // (extra collider, the body's primary collider whose pose it copies)

@@ -54,9 +54,13 @@ WheelActuation::WheelActuation(const MotorConfig& m, double dt, const UrdfMultib
     const double inertia = principal.x() * axis.x() * axis.x() +
                            principal.y() * axis.y() * axis.y() +
                            principal.z() * axis.z() * axis.z();
-    wheels_.push_back({link, make_motor(m), make_driver(m, dt, &driver_steps_), inertia,
+    // The joint's URDF damping acts where the motor's own viscous friction does, so the
+    // motor carries it and the implicit torque below covers it (JointDynamics header).
+    MotorConfig own = m;
+    own.viscous_friction += robot.joint_dynamics(link.link).damping;
+    wheels_.push_back({link, make_motor(own), make_driver(m, dt, &driver_steps_), inertia,
                        m.gear_ratio * m.torque_constant * m.current_limit + m.coulomb_friction,
-                       m.viscous_friction, 0.0});
+                       own.viscous_friction, 0.0});
   }
 }
 

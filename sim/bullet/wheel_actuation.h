@@ -19,7 +19,8 @@ struct DrivenWheel {
   WheelSpeedDriver driver;
   double inertia{0.0};         // of the wheel body about its axle [kg m^2]
   double torque_bound{0.0};    // N k_t I_max + tau_c: no motor torque is larger [N m]
-  double viscous{0.0};         // viscous friction at the wheel [N m s/rad]
+  double viscous{0.0};         // viscous friction at the wheel, the motor's and the joint's
+                               // URDF damping [N m s/rad]
   double applied_torque{0.0};  // this step, forward positive [N m]
 };
 
@@ -29,7 +30,9 @@ void check_motor_config(const MotorConfig& motors);
 
 /// The drive train's action on the robot: every drive wheel's motor and PI wheel-speed
 /// driver, and the joint torque they apply each step (PhysicsPlant's header lists the
-/// three actuation modes). The torque is implicit in the motor's damping (apply()).
+/// three actuation modes). The torque is implicit in the motor's damping (apply()). A drive
+/// joint's URDF <dynamics damping> adds to its motor's viscous friction b (so it is in the
+/// wheel's torque and in that implicit solve); its <dynamics friction> is JointDynamics'.
 class WheelActuation {
  public:
   enum class Mode { kWheelSpeed, kVoltage, kTorque };

@@ -108,10 +108,10 @@ void check_body_masses(const UrdfDocument& document, const urdf::ModelInterface&
 }
 
 /// URDF joint tags the simulation does not model are refused rather than ignored:
-/// floating and planar joints, <mimic>, non-zero <dynamics> damping or friction, and
-/// position limits (a <limit lower upper> range) on a moving joint, none of which the
-/// multibody enforces. <limit effort velocity> is used on drive joints (motor sizing)
-/// and means nothing on a passive joint, which has no motor.
+/// floating and planar joints, <mimic>, and position limits (a <limit lower upper> range)
+/// on a moving joint, none of which the multibody enforces. <limit effort velocity> is
+/// used on drive joints (motor sizing) and means nothing on a passive joint, which has no
+/// motor; <dynamics damping friction> is simulated (UrdfMultibody).
 void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& model) {
   for (const auto& [name, joint] : model.joints_) {
     const std::string where = document.at("joint", name) + "joint '" + name + "': ";
@@ -124,12 +124,6 @@ void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& 
       throw InputError(where +
                        "<mimic> is not simulated (each moving joint turns freely or "
                        "is driven)");
-    }
-    if (joint->dynamics && (joint->dynamics->damping != 0.0 || joint->dynamics->friction != 0.0)) {
-      throw InputError(where + "<dynamics damping friction> is not simulated (got damping " +
-                       readable_text(joint->dynamics->damping) + ", friction " +
-                       readable_text(joint->dynamics->friction) +
-                       "); the motors model the drive train's losses");
     }
     const bool limited =
         joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC;

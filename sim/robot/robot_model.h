@@ -117,7 +117,7 @@ struct RobotModel {
 /// fixed to it) without mass; a mesh that cannot be resolved or read.
 /// A <visual> or <collision> whose box, cylinder or sphere has a zero size is dropped from
 /// `urdf` (it draws and collides nothing) and named in `warnings`; a negative size is an
-/// error.
+/// error. Joint <dynamics damping friction> (>= 0) is kept in `urdf` for the simulation.
 RobotModel load_robot_model(const std::filesystem::path& urdf_file,
                             const RobotLoadOptions& options);
 

@@ -322,16 +322,14 @@ TEST_F(BadRobot, JointTagsTheSimulationIgnoresAreRefused) {
   EXPECT_EQ(error_of(mimic), mimic.string() +
                                  ":5: joint 'left_wheel_joint': <mimic> is not simulated (each "
                                  "moving joint turns freely or is driven)");
-  const auto dynamics =
-      with_left_joint("dynamics.urdf", "continuous", "<dynamics damping=\"0.1\"/>");
-  EXPECT_EQ(error_of(dynamics), dynamics.string() +
-                                    ":5: joint 'left_wheel_joint': <dynamics damping friction> is "
-                                    "not simulated (got damping 0.1, friction 0); the motors "
-                                    "model the drive train's losses");
-  // Zero damping and friction say nothing the simulation does not do.
-  EXPECT_NO_THROW(load_robot_model(
-      with_left_joint("no_dynamics.urdf", "continuous", "<dynamics damping=\"0\" friction=\"0\"/>"),
-      {}));
+  // <dynamics> is simulated (JointDynamics); a negative coefficient is bad input.
+  const auto dynamics = with_left_joint("dynamics.urdf", "continuous",
+                                        "<dynamics damping=\"0.1\" friction=\"0.02\"/>");
+  EXPECT_NO_THROW(load_robot_model(dynamics, {}));
+  const auto negative =
+      with_left_joint("negative_dynamics.urdf", "continuous", "<dynamics friction=\"-0.02\"/>");
+  EXPECT_EQ(error_of(negative),
+            negative.string() + ":5: <dynamics friction>: must be >= 0 (got '-0.02')");
 }
 
 }  // namespace
