@@ -6,6 +6,7 @@ add_library(wmr_tools
   cli/compare_command.cc
   cli/comparison_table.cc
   cli/junit_report.cc
+  cli/load_warnings.cc
   cli/merge_command.cc
   cli/mode_option.cc
   cli/plot_script.cc

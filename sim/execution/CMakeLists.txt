@@ -1,6 +1,7 @@
 # A loaded scenario, run: its plant, law and reference built and stepped, its outputs
 # written. One entry point for run, check, compare and sweep.
 add_library(wmr_execution
+  drive_joint_limits.cc
   plant_factory.cc
   run_execution.cc)
 add_library(wmr::execution ALIAS wmr_execution)

@@ -23,8 +23,7 @@ std::optional<double> least_limit(const RobotModel& robot,
 
 }  // namespace
 
-MotorConfig motors_for(const Scenario& scenario) {
-  if (scenario.motors) return *scenario.motors;
+MotorSizingInput motor_sizing_input(const Scenario& scenario) {
   const RobotModel& robot = scenario.robot;
   MotorSizingInput input;
   input.mass = robot.total_mass + (scenario.payload ? scenario.payload->mass : 0.0);
@@ -43,8 +42,13 @@ MotorConfig motors_for(const Scenario& scenario) {
   input.effort_limit = least_limit(robot, robot.joint_effort_limit);
   input.velocity_limit = least_limit(robot, robot.joint_velocity_limit);
   input.dt = scenario.physics.dt;
+  return input;
+}
+
+MotorConfig motors_for(const Scenario& scenario) {
+  if (scenario.motors) return *scenario.motors;
   try {
-    return size_motors(input);
+    return size_motors(motor_sizing_input(scenario));
   } catch (const std::invalid_argument& error) {
     throw InputError(scenario.robot.source.string() + ": cannot size motors for this robot: " +
                      error.what() + " (give a motors: block)");

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "sim/execution/drive_joint_limits.h"
 #include "sim/execution/plant_factory.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/output_folder.h"
@@ -24,6 +25,13 @@ RunDescription describe_run(const Scenario& scenario) {
           scenario.seed,
           scenario.physics.dt,
           scenario.controller.period};
+}
+
+std::vector<std::string> load_warnings(const Scenario& scenario) {
+  std::vector<std::string> warnings = scenario.robot.warnings;
+  for (std::string& warning : drive_limit_warnings(scenario))
+    warnings.push_back(std::move(warning));
+  return warnings;
 }
 
 std::unique_ptr<Simulation> make_simulation(const Scenario& scenario,
@@ -51,7 +59,8 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   MetricsObserver metrics(scenario.metrics.settling_tolerance);
   PathProgressObserver progress(scenario.metrics.settling_tolerance,
                                 declares_large_position_error(scenario.expect));
-  std::vector<RunObserver*> observers{&metrics, &progress};
+  UrdfLimitObserver urdf_limits(scenario);
+  std::vector<RunObserver*> observers{&metrics, &progress, &urdf_limits};
   if (writes) observers.push_back(&log.emplace(out / "log.csv", scenario.log.rate));
   observers.insert(observers.end(), extra_observers.begin(), extra_observers.end());
 
@@ -78,6 +87,13 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);
   if (outcome.result.status == RunStatus::kOk && !all_passed(outcome.checks)) {
     outcome.result.status = RunStatus::kThresholdMissed;
+  }
+  // A failed run says whether the URDF's limits held the wheels back: a leftover velocity
+  // limit otherwise shows only as a robot that never reached its path.
+  if (outcome.result.status != RunStatus::kOk && outcome.result.status != RunStatus::kInterrupted) {
+    if (const std::optional<std::string> held = urdf_limits.report()) {
+      outcome.result.reason += (outcome.result.reason.empty() ? "" : "; ") + *held;
+    }
   }
   outcome.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sim/outputs/summary_writer.h"
@@ -41,6 +42,11 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
 /// built, nothing observing.
 std::unique_ptr<Simulation> make_simulation(
     const Scenario& scenario, std::unique_ptr<TrackingController> controller = nullptr);
+
+/// What a user should know of a loaded scenario before it runs, one line each: its robot's
+/// load warnings (RobotModel::warnings), then the drive-joint limits that cap the wheels
+/// below what the scenario needs (drive_limit_warnings).
+std::vector<std::string> load_warnings(const Scenario& scenario);
 
 /// The names summary.json and reports give a scenario's run.
 RunDescription describe_run(const Scenario& scenario);

@@ -16,6 +16,7 @@
 #include "sim/run/run_status.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/junit_report.h"
+#include "tools/cli/load_warnings.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_output_folder.h"
@@ -125,6 +126,7 @@ int check_one(const fs::path& file, const CheckOptions& options, const std::atom
     load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(file, load_options);
+    print_load_warnings(scenario);
     test_case.name = scenario.name;
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
     const fs::path out = output_folder(options.out, scenario.name, used_names);

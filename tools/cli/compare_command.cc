@@ -15,6 +15,7 @@
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/command_guard.h"
 #include "tools/cli/comparison_table.h"
+#include "tools/cli/load_warnings.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_report.h"
@@ -107,6 +108,7 @@ int compare(const CompareOptions& options) {
     ScenarioLoadOptions load_options;
     load_options.mode_override = options.mode;
     const Scenario base = load_scenario(options.scenario, load_options);
+    print_load_warnings(base);
     const std::vector<std::string> types = parse_controllers(options.controllers, base);
     // Rows and folders are named by the law: a plugin by its own name().
     std::vector<std::string> names;

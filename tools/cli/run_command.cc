@@ -12,6 +12,7 @@
 #include "sim/run/run_status.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/command_guard.h"
+#include "tools/cli/load_warnings.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_output_folder.h"
@@ -70,6 +71,7 @@ int run(const RunOptions& options) {
     load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(options.scenario, load_options);
+    print_load_warnings(scenario);
     const std::filesystem::path out = options.out.empty()
                                           ? std::filesystem::path("out") / scenario.name
                                           : std::filesystem::path(options.out);
