@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -107,10 +108,10 @@ void check_body_masses(const UrdfDocument& document, const urdf::ModelInterface&
 }
 
 /// URDF joint tags the simulation does not model are refused rather than ignored:
-/// floating and planar joints, <mimic>, non-zero <dynamics> damping or friction, and
-/// position limits (a <limit lower upper> range) on a moving joint, none of which the
-/// multibody enforces. <limit effort velocity> is used on drive joints (motor sizing)
-/// and means nothing on a passive joint, which has no motor.
+/// floating and planar joints, <mimic>, and position limits (a <limit lower upper> range)
+/// on a moving joint, none of which the multibody enforces. <limit effort velocity> is
+/// used on drive joints (motor sizing) and means nothing on a passive joint, which has no
+/// motor; <dynamics damping friction> is simulated (UrdfMultibody).
 void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& model) {
   for (const auto& [name, joint] : model.joints_) {
     const std::string where = document.at("joint", name) + "joint '" + name + "': ";
@@ -124,12 +125,6 @@ void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& 
                        "<mimic> is not simulated (each moving joint turns freely or "
                        "is driven)");
     }
-    if (joint->dynamics && (joint->dynamics->damping != 0.0 || joint->dynamics->friction != 0.0)) {
-      throw InputError(where + "<dynamics damping friction> is not simulated (got damping " +
-                       readable_text(joint->dynamics->damping) + ", friction " +
-                       readable_text(joint->dynamics->friction) +
-                       "); the motors model the drive train's losses");
-    }
     const bool limited =
         joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC;
     if (limited && joint->limits && joint->limits->lower < joint->limits->upper) {
@@ -137,6 +132,34 @@ void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& 
                        readable_text(joint->limits->lower) + " to " +
                        readable_text(joint->limits->upper) +
                        "); declare the joint continuous, or fixed");
+    }
+  }
+}
+
+/// Drops every zero-size box, cylinder or sphere from the parsed model (urdfdom keeps a
+/// link's <visual>s and <collision>s in file order) and says so in `warnings`: the
+/// renderer and the collider builder then never see it.
+void drop_degenerate_geometry(const UrdfDocument& document, urdf::ModelInterface& model,
+                              std::vector<std::string>& warnings) {
+  const std::vector<DegenerateGeometry>& found = document.degenerate_geometry();
+  for (const DegenerateGeometry& geometry : found) {
+    warnings.push_back(document.at_line(geometry.line) + "link '" + geometry.link + "': <" +
+                       (geometry.collision ? "collision" : "visual") + "> " + geometry.element +
+                       ": zero size, skipped (it draws and collides nothing)");
+  }
+  // Last first, so that each index still names its element.
+  for (auto it = found.rbegin(); it != found.rend(); ++it) {
+    const urdf::LinkSharedPtr link = model.links_.at(it->link);
+    const std::size_t count =
+        it->collision ? link->collision_array.size() : link->visual_array.size();
+    if (it->index >= count) throw std::logic_error("urdfdom dropped a <visual> or <collision>");
+    if (it->collision) {
+      link->collision_array.erase(link->collision_array.begin() +
+                                  static_cast<std::ptrdiff_t>(it->index));
+      link->collision = link->collision_array.empty() ? nullptr : link->collision_array.front();
+    } else {
+      link->visual_array.erase(link->visual_array.begin() + static_cast<std::ptrdiff_t>(it->index));
+      link->visual = link->visual_array.empty() ? nullptr : link->visual_array.front();
     }
   }
 }
@@ -410,6 +433,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
   check_joint_tags(document, *parsed);
 
   RobotModel model;
+  drop_degenerate_geometry(document, *parsed, model.warnings);
   model.name = parsed->getName();
   model.source = urdf_file;
   if (expansion) model.xacro_files = expansion->files_read;

@@ -20,6 +20,7 @@
 #include "tools/cli/check_result_wire.h"
 #include "tools/cli/command_guard.h"
 #include "tools/cli/junit_report.h"
+#include "tools/cli/load_warnings.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/process_per_task.h"
@@ -153,6 +154,7 @@ CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_
     load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
     const Scenario scenario = load_scenario(file, load_options);
+    print_load_warnings(scenario);
     test_case.name = scenario.name;
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
     if (folder_name.empty()) throw std::runtime_error(file.string() + " changed while checked");
