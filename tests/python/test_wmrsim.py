@@ -148,7 +148,7 @@ def test_a_law_must_answer_two_numbers():
 
 def test_the_readme_example_is_the_shipped_one_and_runs():
     example = (SOURCE / "tools" / "python" / "examples" / "kanayama_law.py").read_text()
-    assert example in (SOURCE / "README.md").read_text()
+    assert example in (SOURCE / "tools" / "python" / "README.md").read_text()
     env = dict(os.environ)
     done = subprocess.run([sys.executable, "tools/python/examples/kanayama_law.py"], cwd=SOURCE, env=env,
                           capture_output=True, text=True, check=True)

@@ -3,7 +3,7 @@
 // message and writes nothing; a plugin whose update() throws is exit 4 in run and
 // check (a JUnit error, the other scenarios still checked) and one `error` row in a
 // sweep; compare runs the plugin beside the registered laws; sweeps set its parameters;
-// the README shows the example plugin that CI builds as it is.
+// the plugin guide (tools/examples/README.md) shows the example plugin that CI builds as it is.
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
@@ -299,7 +299,7 @@ TEST_F(PluginCommand, CompareRunsThePluginBesideTheRegisteredLaws) {
 }
 
 TEST(ReadmeExample, ShowsTheExamplePluginThatCiBuildsVerbatim) {
-  const std::string readme = slurp(kSource / "README.md");
+  const std::string readme = slurp(kSource / "tools/examples/README.md");
   const fs::path example = kSource / "tools/examples/feedback_linearization_plugin";
   for (const char* file : {"CMakeLists.txt", "feedback_linearization.cc"}) {
     const std::string text = slurp(example / file);
@@ -307,7 +307,7 @@ TEST(ReadmeExample, ShowsTheExamplePluginThatCiBuildsVerbatim) {
     EXPECT_NE(
         readme.find("```" + std::string(file[0] == 'C' ? "cmake" : "cpp") + "\n" + text + "```\n"),
         std::string::npos)
-        << "README.md does not show " << file << " as it is";
+        << "tools/examples/README.md does not show " << file << " as it is";
   }
 }
 

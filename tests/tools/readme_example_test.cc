@@ -1,6 +1,7 @@
-// Tests that what the README quotes is the real thing: its "Bring your own path" example
-// is the shipped scenario byte for byte (the copy a user pastes is the one CI runs with
-// `wmrsim check scenarios/`), and its log.csv column table is the code's own.
+// Tests that what the documentation pages quote is the real thing: the scenario guide's
+// "Bring your own path" example is the shipped scenario byte for byte (the copy a user
+// pastes is the one CI runs with `wmrsim check scenarios/`), and the command reference's
+// log.csv column table is the code's own.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,22 +36,25 @@ std::string yaml_block_after(const std::string& markdown, const std::string& hea
 
 TEST(ReadmeExample, BringYourOwnPathShowsTheShippedScenario) {
   const fs::path root(WMRSIM_SOURCE_DIR);
-  const std::string example = yaml_block_after(slurp(root / "README.md"), "## Bring your own path");
-  ASSERT_FALSE(example.empty()) << "README.md has no yaml block under ## Bring your own path";
+  const std::string example =
+      yaml_block_after(slurp(root / "scenarios/README.md"), "## Bring your own path");
+  ASSERT_FALSE(example.empty())
+      << "scenarios/README.md has no yaml block under ## Bring your own path";
   EXPECT_EQ(example, slurp(root / "scenarios/csv_circle.yaml"))
-      << "copy scenarios/csv_circle.yaml into the README's example";
+      << "copy scenarios/csv_circle.yaml into the example of scenarios/README.md";
 }
 
 TEST(ReadmeExample, TheLogColumnTableIsTheCodes) {
-  const std::string readme = slurp(fs::path(WMRSIM_SOURCE_DIR) / "README.md");
+  const std::string page = slurp(fs::path(WMRSIM_SOURCE_DIR) / "tools/cli/README.md");
   const std::string begin = "<!-- log-columns:begin -->\n";
-  const std::size_t start = readme.find(begin);
-  const std::size_t end = readme.find("<!-- log-columns:end -->");
-  ASSERT_NE(start, std::string::npos) << "README.md has no log-columns block";
+  const std::size_t start = page.find(begin);
+  const std::size_t end = page.find("<!-- log-columns:end -->");
+  ASSERT_NE(start, std::string::npos) << "tools/cli/README.md has no log-columns block";
   ASSERT_NE(end, std::string::npos);
-  EXPECT_EQ(readme.substr(start + begin.size(), end - start - begin.size()),
+  EXPECT_EQ(page.substr(start + begin.size(), end - start - begin.size()),
             wmr::log_columns_markdown())
-      << "paste `wmrsim reference --log-columns` between the README's log-columns markers";
+      << "paste `wmrsim reference --log-columns` between the log-columns markers of "
+         "tools/cli/README.md";
 }
 
 }  // namespace
