@@ -19,7 +19,7 @@ struct ImprovedSlidingModeGains {
 };
 
 /// The paper's improved sliding-mode tracking law, eq. 16-20 with the signs of
-/// README "The control law". Surfaces (eq. 16), f = tanh:
+/// README.md beside this file, "The control law". Surfaces (eq. 16), f = tanh:
 ///   s1 = x_e - c f(k w) y_e,    s2 = phi_e + arctan(u_r y_e).
 /// Reaching law (eq. 17), sig(s) = (1 - e^-s)/(1 + e^-s):
 ///   s_i' = -eps_i sig(s_i) - h_i s_i.

@@ -47,7 +47,7 @@ struct SceneColours {
 /// at 1.2 and above, so low-grip ground reads as ice.
 Rgb8 friction_tint(double mu);
 
-/// Draws a scenario's world, robot and overlay (README "Rendering"):
+/// Draws a scenario's world, robot and overlay (render/README.md):
 /// - ground with 1 m grid lines, friction patches tinted by mu;
 /// - the whole reference path (dashed), the ground-truth and odometry trails so far,
 ///   a marker at the current reference point, a legend naming the three colours;

@@ -1,7 +1,7 @@
 # The controller plugin SDK: the public header <wmrsim/controller_plugin.h>, the
 # standard-library-only controller/ headers it includes, and the CMake package
 # `wmrsim` whose imported target wmrsim::controller_plugin a plugin links against.
-# Header-only: a plugin links no wmrsim library (README.md, "Bring your own controller").
+# Header-only: a plugin links no wmrsim library (tools/examples/README.md).
 include(CMakePackageConfigHelpers)
 
 add_library(wmr_controller_plugin INTERFACE)

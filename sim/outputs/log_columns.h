@@ -9,8 +9,8 @@
 namespace wmr {
 
 /// One column of a run's log: the only place its name, unit, meaning and value are
-/// written (log.csv's header and rows, the Python module's arrays and the README's list
-/// all read this table).
+/// written (log.csv's header and rows, the Python module's arrays and the list in
+/// tools/cli/README.md all read this table).
 struct LogColumn {
   const char* name;     // e.g. "v_lat"
   const char* unit;     // SI, e.g. "m/s"; "-" for a ratio or a flag
@@ -30,7 +30,7 @@ const std::string& log_header();
 /// The values of one record, in column order.
 std::array<double, kLogColumns> log_row(const StepRecord& record);
 
-/// The columns as a Markdown table (| column | unit | meaning |), for the README.
+/// The columns as a Markdown table (| column | unit | meaning |), for tools/cli/README.md.
 std::string log_columns_markdown();
 
 }  // namespace wmr

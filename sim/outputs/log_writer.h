@@ -23,7 +23,7 @@ double log_rows(double duration, double dt, double period, LogRate rate);
 /// a row of kLogColumns columns) [bytes].
 double estimated_log_bytes(double rows);
 
-/// Streams log.csv (README "What a run writes"): a header, then one row per
+/// Streams log.csv (tools/cli/README.md, "run"): a header, then one row per
 /// control period (LogRate::kControl) or per physics step (kPhysics), and always the
 /// final record. SI units, radians, headings wrapped to (-pi, pi]. Numbers are
 /// written in their shortest exact decimal form, so a rerun gives identical bytes.

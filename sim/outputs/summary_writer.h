@@ -23,7 +23,7 @@ struct RunDescription {
   double control_period{0.0};  // [s]
 };
 
-/// The summary.json document of a run (README "What a run writes").
+/// The summary.json document of a run (tools/cli/README.md, "run").
 std::string summary_json(const RunDescription& run, const RunResult& result, const Metrics& metrics,
                          const std::vector<ExpectationResult>& expectations,
                          double wall_time_seconds);

@@ -106,7 +106,7 @@ std::optional<std::string> MeshLocator::refusal(const fs::path& file) const {
   }
   if (may_read(file)) return std::nullopt;
   return "outside the robot's folder, its package and the package roots: " + file.string() +
-         " (meshes must live there; see README \"Your robot\")";
+         " (meshes must live there; see robots/README.md, \"Bring your own robot\")";
 }
 
 bool MeshLocator::may_read(const fs::path& file) const {

@@ -5,7 +5,7 @@
 
 namespace wmr {
 
-/// Process exit codes (README "What a run writes").
+/// Process exit codes (tools/cli/README.md).
 enum ExitCode : int {
   kExitOk = 0,
   kExitThresholdMissed = 1,

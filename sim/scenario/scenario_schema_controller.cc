@@ -198,7 +198,7 @@ SectionDoc controller_section_doc() {
   return {"controller",
           "",
           "the tracking law: `type` picks a registered law, whose gains follow, or a plugin "
-          "library's law (README.md, \"Bring your own controller\")",
+          "library's law (tools/examples/README.md)",
           {KeyDoc{"type", "choice", "", "required", "one of " + joined(types),
                   "a registered law, or plugin"},
            KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",

@@ -11,9 +11,10 @@
 
 namespace wmr {
 
-/// A parameter sweep, as loaded and expanded from a sweep file (keys in README.md,
-/// "Sweeps"): a base scenario, fixed overrides, a grid and Monte Carlo draws, unrolled
-/// into one run per combination, each validated at load and built again when it runs.
+/// A parameter sweep, as loaded and expanded from a sweep file (keys in
+/// scenarios/sweeps/README.md): a base scenario, fixed overrides, a grid and Monte Carlo
+/// draws, unrolled into one run per combination, each validated at load and built again
+/// when it runs.
 
 /// The base document and every override a run can take (sweep_loader.cc): what
 /// run_scenario() builds a run's scenario from.

@@ -8,7 +8,7 @@
 
 namespace wmr {
 
-/// Loads a sweep file (keys in README.md, "Sweeps"), expands it into runs and
+/// Loads a sweep file (keys in scenarios/sweeps/README.md), expands it into runs and
 /// validates every run's scenario before returning, so that a bad override stops the
 /// sweep before anything runs. Strict like scenarios: an unknown, duplicate or missing
 /// key, a wrong type or a bad value throws InputError

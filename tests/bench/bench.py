@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""wmrsim's performance figures (README "Performance"), each a ratio against a baseline
+"""wmrsim's performance figures (tests/bench/README.md), each a ratio against a baseline
 measured in the same run, side by side, so that the machine's load hurts both alike.
 
     tools/dev/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000]

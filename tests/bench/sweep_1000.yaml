@@ -1,4 +1,4 @@
-# Sweep throughput benchmark (README "Sweeps"): 1000 Monte Carlo runs of the paper
+# Sweep throughput benchmark (tests/bench/README.md): 1000 Monte Carlo runs of the paper
 # circle in physics mode, 20 s each at 1 kHz, friction and start pose drawn per run.
 #   time tools/wmrsim sweep tests/bench/sweep_1000.yaml --jobs 2 --out /tmp/sweep_1000
 name: sweep_1000

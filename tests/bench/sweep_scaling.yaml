@@ -1,4 +1,4 @@
-# Sweep scaling benchmark (README "Sweeps"): 60 Monte Carlo runs of the paper
+# Sweep scaling benchmark (tests/bench/README.md): 60 Monte Carlo runs of the paper
 # circle in physics mode, 20 s each at 1 kHz, friction and start pose drawn per run.
 #   tools/wmrsim sweep tests/bench/sweep_scaling.yaml --jobs 1 --out /tmp/scaling_j1
 #   tools/wmrsim sweep tests/bench/sweep_scaling.yaml --jobs 2 --out /tmp/scaling_j2

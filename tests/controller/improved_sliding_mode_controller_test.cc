@@ -1,6 +1,6 @@
 // Tests the improved sliding-mode law: it solves the reaching law (eq. 17) in the
 // kinematic model, V = (s1^2 + s2^2)/2 does not increase, and its pieces match
-// the corrected law (README, "The control law") at a hand-checked point.
+// the corrected law (controller/README.md, "The control law") at a hand-checked point.
 #include "controller/improved_sliding_mode_controller.h"
 
 #include <gtest/gtest.h>
@@ -25,7 +25,7 @@ SurfaceTrace run_closed_loop(const ImprovedSlidingModeGains& gains, double h, do
 }
 
 // max over t >= 50 ms of |(s[k+1] - s[k]) / h - (-eps sig(s[k]) - gain s[k])|. The
-// first 50 ms are left out: the law starts with w' = 0 by definition (README, "The control law"),
+// first 50 ms are left out: the law starts with w' = 0 by definition (controller/README.md),
 // and the backward difference takes a few steps to catch up with the true w'.
 double reaching_law_residual(const std::vector<double>& s, double eps, double gain, double h) {
   double worst = 0.0;
@@ -93,7 +93,8 @@ TEST(ImprovedSlidingModeController, MatchesControlLawAtAHandCheckedPoint) {
   const ControllerOutput out = controller.update(ref, robot);
 
   const TrackingError e = tracking_error(ref.pose, robot);
-  // Written out from the corrected law (README), eq. 16-20, a = 0 and w' = 0 at the first step.
+  // Written out from the corrected law (controller/README.md), eq. 16-20, a = 0 and w' = 0
+  // at the first step.
   const double q = 1 + (ref.u_r * e.y_e) * (ref.u_r * e.y_e);
   const double s2 = e.phi_e + std::atan(ref.u_r * e.y_e);
   const double w = (ref.w_r + e.y_e / q * ref.u_r_dot + ref.u_r / q * ref.u_r * std::sin(e.phi_e) +

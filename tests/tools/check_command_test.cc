@@ -47,8 +47,8 @@ TEST(Expectations, BoundsAreInclusiveAndNanFails) {
 
 class CheckCommand : public CliTest {};
 
-// A report that cannot be written is an output failure (exit 5, as the README and the
-// command guard say), not bad input: the scenarios themselves were fine.
+// A report that cannot be written is an output failure (exit 5, as tools/cli/README.md and
+// the command guard say), not bad input: the scenarios themselves were fine.
 TEST_F(CheckCommand, AnUnwritableReportExitsFive) {
   circle_scenario("easy.yaml", 2.0, "{final_position_error_m: {max: 10}}");
   std::filesystem::create_directories(dir_ / "out/index.html/taken");
@@ -57,9 +57,9 @@ TEST_F(CheckCommand, AnUnwritableReportExitsFive) {
   EXPECT_NE(r.err.find("index.html"), std::string::npos) << r.err;
 }
 
-// The README's CI recipe on a fresh clone: --junit into a folder that does not exist yet
-// (out/ is made by --out, or not at all) gets it made; a folder in the file's place is bad
-// input.
+// The CI recipe (tools/report/README.md) on a fresh clone: --junit into a folder that does not
+// exist yet (out/ is made by --out, or not at all) gets it made; a folder in the file's place is
+// bad input.
 TEST_F(CheckCommand, JunitFolderIsMadeWhenMissing) {
   circle_scenario("easy.yaml", 2.0, "{final_position_error_m: {max: 10}}");
   const auto made = wmrsim("check easy.yaml --out out/check --junit out/check/junit.xml");

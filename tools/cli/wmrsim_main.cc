@@ -1,4 +1,4 @@
-// wmrsim: the command line of the testbed (see README.md). Each subcommand lives in
+// wmrsim: the command line of the testbed (see tools/cli/README.md). Each subcommand lives in
 // its own tools/<name>_command.cc and sets the exit code.
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
 // Tests the one outcome type: every status round-trips through its name, names are
-// distinct, each maps to the exit code the README documents, and the severity order of
+// distinct, each maps to the exit code tools/cli/README.md documents, and the severity order of
 // several scenarios' codes.
 #include "sim/run/run_status.h"
 
