@@ -19,6 +19,7 @@ add_subdirectory(robustness)
 add_subdirectory(tools)
 add_subdirectory(validation)
 add_subdirectory(bench)
+add_subdirectory(docs)
 
 # The Python module's tests (pytest under Debian's python3), when it is built.
 if(WMRSIM_PYTHON_MODULE)
