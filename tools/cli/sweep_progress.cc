@@ -24,9 +24,10 @@ SweepProgress::SweepProgress(std::string name, std::uint64_t total, std::uint64_
       total_(total),
       resumed_(already_done),
       out_(out),
-      terminal_(::isatty(::fileno(out)) != 0),
+      terminal_(out != nullptr && ::isatty(::fileno(out)) != 0),
       started_(std::chrono::steady_clock::now()),
       last_draw_(started_) {
+  if (out_ == nullptr) return;
   if (resumed_ > 0) {
     std::fprintf(out_, "wmrsim: sweep %s: %llu of %llu runs already done, resuming\n",
                  name_.c_str(), static_cast<unsigned long long>(resumed_),
@@ -44,12 +45,14 @@ void SweepProgress::run_finished(bool failed) {
 void SweepProgress::tick() { draw(false); }
 
 void SweepProgress::finish() {
+  if (out_ == nullptr) return;
   draw(true);
   if (terminal_) std::fputc('\n', out_);
   std::fflush(out_);
 }
 
 void SweepProgress::draw(bool force) {
+  if (out_ == nullptr) return;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - started_).count();
   const double since_draw = std::chrono::duration<double>(now - last_draw_).count();

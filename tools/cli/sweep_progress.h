@@ -12,7 +12,8 @@ namespace wmr {
 /// plain line every 10 % or 30 s, so logs stay short.
 class SweepProgress {
  public:
-  /// `total` runs in this shard, `already_done` of them finished by an earlier sweep.
+  /// `total` runs in this shard, `already_done` of them finished by an earlier sweep;
+  /// `out` null: nothing is printed (--quiet).
   SweepProgress(std::string name, std::uint64_t total, std::uint64_t already_done,
                 std::FILE* out = stderr);
 
