@@ -22,6 +22,7 @@ add_library(wmr_tools
   cli/shard_selection.cc
   cli/stop_on_signal.cc
   cli/sweep_command.cc
+  cli/set_option.cc
   cli/sweep_progress.cc
   report/check_record.cc
   report/check_report.cc

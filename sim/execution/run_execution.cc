@@ -24,7 +24,13 @@ RunDescription describe_run(const Scenario& scenario) {
           to_string(scenario.feedback),
           scenario.seed,
           scenario.physics.dt,
-          scenario.controller.period};
+          scenario.controller.period,
+          [&] {
+            std::vector<std::pair<std::string, std::string>> overrides;
+            for (const ScenarioOverride& o : scenario.overrides)
+              overrides.emplace_back(o.key, o.value);
+            return overrides;
+          }()};
 }
 
 std::vector<std::string> load_warnings(const Scenario& scenario) {

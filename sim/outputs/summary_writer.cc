@@ -15,6 +15,11 @@ std::string summary_json(const RunDescription& run, const RunResult& result, con
   doc["controller"] = run.controller;
   doc["feedback"] = run.feedback;
   doc["seed"] = run.seed;
+  if (!run.overrides.empty()) {  // absent otherwise: a run of the file as it is
+    nlohmann::ordered_json overrides = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : run.overrides) overrides[key] = value;
+    doc["overrides"] = overrides;
+  }
   doc["status"] = to_string(result.status);
   doc["reason"] = result.reason;
   nlohmann::ordered_json values = nlohmann::ordered_json::object();

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/run/expectations.h"
@@ -21,6 +22,9 @@ struct RunDescription {
   std::uint64_t seed{0};
   double physics_dt{0.0};      // [s]
   double control_period{0.0};  // [s]
+  // Values put over the scenario file's at load (--set KEY=VALUE), in order; none: the
+  // file as it is.
+  std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 /// The summary.json document of a run (tools/cli/README.md, "run").

@@ -27,6 +27,7 @@
 #include "sim/run/metrics_config.h"
 #include "sim/run/run_config.h"
 #include "sim/scenario/controller_plugin_library.h"
+#include "sim/scenario/scenario_override.h"
 #include "sim/world/physics_config.h"
 
 namespace wmr {
@@ -80,7 +81,8 @@ struct RenderConfig {
 };
 
 struct Scenario {
-  std::filesystem::path source;  // the YAML file
+  std::filesystem::path source;             // the YAML file
+  std::vector<ScenarioOverride> overrides;  // applied to it at load (--set, say), in order
   std::string name;
   std::filesystem::path robot_file;               // resolved against the scenario's folder
   std::map<std::string, std::string> robot_args;  // a xacro robot's args, each value's text

@@ -8,9 +8,11 @@
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
 #include "sim/outputs/log_writer.h"
+#include "sim/scenario/controller_registry.h"
 #include "sim/scenario/key_path.h"
 #include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/schema.h"
+#include "sim/scenario/schema_reader.h"
 #include "sim/scenario/trajectory_registry.h"
 #include "sim/scenario/yaml_reader.h"
 
@@ -133,6 +135,63 @@ void check_across_sections(const YAML::Node& document, const std::filesystem::pa
   }
 }
 
+// The scenario of `text` with `overrides` applied; an error placed at the override that
+// caused it.
+Scenario parse_overridden(const std::string& text, const std::filesystem::path& file,
+                          const std::vector<ScenarioOverride>& overrides,
+                          const ScenarioLoadOptions& options) {
+  YAML::Node document = parse_yaml_document(text, file, "scenario");
+  if (!document.IsMap()) throw_at(file, document, "", "expected a map of scenario keys");
+  std::vector<KeyPath> keys;
+  const auto override_error = [&](const std::string& key, std::string message,
+                                  std::optional<std::string> value) {
+    return InputError(InputLocation{file, 0, 0, options.override_label + key, std::move(message),
+                                    std::move(value)});
+  };
+  for (const ScenarioOverride& o : overrides) {
+    const std::optional<KeyPath> key = split_key_path(o.key);
+    if (!key) {
+      throw override_error(o.key, "expected a scenario key path such as physics.dt", o.key);
+    }
+    if (const std::optional<KeyPathProblem> problem = scenario_key_problem(key->components)) {
+      throw override_error(o.key, problem->message, problem->component);
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      throw override_error(o.key, "not a YAML value: " + e.msg, o.value);
+    }
+    const std::string problem = set_at_key_path(document, *key, value);
+    if (!problem.empty()) throw override_error(o.key, problem, o.value);
+    keys.push_back(*key);
+  }
+  YAML::Emitter emitter;
+  emitter << document;
+  try {
+    return parse_scenario(emitter.c_str(), file, options);
+  } catch (const InputError& e) {
+    // An overridden value has no place in the file: name the override instead.
+    const std::optional<InputLocation>& where = e.location();
+    if (where && !where->key_path.empty()) {
+      for (std::size_t i = keys.size(); i-- > 0;) {
+        if (!key_path_covers(keys[i].loader_path, where->key_path)) continue;
+        throw override_error(
+            overrides[i].key +
+                (where->key_path == keys[i].loader_path ? std::string() : ": " + where->key_path),
+            where->message, where->value);
+      }
+    }
+    // Not an override's own key: the file's error (with its true line) if the file
+    // alone fails too, else the overrides' consequence, without a line of the file.
+    parse_scenario(text, file, options);
+    if (!where) throw;
+    throw InputError(InputLocation{file, 0, 0, where->key_path,
+                                   where->message + " once the overrides are applied",
+                                   where->value});
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,
@@ -179,11 +238,45 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   return sc;
 }
 
-std::optional<std::string> declared_scenario_name(const std::filesystem::path& file) {
+ParameterValues law_gains_with(const std::string& law, const ParameterValues& base,
+                               const std::vector<ScenarioOverride>& settings,
+                               const std::string& origin) {
+  const ControllerEntry& entry = *controller_registry().find(law);
+  YAML::Node node(YAML::NodeType::Map);
+  for (const auto& [name, value] : base.entries()) node[name] = value;
+  for (const ScenarioOverride& s : settings) {
+    try {
+      node[s.key] = YAML::Load(s.value);
+    } catch (const YAML::Exception& e) {
+      throw InputError(
+          InputLocation{origin, 0, 0, law + "." + s.key, "not a YAML value: " + e.msg, s.value});
+    }
+  }
+  try {
+    YamlMap map(node, law, origin);
+    PathParameters values;
+    read_parameters(map, gains_with_defaults(entry), values);
+    map.finish();
+    return values;
+  } catch (const InputError& e) {
+    // The values were given on the command line: no line of a file to point at.
+    const std::optional<InputLocation>& where = e.location();
+    if (!where) throw;
+    throw InputError(InputLocation{origin, 0, 0, where->key_path, where->message, where->value});
+  }
+}
+
+std::optional<std::string> declared_scenario_name(const std::filesystem::path& file,
+                                                  const std::vector<ScenarioOverride>& overrides) {
   try {
     const YAML::Node document = parse_yaml_document(read_text_file(file), file, "scenario");
-    if (!document.IsMap() || !document["name"]) return std::nullopt;
-    return as_plain_name(file, document["name"], "name");
+    if (!document.IsMap()) return std::nullopt;
+    YAML::Node name = document["name"];
+    for (const ScenarioOverride& o : overrides) {
+      if (o.key == "name") name = YAML::Load(o.value);
+    }
+    if (!name) return std::nullopt;
+    return as_plain_name(file, name, "name");
   } catch (const std::exception&) {  // InputError or YAML's: load_scenario says which
     return std::nullopt;
   }
@@ -198,56 +291,9 @@ Scenario load_scenario(const std::filesystem::path& file,
                        const ScenarioLoadOptions& options) {
   const std::string text = read_text_file(file);
   if (overrides.empty()) return parse_scenario(text, file, options);
-  YAML::Node document = parse_yaml_document(text, file, "scenario");
-  if (!document.IsMap()) throw_at(file, document, "", "expected a map of scenario keys");
-  std::vector<KeyPath> keys;
-  const auto override_error = [&](const std::string& key, std::string message,
-                                  std::optional<std::string> value) {
-    return InputError(
-        InputLocation{file, 0, 0, "overrides." + key, std::move(message), std::move(value)});
-  };
-  for (const ScenarioOverride& o : overrides) {
-    const std::optional<KeyPath> key = split_key_path(o.key);
-    if (!key) {
-      throw override_error(o.key, "expected a scenario key path such as physics.dt", o.key);
-    }
-    if (const std::optional<KeyPathProblem> problem = scenario_key_problem(key->components)) {
-      throw override_error(o.key, problem->message, problem->component);
-    }
-    YAML::Node value;
-    try {
-      value = YAML::Load(o.value);
-    } catch (const YAML::Exception& e) {
-      throw override_error(o.key, "not a YAML value: " + e.msg, o.value);
-    }
-    const std::string problem = set_at_key_path(document, *key, value);
-    if (!problem.empty()) throw override_error(o.key, problem, o.value);
-    keys.push_back(*key);
-  }
-  YAML::Emitter emitter;
-  emitter << document;
-  try {
-    return parse_scenario(emitter.c_str(), file, options);
-  } catch (const InputError& e) {
-    // An overridden value has no place in the file: name the override instead.
-    const std::optional<InputLocation>& where = e.location();
-    if (where && !where->key_path.empty()) {
-      for (std::size_t i = keys.size(); i-- > 0;) {
-        if (!key_path_covers(keys[i].loader_path, where->key_path)) continue;
-        throw override_error(
-            overrides[i].key +
-                (where->key_path == keys[i].loader_path ? std::string() : ": " + where->key_path),
-            where->message, where->value);
-      }
-    }
-    // Not an override's own key: the file's error (with its true line) if the file
-    // alone fails too, else the overrides' consequence, without a line of the file.
-    parse_scenario(text, file, options);
-    if (!where) throw;
-    throw InputError(InputLocation{file, 0, 0, where->key_path,
-                                   where->message + " once the overrides are applied",
-                                   where->value});
-  }
+  Scenario scenario = parse_overridden(text, file, overrides, options);
+  scenario.overrides = overrides;
+  return scenario;
 }
 
 }  // namespace wmr

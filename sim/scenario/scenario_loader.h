@@ -7,6 +7,7 @@
 
 #include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/scenario.h"
+#include "sim/scenario/scenario_override.h"
 
 namespace wmr {
 
@@ -14,6 +15,9 @@ struct ScenarioLoadOptions {
   std::optional<PlantMode> mode_override;  // --mode on the command line
   bool allow_huge_runs{false};            // accept more than kMaxPhysicsSteps steps or kMaxLogBytes
   RobotModelCache* robot_cache{nullptr};  // when set, URDFs are loaded through it
+  // What an override's key is named as in messages: "overrides." (the Python module's
+  // overrides) or "--set " (the command line's).
+  std::string override_label{"overrides."};
 };
 
 /// Physics steps (or rendered frames) above which a scenario is refused unless
@@ -32,25 +36,27 @@ inline constexpr double kMaxLogBytes = 8.0 * (1ull << 30);
 Scenario load_scenario(const std::filesystem::path& file, const ScenarioLoadOptions& options = {});
 
 /// The name a scenario file declares (its `name:`, checked as load_scenario checks it),
-/// read without loading anything else; nullopt when the file cannot be read or holds no
-/// valid name, for which load_scenario gives the error. For naming output folders before
-/// the scenarios run.
-std::optional<std::string> declared_scenario_name(const std::filesystem::path& file);
-
-/// One value to put at a key path before loading: `key` dotted as a sweep writes it
-/// ("physics.ground_friction", "initial_pose.1"), `value` a YAML value ("0.3", "[0, 1, 0]",
-/// "{v: 1.0}").
-struct ScenarioOverride {
-  std::string key;
-  std::string value;
-};
+/// read without loading anything else (an override of `name` counts); nullopt when the file cannot
+/// be read or holds no valid name, for which load_scenario gives the error. For naming output
+/// folders before the scenarios run.
+std::optional<std::string> declared_scenario_name(
+    const std::filesystem::path& file, const std::vector<ScenarioOverride>& overrides = {});
 
 /// Loads a scenario file with `overrides` applied first, in order (as a sweep's `set:`
-/// does). A key the declared schema does not know, or a value the loader refuses, is
-/// an InputError "FILE: overrides.KEY: what is wrong (got X)".
+/// does), and records them in Scenario::overrides. A key the declared schema does not
+/// know, or a value the loader refuses, is an InputError "FILE: overrides.KEY: what is
+/// wrong (got X)" (options.override_label names it).
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<ScenarioOverride>& overrides,
                        const ScenarioLoadOptions& options = {});
+
+/// A registered law's gains: `base` with `settings` (gain name -> YAML value text) put
+/// over them, each read as a scenario's gain is (its bound; an unknown name is "unknown
+/// key, expected one of ..."). Messages name the gain as `origin: LAW.GAIN` ("--gains:
+/// kanayama.kx: must be >= 0 (got -1)"). REQUIRES: `law` is registered.
+ParameterValues law_gains_with(const std::string& law, const ParameterValues& base,
+                               const std::vector<ScenarioOverride>& settings,
+                               const std::string& origin);
 
 /// The same from text already read; `file` names it in messages and anchors paths.
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file,

@@ -342,6 +342,16 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   if (!definition->base.IsMap()) {
     throw_at(file, base_node, "base", "the base scenario is not a map of scenario keys");
   }
+  if (!options.base_overrides.empty()) {
+    // Checked on the base alone first, so that a refused value is named as given.
+    ScenarioLoadOptions check;
+    check.override_label = options.override_label;
+    check.robot_cache = options.robot_cache.get();
+    load_scenario(sweep.base, options.base_overrides, check);
+    for (const ScenarioOverride& o : options.base_overrides) {
+      set_at_key_path(definition->base, *split_key_path(o.key), YAML::Load(o.value));
+    }
+  }
   sweep.definition = definition;
 
   // A run's scenario is a function of the base's text, the fixed overrides, its values and
@@ -349,6 +359,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
   std::uint64_t fingerprint = kFnv1aOffset;
   for (const std::string& p : sweep.parameters) fingerprint = fnv1a_field(fingerprint, p);
   fingerprint = fnv1a_field(fingerprint, base_text);
+  for (const ScenarioOverride& o : options.base_overrides) {
+    fingerprint = fnv1a_field(fnv1a_field(fingerprint, o.key), o.value);
+  }
   for (const Override& o : fixed) {
     fingerprint = fnv1a_field(fnv1a_field(fingerprint, o.key->dotted), flow_text(o.value));
   }
@@ -467,8 +480,8 @@ Scenario run_scenario(const Sweep& sweep, const SweepRun& run) {
                         sweep.base, options);
 }
 
-Sweep load_sweep(const std::filesystem::path& file) {
-  return parse_sweep(read_text_file(file), file);
+Sweep load_sweep(const std::filesystem::path& file, const SweepLoadOptions& options) {
+  return parse_sweep(read_text_file(file), file, options);
 }
 
 }  // namespace wmr

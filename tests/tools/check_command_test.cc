@@ -240,6 +240,18 @@ TEST_F(CheckCommand, TheOutputsAreTheSameForAnyNumberOfJobs) {
   }
 }
 
+// --set applies to every scenario of a check, name included (its folder follows).
+TEST_F(CheckCommand, SetAppliesToEveryScenarioAndItsFolder) {
+  circle_scenario("a.yaml", 2.0, "{rms_position_error_m: {max: 1.0}}");
+  const auto r = wmrsim("check a.yaml --out o --set name=renamed --set duration=0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string summary = wmr::testing::slurp(dir_ / "o/renamed/summary.json");
+  EXPECT_NE(summary.find("\"simulated_time_s\": 0.5"), std::string::npos) << summary;
+  const auto bad = wmrsim("check a.yaml --out o2 --set duration=-1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.out.find("a.yaml: --set duration: must be"), std::string::npos) << bad.out;
+}
+
 TEST(ExpandScenarioInputs, KeepsFilesInOrderAndSortsFolders) {
   const auto files = expand_scenario_inputs({(kSource / "scenarios").string(), "x.yaml"});
   ASSERT_GE(files.size(), 3u);

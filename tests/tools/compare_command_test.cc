@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/io/input_error.h"
+#include "sim/scenario/scenario_loader.h"
 #include "tests/support/registered_names.h"
 #include "tests/tools/cli_test_support.h"
 #include "tools/cli/comparison_table.h"
@@ -16,6 +18,7 @@ namespace wmr {
 namespace {
 
 using wmr::testing::CliTest;
+using wmr::testing::kSource;
 using wmr::testing::png_size;
 using wmr::testing::slurp;
 
@@ -88,6 +91,34 @@ TEST(ComparisonController, KeepsTheScenariosGainsForItsOwnLawAndDefaultsOthers) 
   EXPECT_EQ(kanayama.type, "kanayama");
   EXPECT_DOUBLE_EQ(kanayama.period, 0.05);
   EXPECT_DOUBLE_EQ(kanayama.gains.number("ktheta"), 2.0);  // 2 sqrt(ky): critically damped
+}
+
+// --gains LAW.GAIN=VALUE sets a compared law's gain through its schema; the others keep
+// theirs, and the page says where each law's gains came from.
+TEST(ComparisonController, GainsSetALawsGainThroughItsSchema) {
+  const Scenario s = load_scenario(kSource / "scenarios/paper_circle_kinematic.yaml");
+  const auto gains = parse_gain_settings({"kanayama.kx=2.5", "improved_smc.c=0.5"});
+  const ControllerConfig kanayama = comparison_controller(s, "kanayama", gains);
+  EXPECT_EQ(kanayama.gains.number("kx"), 2.5);
+  EXPECT_EQ(kanayama.gains.number("ky"), 1.0);  // its default
+  const ControllerConfig own = comparison_controller(s, "improved_smc", gains);
+  EXPECT_EQ(own.gains.number("c"), 0.5);
+  EXPECT_EQ(own.gains.number("k"), s.controller.gains.number("k"));  // the scenario's
+  EXPECT_EQ(comparison_controller(s, "classic_smc", gains).gains.number("h1"), 1.0);
+
+  const auto error_of = [&](const std::string& setting) -> std::string {
+    try {
+      comparison_controller(s, "kanayama", parse_gain_settings({setting}));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_of("kanayama.kx=-2"), "--gains: kanayama.kx: must be >= 0 (got -2)");
+  EXPECT_EQ(error_of("kanayama.kq=2"),
+            "--gains: kanayama.kq: unknown key, expected one of ktheta, kx, ky (got kq)");
+  EXPECT_EQ(error_of("kx=2"), "--gains: expected LAW.GAIN=VALUE, e.g. kanayama.kx=2 (got kx=2)");
+  EXPECT_EQ(error_of("pid.kp=2").rfind("--gains: pid is no registered law", 0), 0u);
 }
 
 TEST(ComparisonTable, RowsInOrderWithShortestNumbers) {

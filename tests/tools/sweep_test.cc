@@ -317,6 +317,31 @@ TEST_F(Sweep, ASweptStringWithALineBreakFinishes) {
   EXPECT_EQ(wmrsim(command).exit_code, 0);
 }
 
+// --set puts a value over the base's before the sweep's own set: and grid; --quiet
+// prints nothing but errors (it still printed progress lines).
+TEST_F(Sweep, SetChangesTheBaseAndQuietPrintsNothing) {
+  const std::string one =
+      write(
+          "one.yaml",
+          "name: one\nbase: base.yaml\nset: {mode: kinematic}\ngrid:\n  trajectory.speed: [1.0]\n")
+          .string();
+  const Result r = wmrsim("sweep " + one + " --out " + (dir_ / "sw").string() +
+                          " --quiet --keep-logs --set duration=0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const std::string summary = slurp(dir_ / "sw/runs/000000/summary.json");
+  EXPECT_NE(summary.find("\"simulated_time_s\": 0.5"), std::string::npos) << summary;
+  const Result bad =
+      wmrsim("sweep " + one + " --out " + (dir_ / "sw2").string() + " --set duration=abc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "wmrsim: error: " + (dir_ / "base.yaml").string() +
+                         ": --set duration: expected a number (got abc)\n");
+  // A resume with another --set would mix two sweeps' rows.
+  const Result other =
+      wmrsim("sweep " + one + " --out " + (dir_ / "sw").string() + " --set duration=0.4");
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+}
+
 TEST_F(Sweep, AJobCountOutOfRangeSaysTheRange) {
   const Result r = wmrsim("sweep " + small_sweep().string() + " --jobs 0");
   EXPECT_EQ(r.exit_code, 2);

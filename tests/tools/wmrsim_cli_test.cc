@@ -133,6 +133,35 @@ TEST_F(WmrsimCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// --set KEY=VALUE puts a value over the file's through the same schema: the run takes it,
+// summary.json lists it, and a refused one names the --set key (exit 2, nothing written).
+TEST_F(WmrsimCli, SetPutsAValueOverTheFilesThroughTheSchema) {
+  const std::string s = write_scenario("s.yaml", circle_scenario("")).string();
+  const std::string o = (dir_ / "o").string();
+  const Result r =
+      wmrsim("run " + s + " --out " + o + " --set duration=0.5 --set physics.dt=0.002 --quiet");
+  ASSERT_LE(r.exit_code, 1) << r.err;  // ok, or a threshold missed in half a second
+  const std::string summary = slurp(dir_ / "o/summary.json");
+  // 0.5 s at 2 ms: 250 steps.
+  EXPECT_NE(summary.find("\"steps\": 250,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"overrides\": {\n    \"duration\": \"0.5\",\n    \"physics.dt\": "
+                         "\"0.002\"\n  }"),
+            std::string::npos)
+      << summary;
+  EXPECT_EQ(slurp(kSource / "scenarios/paper_circle.yaml").find("overrides"), std::string::npos);
+
+  for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
+           {"physics.dt=abc", s + ": --set physics.dt: expected a number (got abc)"},
+           {"controller.gains.c=-1", s + ": --set controller.gains.c: must be >= 0 (got -1)"},
+           {"physisc.dt=1", s + ": --set physisc.dt: unknown key"},
+           {"abc", "--set: expected KEY=VALUE, e.g. physics.dt=0.002 (got abc)"}}) {
+    const Result bad = wmrsim("run " + s + " --out " + (dir_ / "bad").string() + " --set " + set);
+    EXPECT_EQ(bad.exit_code, 2) << set;
+    EXPECT_EQ(bad.err.rfind("wmrsim: error: " + message, 0), 0u) << bad.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad")) << set;
+  }
+}
+
 TEST_F(WmrsimCli, MissingScenarioFile) {
   const Result r = wmrsim("run " + (dir_ / "absent.yaml").string());
   EXPECT_EQ(r.exit_code, 2);

@@ -27,6 +27,7 @@
 #include "tools/cli/run_output_folder.h"
 #include "tools/cli/run_report.h"
 #include "tools/cli/run_with_frames.h"
+#include "tools/cli/set_option.h"
 #include "tools/cli/stop_on_signal.h"
 #include "tools/report/check_record.h"
 #include "tools/report/check_report.h"
@@ -57,6 +58,8 @@ struct CheckOptions {
   std::optional<double> fail_on_regression;  // [%]; unset: regressions are reported only
   double same_within{1.0};                   // [%]
   int jobs{0};                               // scenarios at once; 0: one per CPU
+  std::vector<std::string> settings;         // --set KEY=VALUE, for every scenario
+  std::vector<ScenarioOverride> overrides;   // the same, parsed before anything runs
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -86,7 +89,7 @@ std::vector<std::string> output_folders(const std::vector<fs::path>& files,
   }
   std::vector<std::string> folders;
   for (const fs::path& file : files) {
-    const std::optional<std::string> name = declared_scenario_name(file);
+    const std::optional<std::string> name = declared_scenario_name(file, options.overrides);
     folders.push_back(name ? output_folder(*name, used) : std::string());
   }
   return folders;
@@ -153,7 +156,8 @@ CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_
     ScenarioLoadOptions load_options;
     load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
-    const Scenario scenario = load_scenario(file, load_options);
+    load_options.override_label = kSetOptionLabel;
+    const Scenario scenario = load_scenario(file, options.overrides, load_options);
     print_load_warnings(scenario);
     test_case.name = scenario.name;
     test_case.classname = std::string("wmrsim.") + to_string(scenario.mode);
@@ -220,11 +224,12 @@ CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_
 // The result of a scenario whose process ended without reporting one: a plugin that
 // crashed or called exit(), or a process killed from outside.
 CheckedScenarioResult crashed_result(const fs::path& file, const std::string& folder_name,
+                                     const CheckOptions& options,
                                      const TaskProcessResult& process) {
   CheckedScenarioResult result;
   JunitTestCase& test_case = result.test_case;
   ScenarioReport& scenario_report = result.report;
-  const std::optional<std::string> name = declared_scenario_name(file);
+  const std::optional<std::string> name = declared_scenario_name(file, options.overrides);
   test_case.file = file.string();
   test_case.name = name ? *name : file.stem().string();
   test_case.classname = "wmrsim";
@@ -283,12 +288,13 @@ void print_baseline_summary(const CheckReport& report) {
   }
 }
 
-int check(const CheckOptions& options) {
+int check(CheckOptions options) {
   const auto started = std::chrono::steady_clock::now();
   std::vector<fs::path> files;
   std::vector<CheckedScenario> baseline;
   try {
     files = expand_scenario_inputs(options.inputs);
+    options.overrides = overrides_of(options.settings);
     if (!options.junit.empty()) {
       // Its folder is made when missing, as --out's is (a CI recipe's `--junit
       // out/check/junit.xml` on a fresh clone); a folder in its place is bad input.
@@ -340,11 +346,11 @@ int check(const CheckOptions& options) {
       CheckedScenarioResult result;
       try {
         result = process.reported ? decode_check_result(process.bytes)
-                                  : crashed_result(file, folders[i], process);
+                                  : crashed_result(file, folders[i], options, process);
       } catch (const std::runtime_error& e) {
         TaskProcessResult garbled = process;
         garbled.ending = std::string("reported a result that could not be read (") + e.what() + ")";
-        result = crashed_result(file, folders[i], garbled);
+        result = crashed_result(file, folders[i], options, garbled);
       }
       if (interrupted) return;  // as a check run in one process stops at the first
       JunitTestCase& test_case = result.test_case;
@@ -461,6 +467,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", options->out, "Output root: one folder per scenario name")
       ->capture_default_str();
   add_mode_option(*cmd, options->mode, "Override every scenario's mode");
+  add_set_option(*cmd, options->settings);
   cmd->add_flag("--plots", options->plots, "Also write plots/*.png for each run");
   cmd->add_flag("--frames", options->frames,
                 "Also write frames/000000.png ... for each run (index.html shows the last)");

@@ -10,6 +10,7 @@
 #include "sim/execution/run_execution.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/input_error.h"
+#include "sim/io/message_text.h"
 #include "sim/run/run_status.h"
 #include "sim/scenario/controller_registry.h"
 #include "sim/scenario/scenario_loader.h"
@@ -19,6 +20,7 @@
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
 #include "tools/cli/run_report.h"
+#include "tools/cli/set_option.h"
 #include "tools/cli/stop_on_signal.h"
 #include "tools/report/compare_report_html.h"
 
@@ -33,6 +35,8 @@ struct CompareOptions {
   std::string out;          // empty: out/<scenario name>_compare
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool no_plots{false};
+  std::vector<std::string> settings;  // --set KEY=VALUE, in order
+  std::vector<std::string> gains;     // --gains LAW.GAIN=VALUE, in order
 };
 
 std::string registered_controllers() {
@@ -76,7 +80,11 @@ std::vector<std::string> parse_controllers(const std::string& list, const Scenar
 
 // What was compared: scenario file, mode, feedback, period and whose gains. `code`
 // wraps names in backticks (Markdown) or not (HTML, which escapes the text).
-std::string comparison_intro(const Scenario& scenario, const char* code) {
+std::string comparison_intro(const Scenario& scenario,
+                             const std::vector<std::pair<std::string, std::string>>& gains,
+                             const char* code) {
+  std::string given;
+  for (const auto& [key, value] : gains) given += (given.empty() ? "" : ", ") + key + "=" + value;
   char period[32];
   std::snprintf(period, sizeof period, "%g", scenario.controller.period);
   return std::string("Scenario ") + code + scenario.source.string() + code + ", " +
@@ -86,14 +94,16 @@ std::string comparison_intro(const Scenario& scenario, const char* code) {
          (scenario.controller.plugin ? std::string(" (plugin ") + code +
                                            scenario.controller.plugin->library.string() + code + ")"
                                      : std::string()) +
-         ", " + code + "wmrsim compare" + code +
-         " defaults for the others (tools/cli/compare_command.h).";
+         ", each law's registered defaults for the others (" + code + "default_gains" + code +
+         " in " + code + "sim/scenario/builtin_controllers.cc" + code + ")" +
+         (given.empty() ? std::string() : std::string("; --gains ") + code + given + code) + ".";
 }
 
-std::string markdown_document(const Scenario& scenario, const std::vector<ComparisonRow>& rows,
-                              bool with_plots) {
+std::string markdown_document(const Scenario& scenario,
+                              const std::vector<std::pair<std::string, std::string>>& gains,
+                              const std::vector<ComparisonRow>& rows, bool with_plots) {
   std::string md = "# Controller comparison: " + scenario.name + "\n\n";
-  md += comparison_intro(scenario, "`") + "\n\n";
+  md += comparison_intro(scenario, gains, "`") + "\n\n";
   md += comparison_markdown(rows);
   if (with_plots) {
     md +=
@@ -107,14 +117,18 @@ int compare(const CompareOptions& options) {
   return guarded_exit_code([&]() -> int {
     ScenarioLoadOptions load_options;
     load_options.mode_override = options.mode;
-    const Scenario base = load_scenario(options.scenario, load_options);
+    load_options.override_label = kSetOptionLabel;
+    const Scenario base =
+        load_scenario(options.scenario, overrides_of(options.settings), load_options);
     print_load_warnings(base);
     const std::vector<std::string> types = parse_controllers(options.controllers, base);
+    const std::vector<std::pair<std::string, std::string>> gains =
+        parse_gain_settings(options.gains);
     // Rows and folders are named by the law: a plugin by its own name().
     std::vector<std::string> names;
     for (const std::string& type : types) {
       Scenario scenario = base;
-      scenario.controller = comparison_controller(base, type);
+      scenario.controller = comparison_controller(base, type, gains);
       const std::string name = controller_name(scenario.controller);
       if (std::find(names.begin(), names.end(), name) != names.end()) {
         throw InputError("--controllers: the scenario's plugin law is named " + name +
@@ -133,7 +147,7 @@ int compare(const CompareOptions& options) {
       for (std::size_t i = 0; i < types.size(); ++i) {
         const std::string& name = names[i];
         Scenario scenario = base;
-        scenario.controller = comparison_controller(base, types[i]);
+        scenario.controller = comparison_controller(base, types[i], gains);
         scenario.expect.clear();
         const fs::path dir = out / name;
         const RunOutcome outcome = execute_run(scenario, dir, {}, stop.flag());
@@ -158,10 +172,10 @@ int compare(const CompareOptions& options) {
       }
     }
     write_file_atomically(out / "comparison.csv", comparison_csv(rows));
-    write_file_atomically(out / "comparison.md", markdown_document(base, rows, plotted));
-    write_file_atomically(
-        out / "index.html",
-        compare_report_html(base.name, comparison_intro(base, ""), rows, runs, out, plotted));
+    write_file_atomically(out / "comparison.md", markdown_document(base, gains, rows, plotted));
+    write_file_atomically(out / "index.html",
+                          compare_report_html(base.name, comparison_intro(base, gains, ""), rows,
+                                              runs, out, plotted));
     std::printf("wmrsim compare: %s, %zu controllers: wrote %s, %s and %s\n", base.name.c_str(),
                 rows.size(), (out / "comparison.md").string().c_str(),
                 (out / "comparison.csv").string().c_str(), (out / "index.html").string().c_str());
@@ -171,13 +185,44 @@ int compare(const CompareOptions& options) {
 
 }  // namespace
 
-ControllerConfig comparison_controller(const Scenario& scenario, const std::string& type) {
+ControllerConfig comparison_controller(
+    const Scenario& scenario, const std::string& type,
+    const std::vector<std::pair<std::string, std::string>>& gains) {
   ControllerConfig config = scenario.controller;
-  if (type == scenario.controller.type) return config;
-  config.type = type;
-  config.gains = default_gains(*controller_registry().find(type));
-  config.plugin.reset();
+  if (type != scenario.controller.type) {
+    config.type = type;
+    config.gains = default_gains(*controller_registry().find(type));
+    config.plugin.reset();
+  }
+  if (config.plugin) return config;  // its parameters are the scenario's (--set)
+  std::vector<ScenarioOverride> own;
+  for (const auto& [key, value] : gains) {
+    if (key.substr(0, key.find('.')) == type) own.push_back({key.substr(key.find('.') + 1), value});
+  }
+  if (!own.empty()) config.gains = law_gains_with(type, config.gains, own, "--gains");
   return config;
+}
+
+std::vector<std::pair<std::string, std::string>> parse_gain_settings(
+    const std::vector<std::string>& settings) {
+  std::vector<std::pair<std::string, std::string>> gains;
+  for (const std::string& setting : settings) {
+    const std::size_t equals = setting.find('=');
+    const std::size_t dot = setting.find('.');
+    if (equals == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= equals) {
+      throw InputError("--gains: expected LAW.GAIN=VALUE, e.g. kanayama.kx=2 (got " +
+                       quoted_text(setting) + ")");
+    }
+    const std::string law = setting.substr(0, dot);
+    if (controller_registry().find(law) == nullptr) {
+      throw InputError("--gains: " + quoted_text(law) + " is no registered law, expected one of " +
+                       registered_controllers() + " (got " + quoted_text(setting) +
+                       "); a plugin's parameters are the scenario's: --set "
+                       "controller.parameters.NAME=VALUE");
+    }
+    gains.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+  }
+  return gains;
 }
 
 void add_compare_command(CLI::App& app, int& exit_code) {
@@ -191,6 +236,12 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                       "scenario's plugin, if any, then every registered law)");
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>_compare)");
   add_mode_option(*cmd, options->mode, "Override the scenario's mode");
+  add_set_option(*cmd, options->settings);
+  cmd->add_option("--gains", options->gains,
+                  "LAW.GAIN=VALUE: a gain of a compared law (repeatable), e.g. kanayama.kx=2; "
+                  "the others keep the scenario's (its own law) or the law's defaults")
+      ->type_name("LAW.GAIN=VALUE")
+      ->allow_extra_args(false);
   cmd->add_flag("--no-plots", options->no_plots, "Write the tables only");
   cmd->final_callback([options, &exit_code] { exit_code = compare(*options); });
 }

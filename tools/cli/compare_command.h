@@ -21,8 +21,17 @@ void add_compare_command(CLI::App& app, int& exit_code);
 
 /// The controller configuration the law `type` (registered, or `plugin`) runs with in a comparison
 /// on `scenario`: the scenario's period and limits; its gains when `type` is the scenario's own
-/// controller, else the law's registered comparison gains (sim/scenario/builtin_controllers.cc says
-/// why each is chosen).
-ControllerConfig comparison_controller(const Scenario& scenario, const std::string& type);
+/// controller, else the law's registered defaults (default_gains in
+/// sim/scenario/builtin_controllers.cc, which says why each is chosen); then `gains`
+/// (--gains LAW.GAIN=VALUE, each "LAW.GAIN" -> value text) for that law put over them.
+/// Throws InputError for a --gains value the law's schema refuses.
+ControllerConfig comparison_controller(
+    const Scenario& scenario, const std::string& type,
+    const std::vector<std::pair<std::string, std::string>>& gains = {});
+
+/// The --gains settings as (LAW.GAIN, value) pairs; throws InputError naming the setting
+/// for one that is not LAW.GAIN=VALUE with LAW a registered law.
+std::vector<std::pair<std::string, std::string>> parse_gain_settings(
+    const std::vector<std::string>& settings);
 
 }  // namespace wmr

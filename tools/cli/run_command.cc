@@ -18,6 +18,7 @@
 #include "tools/cli/run_output_folder.h"
 #include "tools/cli/run_report.h"
 #include "tools/cli/run_with_frames.h"
+#include "tools/cli/set_option.h"
 #include "tools/cli/stop_on_signal.h"
 
 namespace wmr {
@@ -29,9 +30,10 @@ struct RunOptions {
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool allow_huge{false};
   bool quiet{false};
-  bool frames{false};  // frames/000000.png ... (render/)
-  bool video{false};   // video.mp4 (render/)
-  bool plots{false};   // plots/*.png via tools/plots/plot_run.py
+  bool frames{false};                 // frames/000000.png ... (render/)
+  bool video{false};                  // video.mp4 (render/)
+  bool plots{false};                  // plots/*.png via tools/plots/plot_run.py
+  std::vector<std::string> settings;  // --set KEY=VALUE, in order
 };
 
 void print_report(const Scenario& scenario, const RunOutcome& outcome,
@@ -70,7 +72,9 @@ int run(const RunOptions& options) {
     ScenarioLoadOptions load_options;
     load_options.mode_override = options.mode;
     load_options.allow_huge_runs = options.allow_huge;
-    const Scenario scenario = load_scenario(options.scenario, load_options);
+    load_options.override_label = kSetOptionLabel;
+    const Scenario scenario =
+        load_scenario(options.scenario, overrides_of(options.settings), load_options);
     print_load_warnings(scenario);
     const std::filesystem::path out = options.out.empty()
                                           ? std::filesystem::path("out") / scenario.name
@@ -112,6 +116,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>)");
   add_mode_option(*cmd, options->mode, "Override the scenario's mode");
+  add_set_option(*cmd, options->settings);
   cmd->add_flag("--allow-huge", options->allow_huge,
                 "Run a scenario of more than 1e9 physics steps or frames, or a log over 8 GiB");
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");

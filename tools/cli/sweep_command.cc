@@ -25,6 +25,7 @@
 #include "sim/scenario/sweep_results.h"
 #include "tools/cli/available_cpus.h"
 #include "tools/cli/command_guard.h"
+#include "tools/cli/set_option.h"
 #include "tools/cli/shard_selection.h"
 #include "tools/cli/stop_on_signal.h"
 #include "tools/cli/sweep_progress.h"
@@ -41,7 +42,8 @@ struct SweepOptions {
   int jobs{0};  // 0: one per CPU this process may use
   bool keep_logs{false};
   bool quiet{false};
-  double run_timeout{0.0};  // [s] wall time one run may take; 0: no limit
+  double run_timeout{0.0};            // [s] wall time one run may take; 0: no limit
+  std::vector<std::string> settings;  // --set KEY=VALUE over the base, in order
 };
 
 // Worker exit codes: how a run ended, read by the parent for the progress counts.
@@ -213,7 +215,10 @@ int sweep(const SweepOptions& options) {
     if (options.jobs < 0)
       throw InputError("--jobs: must be >= 1 (got " + std::to_string(options.jobs) + ")");
     const int jobs = options.jobs == 0 ? available_cpus() : options.jobs;
-    const Sweep sweep = load_sweep(options.sweep);
+    SweepLoadOptions load_options;
+    load_options.base_overrides = overrides_of(options.settings);
+    load_options.override_label = kSetOptionLabel;
+    const Sweep sweep = load_sweep(options.sweep, load_options);
     const std::filesystem::path out = options.out.empty()
                                           ? std::filesystem::path("out") / sweep.name
                                           : std::filesystem::path(options.out);
@@ -244,7 +249,7 @@ int sweep(const SweepOptions& options) {
     bool any_no_row = false;
     bool complete = false;
     {
-      SweepProgress progress(label, owned, resumed);
+      SweepProgress progress(label, owned, resumed, options.quiet ? nullptr : stderr);
       StopOnSignal stop;
       complete = run_pending(sweep, manifest, pending, out, jobs, options.keep_logs,
                              options.run_timeout, progress, stop.flag(), any_no_row);
@@ -308,7 +313,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000}));
   cmd->add_flag("--keep-logs", options->keep_logs,
                 "Also write each run's log.csv and summary.json under runs/<index>/");
-  cmd->add_flag("--quiet", options->quiet, "Print nothing but progress and errors");
+  cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
+  add_set_option(*cmd, options->settings);
   cmd->add_option("--run-timeout", options->run_timeout,
                   "Seconds of wall time one run may take before it is killed and recorded as "
                   "error (default: no limit)")
