@@ -6,7 +6,8 @@ add_library(wmr_io
   number_text.cc
   output_folder.cc
   text_file.cc
-  utf8.cc)
+  utf8.cc
+  warning.cc)
 add_library(wmr::io ALIAS wmr_io)
 target_include_directories(wmr_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(wmr_io PUBLIC cxx_std_20)
