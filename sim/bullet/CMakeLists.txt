@@ -9,6 +9,7 @@ add_library(wmr_bullet
   coulomb_friction_solver.cc
   disturbance_wrenches.cc
   friction_disk.cc
+  friction_ellipse.cc
   ground_world.cc
   heading_frame.cc
   physics_plant.cc
