@@ -1,11 +1,13 @@
 #include "sim/bullet/coulomb_friction_solver.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "sim/bullet/anisotropic_friction.h"
 #include "sim/bullet/friction_disk.h"
 
 namespace wmr {
@@ -102,9 +104,65 @@ void CoulombFrictionSolver::apply_impulse(const btMultiBodySolverConstraint& row
   }
 }
 
+btScalar CoulombFrictionSolver::solveGroupCacheFriendlySetup(
+    btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
+    btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
+    btIDebugDraw* debugDrawer) {
+  const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  ellipses_.clear();
+  // Each anisotropic contact: its point and its axle in the world.
+  struct Axled {
+    const btManifoldPoint* point;
+    btVector3 axle;
+    const AnisotropicFriction* friction;
+  };
+  std::vector<Axled> axled;
+  for (int m = 0; m < numManifolds; ++m) {
+    const btPersistentManifold& manifold = *manifolds[m];
+    for (const btCollisionObject* body : {manifold.getBody0(), manifold.getBody1()}) {
+      const auto* friction = static_cast<const AnisotropicFriction*>(body->getUserPointer());
+      if (friction == nullptr) continue;
+      for (int p = 0; p < manifold.getNumContacts(); ++p) {
+        axled.push_back({&manifold.getContactPoint(p),
+                         body->getWorldTransform().getBasis() * friction->axle, friction});
+      }
+      break;  // one side's friction per contact
+    }
+  }
+  if (axled.empty()) return result;
+  const int rows = m_multiBodyFrictionContactConstraints.size();
+  ellipses_.resize(static_cast<std::size_t>(rows));
+  for (int j = 0; j < rows; ++j) {
+    const auto* point = static_cast<const btManifoldPoint*>(
+        m_multiBodyFrictionContactConstraints[j].m_originalContactPoint);
+    for (const Axled& contact : axled) {
+      if (contact.point != point) continue;
+      // The rolling direction, axle x normal, in the rows' basis (Bullet's tangents).
+      const btVector3 rolling = contact.axle.cross(point->m_normalWorldOnB);
+      const AnisotropicFriction& f = *contact.friction;
+      FrictionEllipse ellipse{
+          {rolling.dot(point->m_lateralFrictionDir1), rolling.dot(point->m_lateralFrictionDir2)},
+          f.first_scale,
+          f.second_scale};
+      if (!(rolling.length() > 1e-6)) {
+        // The axle along the normal (a wheel on its side): no rolling direction, so the
+        // lower coefficient both ways.
+        const double lower = std::min(f.first_scale, f.second_scale);
+        ellipse = {{1.0, 0.0}, lower, lower};
+      }
+      ellipses_[static_cast<std::size_t>(j)] = ellipse;
+      break;
+    }
+    if (ellipses_[static_cast<std::size_t>(j)]) ++j;  // its pair's second row shares it
+  }
+  return result;
+}
+
 btScalar CoulombFrictionSolver::solve_contact_friction(btMultiBodySolverConstraint& first,
                                                        btMultiBodySolverConstraint& second,
-                                                       btScalar radius) {
+                                                       btScalar radius,
+                                                       const FrictionEllipse* ellipse) {
   first.m_lowerLimit = second.m_lowerLimit = -radius;
   first.m_upperLimit = second.m_upperLimit = radius;
   if (first.m_jacDiagABInv == 0.0 || second.m_jacDiagABInv == 0.0) {
@@ -127,7 +185,9 @@ btScalar CoulombFrictionSolver::solve_contact_friction(btMultiBodySolverConstrai
   // Without this contact's own friction impulse: g = w - K lambda.
   const Tangent free_velocity{w1 - (block.k11 * lambda1 + block.k12 * lambda2),
                               w2 - (block.k12 * lambda1 + block.k22 * lambda2)};
-  const Tangent next = minimise_on_friction_disk(block, free_velocity, radius);
+  const Tangent next = ellipse
+                           ? minimise_on_friction_ellipse(block, free_velocity, radius, *ellipse)
+                           : minimise_on_friction_disk(block, free_velocity, radius);
   const btScalar delta1 = next.first - lambda1, delta2 = next.second - lambda2;
   first.m_appliedImpulse = next.first;
   second.m_appliedImpulse = next.second;
@@ -201,9 +261,11 @@ btScalar CoulombFrictionSolver::solveSingleIteration(
     const btScalar radius = first.m_friction * std::max(btScalar(0.0), normal_impulse(first));
     if (j + 1 < friction_rows &&
         m_multiBodyFrictionContactConstraints[j + 1].m_frictionIndex == first.m_frictionIndex) {
+      const std::optional<FrictionEllipse>* ellipse =
+          ellipses_.empty() ? nullptr : &ellipses_[static_cast<std::size_t>(j)];
       residual = std::max(
-          residual,
-          solve_contact_friction(first, m_multiBodyFrictionContactConstraints[j + 1], radius));
+          residual, solve_contact_friction(first, m_multiBodyFrictionContactConstraints[j + 1],
+                                           radius, ellipse && *ellipse ? &**ellipse : nullptr));
       j += 2;
     } else {  // a lone row: a segment of the disk, Bullet's update is exact
       first.m_lowerLimit = -radius;

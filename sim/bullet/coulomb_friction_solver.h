@@ -2,6 +2,11 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
+#include <optional>
+#include <vector>
+
+#include "sim/bullet/friction_ellipse.h"
+
 namespace wmr {
 
 /// Bullet's multibody constraint solver with isotropic Coulomb friction at every contact.
@@ -28,9 +33,22 @@ namespace wmr {
 /// Gauss-Seidel sweeps in place of its cone step; everything else (joint limits, normal
 /// rows, rolling and spinning friction) is Bullet's own.
 ///
+/// A contact of a collider that carries AnisotropicFriction (Gazebo's mu1 along its
+/// wheel's rolling direction, mu2 along the axle) is bounded by the ellipse
+/// |(lambda_1 / mu1, lambda_2 / mu2)| <= N with its axes along the rolling and axle
+/// directions of that contact, solved exactly (minimise_on_friction_ellipse); Bullet's
+/// rows keep their directions, the ellipse is expressed in their basis. Every other contact
+/// is solved on the disk as above, to the bit.
+///
 /// Deterministic: the same operations in the same order for the same inputs.
 class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
  protected:
+  /// Bullet's setup, then the friction ellipse of each anisotropic contact.
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
+                                        btPersistentManifold** manifolds, int numManifolds,
+                                        btTypedConstraint** constraints, int numConstraints,
+                                        const btContactSolverInfo& info,
+                                        btIDebugDraw* debugDrawer) override;
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifolds, int numManifolds,
                                 btTypedConstraint** constraints, int numConstraints,
@@ -38,10 +56,12 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
                                 btIDebugDraw* debugDrawer) override;
 
  private:
-  /// Solves one contact's two friction rows on the disk of radius `radius`; returns the
-  /// squared norm of the velocity change it made (Bullet's residual measure).
+  /// Solves one contact's two friction rows on the disk of radius `radius` (or on its
+  /// `ellipse`); returns the squared norm of the velocity change it made (Bullet's
+  /// residual measure).
   btScalar solve_contact_friction(btMultiBodySolverConstraint& first,
-                                  btMultiBodySolverConstraint& second, btScalar radius);
+                                  btMultiBodySolverConstraint& second, btScalar radius,
+                                  const FrictionEllipse* ellipse);
   /// J Delta v of a row: its relative velocity change so far in this solve [m/s].
   btScalar row_velocity_change(const btMultiBodySolverConstraint& row);
   /// J_a M^-1 J_b^T of two rows of one contact [1/kg].
@@ -50,6 +70,10 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
   void apply_impulse(const btMultiBodySolverConstraint& row, btScalar impulse);
   /// Bullet's generic row update, with the multibodies' positions marked stale.
   btScalar resolve_row(const btMultiBodySolverConstraint& row);
+
+  // Per contact friction row (the first of each pair): its ellipse, if anisotropic; empty
+  // when no contact of this solve is.
+  std::vector<std::optional<FrictionEllipse>> ellipses_;
 };
 
 }  // namespace wmr

@@ -28,6 +28,9 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y);
 /// Friction is isotropic Coulomb (CoulombFrictionSolver): at every contact the friction
 /// impulse lies in the disk |lambda| <= mu N and, while the contact slides, opposes its
 /// end-of-step slip velocity, at any heading and for any mix of rolling and lateral slip.
+/// A robot collider with Gazebo's mu1 != mu2 (AnisotropicFriction) gets the ellipse
+/// |(lambda_1 / mu1, lambda_2 / mu2)| <= N instead, its axes along its wheel's rolling
+/// direction and axle; the ground's coefficient scales both.
 ///
 /// The contact solver iterates to convergence (residual 1e-10, at most 50 sweeps).
 ///

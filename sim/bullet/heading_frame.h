@@ -9,10 +9,10 @@ namespace wmr {
 
 /// The frame the simulation runs in, which turns with the robot. Bullet's multibody
 /// solver fixes the two friction rows of a ground contact to the world's x and y. Friction
-/// is isotropic (CoulombFrictionSolver), so a result does not depend on them beyond
-/// round-off; the simulation still runs in a frame that keeps the robot heading along x,
-/// so that it does not depend on the heading even to the bit (the rows' directions and the
-/// solver's order would otherwise round differently at every heading). The physics of a
+/// does not depend on them beyond round-off (CoulombFrictionSolver: a disk, or an ellipse
+/// whose axes follow the wheel's axle); the simulation still runs in a frame that keeps the robot
+/// heading along x, so that it does not depend on the heading even to the bit (the rows' directions
+/// and the solver's order would otherwise round differently at every heading). The physics of a
 /// level, uniform ground is the same in any frame turned about z.
 class HeadingFrame {
  public:

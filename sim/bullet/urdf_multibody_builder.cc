@@ -17,6 +17,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/bullet/anisotropic_friction.h"
 #include "sim/io/input_error.h"
 
 namespace wmr {
@@ -37,8 +38,9 @@ struct CollisionPart {
   urdf::GeometrySharedPtr geometry;
   Isometry3d pose_in_body;
   bool drive_wheel{false};
-  std::string link;      // the URDF link it belongs to (merged bodies hold several)
-  double friction{1.0};  // robot side's coefficient [-]
+  std::string link;                 // the URDF link it belongs to (merged bodies hold several)
+  LinkFriction friction;            // robot side's coefficients [-]
+  Vector3d axle{Vector3d::Zero()};  // the body's joint axis in its frame; zero: none
   Isometry3d wheel_in_body{Isometry3d::Identity()};  // drive wheel: its link frame
   double radius_scale{1.0};                          // drive wheel: true / nominal contact radius
 };
@@ -121,12 +123,12 @@ class Planner {
           {0.0, link_in_body.translation(),
            0.5 * armature * (Matrix3d::Identity() + axis * axis.transpose())});
     }
-    double friction = options_.collider_friction;
+    LinkFriction friction{options_.collider_friction, options_.collider_friction};
     // A caster fixed to the chassis stands for a ball or skid caster that rolls or swivels
     // freely: frictionless unless the URDF or the scenario gives it a coefficient.
     if (std::find(robot_.fixed_casters.begin(), robot_.fixed_casters.end(), link.name) !=
         robot_.fixed_casters.end()) {
-      friction = 0.0;
+      friction = {0.0, 0.0};
     }
     if (const auto urdf = robot_.link_friction.find(link.name);
         urdf != robot_.link_friction.end()) {
@@ -134,7 +136,15 @@ class Planner {
     }
     if (const auto given = options_.link_friction.find(link.name);
         given != options_.link_friction.end()) {
-      friction = given->second;
+      friction = {given->second, given->second};
+    }
+    // A moving body's frame is its joint's child link frame, where URDF gives the axis.
+    const urdf::JointConstSharedPtr body_joint = plans_[index].joint;
+    Vector3d axle = Vector3d::Zero();
+    if (body_joint && (body_joint->type == urdf::Joint::CONTINUOUS ||
+                       body_joint->type == urdf::Joint::REVOLUTE)) {
+      const urdf::Vector3& a = body_joint->axis;
+      axle = Vector3d(a.x, a.y, a.z).normalized();
     }
     const double radius_scale =
         drive_wheel ? options_.uncertainty.wheel_radius_scale[is_left_wheel(link) ? 0 : 1] : 1.0;
@@ -142,7 +152,7 @@ class Planner {
       if (!collision || !collision->geometry) continue;
       plans_[index].collisions.push_back(
           {collision->geometry, link_in_body * to_isometry(collision->origin), drive_wheel,
-           link.name, friction, link_in_body, radius_scale});
+           link.name, friction, axle, link_in_body, radius_scale});
     }
     for (const urdf::JointSharedPtr& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = robot_.urdf->getLink(joint->child_link_name);
@@ -395,7 +405,7 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
   // collision object), children placed relative to the body's inertial frame.
   for (int i = 0; i <= link_count; ++i) {
     const BodyPlan& plan = plans[static_cast<std::size_t>(i)];
-    std::vector<double> frictions;  // in first-use order: deterministic
+    std::vector<LinkFriction> frictions;  // in first-use order: deterministic
     for (const CollisionPart& part : plan.collisions) {
       if (std::find(frictions.begin(), frictions.end(), part.friction) == frictions.end()) {
         frictions.push_back(part.friction);
@@ -413,7 +423,23 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
       }
       auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
       collider->setCollisionShape(compound.get());
-      collider->setFriction(frictions[group]);
+      const LinkFriction& friction = frictions[group];
+      // mu1 along the rolling direction, mu2 along the axle, the body's joint axis in the
+      // collider's (inertial) frame; a body no axle turns takes the smaller both ways
+      // (RobotModel already gives such links one coefficient).
+      Vector3d axle = Vector3d::Zero();
+      for (const CollisionPart& part : plan.collisions) {
+        if (part.friction == friction) axle = plan.inertial_frame.linear().transpose() * part.axle;
+      }
+      const bool anisotropic = friction.mu1 != friction.mu2 && axle.norm() > 0.5;
+      const double mu =
+          anisotropic ? std::max(friction.mu1, friction.mu2) : std::min(friction.mu1, friction.mu2);
+      collider->setFriction(mu);
+      if (anisotropic) {
+        anisotropic_.push_back(std::make_unique<AnisotropicFriction>(
+            AnisotropicFriction{to_bullet(axle), friction.mu1 / mu, friction.mu2 / mu}));
+        collider->setUserPointer(anisotropic_.back().get());
+      }
       collider->setRestitution(0.0);
       collider->setRollingFriction(0.0);
       collider->setSpinningFriction(0.0);

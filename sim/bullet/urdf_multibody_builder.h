@@ -22,6 +22,8 @@ class btMultiBodyLinkCollider;
 
 namespace wmr {
 
+struct AnisotropicFriction;
+
 /// How the drive wheels touch the ground.
 /// Measured on the paper robot (tests/sim/physics_straight_line_test.cc and the turn in
 /// physics_rolling_test.cc): heading drift over 5 m under equal torques is 8.0 deg for the
@@ -86,7 +88,9 @@ struct DriveWheelLink {
 ///   points); drive wheels are spheres of the wheel radius under the default contact model;
 /// - friction is the robot side's coefficient of each link (scenario override, else the
 ///   URDF's Gazebo mu1/mu2, else 0 for a fixed caster (RobotModel::fixed_casters: an ideal
-///   ball caster), else collider_friction): one collider per body and coefficient;
+///   ball caster), else collider_friction): one collider per body and coefficients; a link
+///   with mu1 != mu2 gets friction max(mu1, mu2) and an AnisotropicFriction along its
+///   joint's axis (mu1 along the rolling direction, mu2 along the axle);
 /// - damping 0, no sleeping, self-collision off, restitution 0, no rolling friction.
 /// Joint <dynamics> (damping, friction) is ignored: motor friction lives in DcMotor.
 class UrdfMultibody {
@@ -140,6 +144,7 @@ class UrdfMultibody {
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<std::unique_ptr<AnisotropicFriction>> anisotropic_;  // colliders' user pointers
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
   std::vector<std::string> joint_names_;   // per Bullet link
   std::vector<btTransform> link_in_base_;  // per Bullet link: its joint frame in the root

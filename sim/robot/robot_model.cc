@@ -16,6 +16,7 @@
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
 #include "sim/io/utf8.h"
+#include "sim/io/warning.h"
 #include "sim/robot/mesh_locator.h"
 #include "sim/robot/urdf_document.h"
 #include "sim/robot/xacro_expander.h"
@@ -338,6 +339,48 @@ std::vector<std::string> fixed_casters(const RobotModel& model, const urdf::Mode
   return casters;
 }
 
+/// The joint that turns `link` with the links fixed to it: the first non-fixed joint up
+/// the tree, or null when the link is fixed to the root.
+const urdf::Joint* joint_turning(const urdf::Link& link) {
+  for (const urdf::Link* l = &link; l->parent_joint; l = l->getParent().get()) {
+    if (l->parent_joint->type != urdf::Joint::FIXED) return l->parent_joint.get();
+  }
+  return nullptr;
+}
+
+/// Gazebo's mu1 lies along a wheel's rolling direction and mu2 along its axle. A link with
+/// mu1 != mu2 that no axle turns (fixed to the chassis, or on a prismatic joint) has no
+/// such direction: it takes the smaller both ways, with a warning. A drive wheel with a zero
+/// coefficient is warned about: it cannot drive (mu1 0) or holds no line (mu2 0).
+void orient_link_friction(const UrdfDocument& document, const urdf::ModelInterface& urdf,
+                          RobotModel& model) {
+  const std::vector<std::string> drive_joints = model.all_drive_joints();
+  for (auto& [link, friction] : model.link_friction) {
+    const std::string where = document.at("link", link) + "link '" + link + "': <gazebo> mu1 " +
+                              readable_text(friction.mu1) + ", mu2 " + readable_text(friction.mu2);
+    const urdf::Joint* joint = joint_turning(*urdf.getLink(link));
+    const bool axled = joint != nullptr && (joint->type == urdf::Joint::CONTINUOUS ||
+                                            joint->type == urdf::Joint::REVOLUTE);
+    if (friction.mu1 != friction.mu2 && !axled) {
+      const double lower = std::min(friction.mu1, friction.mu2);
+      warn(where + ": no axle turns it to orient mu1 along (its rolling direction), so " +
+           readable_text(lower) + " both ways");
+      friction = {lower, lower};
+    }
+    const bool drive_wheel = joint != nullptr && std::find(drive_joints.begin(), drive_joints.end(),
+                                                           joint->name) != drive_joints.end();
+    if (drive_wheel && friction.mu1 == 0.0) {
+      warn(where +
+           ": a drive wheel with mu1 0 has no grip along its rolling direction and "
+           "cannot drive the robot");
+    } else if (drive_wheel && friction.mu2 == 0.0) {
+      warn(where +
+           ": a drive wheel with mu2 0 has no grip along its axle and slides sideways "
+           "freely");
+    }
+  }
+}
+
 struct DriveWheel {
   const urdf::Joint* joint;
   Eigen::Vector3d pivot;  // in the root link frame [m]
@@ -420,7 +463,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
       throw InputError(document.at_line(friction.line) + "<gazebo reference=\"" + link +
                        "\">: no link named '" + link + "'");
     }
-    model.link_friction[link] = std::min(friction.mu1, friction.mu2);
+    model.link_friction[link] = {friction.mu1, friction.mu2};
   }
 
   // The drive wheels of each side.
@@ -515,6 +558,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
                      readable_text(model.track_width) + " m)");
   }
 
+  orient_link_friction(document, *parsed, model);
   model.fixed_casters = fixed_casters(model, *parsed);
 
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();

@@ -60,6 +60,15 @@ struct RobotMesh {
                                              // parses it; at load its bytes are read)
 };
 
+/// A link's robot-side friction as Gazebo means it: mu1 along the first friction
+/// direction (a wheel's rolling direction, perpendicular to its axle in the contact plane),
+/// mu2 across it (along the axle).
+struct LinkFriction {
+  double mu1{1.0};  // [-], >= 0
+  double mu2{1.0};  // [-], >= 0
+  bool operator==(const LinkFriction&) const = default;
+};
+
 /// A differential-drive or skid-steer robot read from a URDF: the numbers the kinematic
 /// model needs, and the parsed model itself for the physics builder and the renderer.
 ///
@@ -84,8 +93,9 @@ struct RobotModel {
   double total_mass{0.0};                                   // [kg], sum over all links
   Eigen::Vector3d centre_of_mass{Eigen::Vector3d::Zero()};  // [m], in the root link frame
   std::vector<RobotMesh> meshes;                            // every <mesh>, in file order
-  std::map<std::string, double> link_friction;              // link -> robot-side coefficient, from
-                                                // <gazebo reference><mu1>/<mu2> (the smaller)
+  // link -> robot-side coefficients from <gazebo reference><mu1>/<mu2>; a link no axle
+  // turns has no rolling direction: the smaller both ways
+  std::map<std::string, LinkFriction> link_friction;
   std::vector<std::string> fixed_casters;  // links fixed to the root's body whose colliders
                                            // reach within max(3 mm, r / 10) of the ground: ball or
                                            // skid casters drawn as a box, cylinder or sphere

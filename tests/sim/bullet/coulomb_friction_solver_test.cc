@@ -15,6 +15,7 @@
 #include <cmath>
 #include <memory>
 
+#include "sim/bullet/anisotropic_friction.h"
 #include "sim/bullet/ground_world.h"
 #include "tests/sim/bullet/physics_test_support.h"
 
@@ -52,6 +53,11 @@ class Probe {
     world_.world().removeMultiBody(body_.get());
   }
   btMultiBody& body() { return *body_; }
+  /// Gives the collider Gazebo's mu1 along its rolling direction, mu2 along `friction`'s
+  /// axle (friction max(mu1, mu2) x the ground's).
+  void set_anisotropic_friction(const AnisotropicFriction* friction) {
+    collider_->setUserPointer(const_cast<AnisotropicFriction*>(friction));
+  }
 
   /// The ground's total impulse on the body in the last step: normal and friction [N s].
   void contact_impulse(btVector3* normal, btVector3* friction) const {
@@ -138,6 +144,50 @@ TEST(CoulombFrictionSolverTest, SlidingFrictionOpposesSlipAtEveryHeadingMixAndIn
   }
   RecordProperty("worst_angle_deg", std::to_string(worst_angle / kDegree));
   RecordProperty("worst_magnitude_error", std::to_string(worst_ratio));
+}
+
+// Gazebo's friction ellipse: a sphere wheel with mu1 = 0.9 along its rolling direction and
+// mu2 = 0.4 x 0.9 = 0.36 along its axle (its body y), sliding as above. Maximum dissipation
+// on |(lambda_1 / mu1, lambda_2 / mu2)| <= N puts the friction where the ellipse's normal
+// is the end-of-step slip u: in the wheel's axes F_i = -N mu_i^2 u_i / |(mu1 u_1, mu2 u_2)|;
+// along (u_2 = 0) that is -mu1 N, across (u_1 = 0) -mu2 N. Within 0.5 % of mu1 N, at every
+// heading (the ellipse turns with the wheel, not with the world's axes).
+TEST(CoulombFrictionSolverTest, AnAnisotropicWheelSlidesOnItsFrictionEllipse) {
+  constexpr double kRadius = 0.085, kMass = 17.0, kMu = 0.9, kRatio = 0.4;
+  const AnisotropicFriction gazebo{btVector3(0, 1, 0), 1.0, kRatio};
+  for (const double heading : {0.0, 30.0, 137.0}) {
+    for (const auto& [along, across] :
+         {std::pair{0.5, 0.0}, {0.0, 0.5}, {0.5, 0.5}, {0.6, -0.2}, {-0.3, 0.4}}) {
+      for (const double inertia : {0.08, 1000.0}) {
+        SCOPED_TRACE(testing::Message() << "heading " << heading << " deg, slip (" << along << ", "
+                                        << across << ") m/s, J " << inertia);
+        PhysicsConfig physics;
+        physics.ground_friction = kMu;
+        GroundWorld world(physics);
+        const btQuaternion turn(btVector3(0, 0, 1), heading * kDegree);
+        Probe wheel(world, std::make_unique<btSphereShape>(kRadius), kMass,
+                    btVector3(2.0, inertia, 2.0), btTransform(turn, btVector3(0, 0, kRadius)));
+        wheel.set_anisotropic_friction(&gazebo);
+        for (int i = 0; i < 20; ++i) world.step();
+        const btMatrix3x3 basis(turn);
+        wheel.body().setBaseVel(basis * btVector3(along, across, 0.0));
+        wheel.body().setBaseOmega(btVector3(0, 0, 0));
+        world.step();
+        const btVector3 slip = wheel.body().getBaseVel() +
+                               wheel.body().getBaseOmega().cross(btVector3(0, 0, -kRadius));
+        btVector3 normal, friction;
+        wheel.contact_impulse(&normal, &friction);
+        // In the wheel's axes (its rolling direction x, its axle y).
+        const btMatrix3x3 axes = wheel.body().getBaseWorldTransform().getBasis();
+        const btVector3 u = axes.transpose() * slip, f = axes.transpose() * friction;
+        const double mu1 = kMu, mu2 = kRatio * kMu, n = normal.length();
+        const double scale = std::hypot(mu1 * u.x(), mu2 * u.y());
+        EXPECT_NEAR(f.x(), -n * mu1 * mu1 * u.x() / scale, 0.005 * mu1 * n);
+        EXPECT_NEAR(f.y(), -n * mu2 * mu2 * u.y() / scale, 0.005 * mu1 * n);
+        EXPECT_NEAR(std::hypot(f.x() / mu1, f.y() / mu2), n, 0.005 * n);  // on the ellipse
+      }
+    }
+  }
 }
 
 constexpr double kSlope = 20.0 * kDegree;  // [rad], rising along +x

@@ -9,12 +9,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "sim/bullet/anisotropic_friction.h"
 #include "sim/bullet/ground_world.h"
 #include "sim/bullet/urdf_multibody_builder.h"
 #include "sim/io/input_error.h"
+#include "sim/io/warning.h"
 #include "sim/robot/robot_model.h"
 
 namespace wmr {
@@ -281,25 +284,71 @@ TEST_F(RobotModelConventions, AnUnknownPackageIsNamedWithTheRootsSearched) {
                 "ROS_PACKAGE_PATH or package_paths)");
 }
 
-TEST_F(RobotModelConventions, GazeboMuGivesTheLinksFrictionTheSmallerCoefficient) {
-  // left_wheel: mu1 1.2, mu2 0.9 -> 0.9; right_wheel: mu1 0.7 alone -> 0.7; base_link:
-  // value="0.3" and value="0.25" -> 0.25. The <gazebo> plugin block has no reference.
-  const RobotModel model = load("gazebo_friction.urdf");
-  const std::map<std::string, double> expected{
-      {"base_link", 0.25}, {"left_wheel", 0.9}, {"right_wheel", 0.7}};
-  EXPECT_EQ(model.link_friction, expected);
+/// Collects the warnings given while it lives.
+class WarningCapture {
+ public:
+  WarningCapture()
+      : previous_(set_warning_handler([this](const std::string& text) { lines.push_back(text); })) {
+  }
+  ~WarningCapture() { set_warning_handler(previous_); }
+  std::vector<std::string> lines;
 
-  // The builder gives the wheels' colliders those coefficients.
+ private:
+  WarningHandler previous_;
+};
+
+TEST_F(RobotModelConventions, GazeboMuLiesAlongTheRollingDirectionAndMu2AlongTheAxle) {
+  // left_wheel: mu1 1.2, mu2 0.9, kept both; right_wheel: mu1 0.7 alone -> 0.7 both ways;
+  // base_link: value="0.3" and value="0.25", but no axle turns it to say which way mu1 lies
+  // -> 0.25 both ways, with a warning. The <gazebo> plugin block has no reference.
+  WarningCapture warnings;
+  const RobotModel model = load("gazebo_friction.urdf");
+  const std::map<std::string, LinkFriction> expected{
+      {"base_link", {0.25, 0.25}}, {"left_wheel", {1.2, 0.9}}, {"right_wheel", {0.7, 0.7}}};
+  EXPECT_EQ(model.link_friction, expected);
+  EXPECT_EQ(warnings.lines,
+            std::vector<std::string>{at("gazebo_friction.urdf", "<link name=\"base_link\">") +
+                                     "link 'base_link': <gazebo> mu1 0.3, mu2 0.25: no axle turns "
+                                     "it to orient mu1 along (its rolling direction), so 0.25 "
+                                     "both ways"});
+
+  // The builder gives the right wheel's collider its coefficient, and the left wheel's the
+  // larger with the ellipse's scales mu1 / 1.2 = 1 and mu2 / 1.2 = 0.75 about its axle.
   GroundWorld world(PhysicsConfig{});
   const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
                             MultibodyBuildOptions{}, world.world());
-  for (const auto& [joint, mu] : {std::pair{"left_wheel_joint", 0.9}, {"right_wheel_joint", 0.7}}) {
+  const auto collider_of = [&](const char* joint) {
     const std::optional<int> link = built.link_of_joint(joint);
-    ASSERT_TRUE(link) << joint;
-    const btMultiBodyLinkCollider* collider = built.body().getLink(*link).m_collider;
-    ASSERT_NE(collider, nullptr) << joint;
-    EXPECT_DOUBLE_EQ(collider->getFriction(), mu) << joint;
-  }
+    EXPECT_TRUE(link) << joint;
+    return built.body().getLink(*link).m_collider;
+  };
+  const btMultiBodyLinkCollider* right = collider_of("right_wheel_joint");
+  EXPECT_DOUBLE_EQ(right->getFriction(), 0.7);
+  EXPECT_EQ(right->getUserPointer(), nullptr);  // isotropic: solved on the disk, as before
+  const btMultiBodyLinkCollider* left = collider_of("left_wheel_joint");
+  EXPECT_DOUBLE_EQ(left->getFriction(), 1.2);
+  const auto* ellipse = static_cast<const AnisotropicFriction*>(left->getUserPointer());
+  ASSERT_NE(ellipse, nullptr);
+  EXPECT_DOUBLE_EQ(ellipse->first_scale, 1.0);
+  EXPECT_DOUBLE_EQ(ellipse->second_scale, 0.75);
+  // The axle in the world: the joint's axis, +y.
+  const btVector3 axle = left->getWorldTransform().getBasis() * ellipse->axle;
+  EXPECT_NEAR(axle.y(), 1.0, 1e-9);
+}
+
+TEST_F(RobotModelConventions, SdfFrictionGivesMuAndMu2AndAGriplessDriveWheelIsWarnedAbout) {
+  // <collision><surface><friction><ode><mu>1</mu><mu2>0</mu2>: the left wheel has no grip
+  // along its axle (before, the smaller of the two made it 0 both ways, silently).
+  WarningCapture warnings;
+  const RobotModel model = load("sdf_friction.urdf");
+  const std::map<std::string, LinkFriction> expected{{"left_wheel", {1.0, 0.0}},
+                                                     {"right_wheel", {0.8, 0.5}}};
+  EXPECT_EQ(model.link_friction, expected);
+  EXPECT_EQ(warnings.lines,
+            std::vector<std::string>{at("sdf_friction.urdf", "<link name=\"left_wheel\">") +
+                                     "link 'left_wheel': <gazebo> mu1 1, mu2 0: a drive wheel "
+                                     "with mu2 0 has no grip along its axle and slides sideways "
+                                     "freely"});
 }
 
 TEST_F(RobotModelConventions, AGazeboMuThatIsNotANumberIsRefused) {
