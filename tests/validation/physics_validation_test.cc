@@ -159,23 +159,76 @@ TEST(PhysicsValidation, BrakingTurnInFollowsThePlanarCoulombModel) {
 // load (robots/skid_steer: COM over the centre of its four contacts) has the effective track
 // ratio chi = r (w_r - w_l) / (B yaw_rate) = 1 + (L/B)^2 (DESIGN.md; the derivation in
 // planar_coulomb_model_test.cc): L = 0.30 m, B = 0.36 m give 1.694. Within 10 %.
-TEST(PhysicsValidation, SkidSteerSpinHasTheCoulombEffectiveTrack) {
-  Scenario scenario = load_scenario(kSource / "scenarios/skid_steer_circle.yaml");
+/// A skid steer spinning in place under wheel speeds (-3, +3) rad/s, 2 s to spin up, then
+/// 2 s measured: the effective track ratio r (w_r - w_l) / (B yaw rate), and the yaw rate of
+/// the planar model (`robot`) driven by the same wheel speeds from the same state.
+struct SpinFigures {
+  double chi{0.0};
+  double yaw_rate{0.0};        // wmrsim's [rad/s]
+  double model_yaw_rate{0.0};  // the planar model's [rad/s]
+};
+
+SpinFigures skid_steer_spin(const Scenario& scenario, const PlanarRobot& robot) {
   PhysicsPlant plant(physics_plant_config(scenario));
   plant.set_wheel_speed_setpoints({-3.0, 3.0});
   for (int i = 0; i < 2000; ++i) plant.step();  // spin up, 2 s
-  double yaw_start = plant.state().pose.theta, wheel_sum = 0.0;
+  const PlantState& s = plant.state();
+  PlanarCoulombModel model(robot, {s.pose.x, s.pose.y, s.pose.theta}, {s.v, s.v_lat, s.w});
+  const double yaw_start = s.pose.theta, model_yaw_start = model.pose().theta;
+  double wheel_sum = 0.0;
   constexpr int kSteps = 2000;
   for (int i = 0; i < kSteps; ++i) {
     plant.step();
-    wheel_sum += plant.state().wheel_w_r - plant.state().wheel_w_l;
+    for (int k = 0; k < 10; ++k) model.step(plant.dt() / 10, s.wheel_w_l, s.wheel_w_r);
+    wheel_sum += s.wheel_w_r - s.wheel_w_l;
   }
-  const double yaw_rate = (plant.state().pose.theta - yaw_start) / (kSteps * plant.dt());
-  const double r = 0.1, L = 0.30, B = 0.36;
-  const double chi = r * (wheel_sum / kSteps) / (B * yaw_rate);
-  RecordProperty("chi", std::to_string(chi));
+  SpinFigures f;
+  f.yaw_rate = (s.pose.theta - yaw_start) / (kSteps * plant.dt());
+  f.model_yaw_rate = (model.pose().theta - model_yaw_start) / (kSteps * plant.dt());
+  const double r = 0.1, B = 0.36;
+  f.chi = r * (wheel_sum / kSteps) / (B * f.yaw_rate);
+  testing::Test::RecordProperty("chi", std::to_string(f.chi));
+  testing::Test::RecordProperty("yaw_rate", std::to_string(f.yaw_rate));
+  testing::Test::RecordProperty("model_yaw_rate", std::to_string(f.model_yaw_rate));
+  return f;
+}
+
+constexpr double kSkidSteerMu = 0.8;  // scenarios/skid_steer_circle.yaml's ground (default)
+
+// A four-wheel skid steer spinning in place under equal and opposite wheel speeds with even
+// load (robots/skid_steer: COM over the centre of its four contacts) has the effective track
+// ratio chi = r (w_r - w_l) / (B yaw_rate) = 1 + (L/B)^2 (DESIGN.md; the derivation in
+// planar_coulomb_model_test.cc): L = 0.30 m, B = 0.36 m give 1.694. Within 10 %.
+TEST(PhysicsValidation, SkidSteerSpinHasTheCoulombEffectiveTrack) {
+  const Scenario scenario = load_scenario(kSource / "scenarios/skid_steer_circle.yaml");
+  const SpinFigures f = skid_steer_spin(scenario, planar_robot(skid_steer(), kSkidSteerMu));
+  const double L = 0.30, B = 0.36;
   const double closed_form = 1.0 + (L / B) * (L / B);
-  EXPECT_NEAR(chi, closed_form, 0.1 * closed_form);
+  EXPECT_NEAR(f.chi, closed_form, 0.1 * closed_form);
+  EXPECT_NEAR(f.yaw_rate / f.model_yaw_rate, 1.0, 0.01);  // measured 3e-7
+}
+
+// The same skid steer with Gazebo's mu2 = mu1 / 2 on its wheels (<mu1>1</mu1><mu2>0.5</mu2>):
+// the wheels resist skidding sideways half as much, so it turns more easily: the friction
+// ellipse gives chi = 1 + a^2 (L/B)^2 with a = mu2 / mu1 (planar_coulomb_model_test.cc),
+// 1.174 here against 1.694 isotropic. Within 1 % of it (measured 1.173611, 5e-7 off), and
+// its yaw rate within 1 % of the planar model's with the same ellipse (measured 1e-6 off).
+// Before Gazebo's mu2 was read as mu across the axle the robot took min(mu1, mu2) = 0.5 both
+// ways, which gives the isotropic 1.694.
+TEST(PhysicsValidation, SkidSteerWithLowerLateralFrictionTurnsAsTheEllipseGives) {
+  Scenario scenario = load_scenario(kSource / "scenarios/skid_steer_circle.yaml");
+  constexpr double kRatio = 0.5;
+  for (const char* wheel :
+       {"front_left_wheel", "rear_left_wheel", "front_right_wheel", "rear_right_wheel"}) {
+    scenario.robot.link_friction[wheel] = {1.0, kRatio};
+  }
+  PlanarRobot model = planar_robot(skid_steer(), kSkidSteerMu);
+  model.lateral_ratio = kRatio;
+  const SpinFigures f = skid_steer_spin(scenario, model);
+  const double L = 0.30, B = 0.36;
+  const double closed_form = 1.0 + kRatio * kRatio * (L / B) * (L / B);
+  EXPECT_NEAR(f.chi, closed_form, 0.01 * closed_form);
+  EXPECT_NEAR(f.yaw_rate / f.model_yaw_rate, 1.0, 0.01);
 }
 
 }  // namespace

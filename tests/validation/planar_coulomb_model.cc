@@ -62,11 +62,12 @@ Eigen::VectorXd least_norm_loads(const Eigen::Matrix3Xd& balance, const Eigen::V
   return decomposition.solve(demand);
 }
 
-// One wheel's term of E(u): s = J u - rolling, weight = dt mu N.
+// One wheel's term of E(u): s = J u - rolling, weight = dt mu N, A = diag(scale).
 struct FrictionTerm {
   Eigen::Matrix<double, 2, 3> jacobian;
   Eigen::Vector2d rolling;
-  double weight{0.0};  // [N s]
+  double weight{0.0};                              // [N s]
+  Eigen::Vector2d scale{Eigen::Vector2d::Ones()};  // (1, mu2 / mu) [-]
 };
 
 // E(u) of the header, its gradient and Hessian, and Newton's method on it.
@@ -79,9 +80,9 @@ class ImplicitFrictionProblem {
   Eigen::Vector3d gradient(const Eigen::Vector3d& u, double eps) const {
     Eigen::Vector3d g = mass_.cwiseProduct(u - predicted_);
     for (const FrictionTerm& term : terms_) {
-      const Eigen::Vector2d slip = term.jacobian * u - term.rolling;
+      const Eigen::Vector2d slip = term.scale.cwiseProduct(term.jacobian * u - term.rolling);
       g += term.weight / std::sqrt(slip.squaredNorm() + eps * eps) * term.jacobian.transpose() *
-           slip;
+           term.scale.cwiseProduct(slip);
     }
     return g;
   }
@@ -89,10 +90,13 @@ class ImplicitFrictionProblem {
   Eigen::Matrix3d hessian(const Eigen::Vector3d& u, double eps) const {
     Eigen::Matrix3d h = mass_.asDiagonal();
     for (const FrictionTerm& term : terms_) {
-      const Eigen::Vector2d slip = term.jacobian * u - term.rolling;
+      // In the scaled slip A s: the isotropic curvature, then A on both sides.
+      const Eigen::Vector2d slip = term.scale.cwiseProduct(term.jacobian * u - term.rolling);
       const double rho = std::sqrt(slip.squaredNorm() + eps * eps);
       const Eigen::Matrix2d curvature =
-          (Eigen::Matrix2d::Identity() - slip * slip.transpose() / (rho * rho)) / rho;
+          term.scale.asDiagonal() *
+          ((Eigen::Matrix2d::Identity() - slip * slip.transpose() / (rho * rho)) / rho) *
+          term.scale.asDiagonal();
       h += term.weight * term.jacobian.transpose() * curvature * term.jacobian;
     }
     return h;
@@ -157,6 +161,7 @@ PlanarCoulombModel::PlanarCoulombModel(const PlanarRobot& robot, const PlanarPos
   require_finite(robot.com_y, "com_y");
   require_non_negative(robot.com_height, "com_height");
   require_non_negative(robot.mu, "mu");
+  require_positive(robot.lateral_ratio, "lateral_ratio");
   require_positive(robot.gravity, "gravity");
   require_positive(robot.slip_regularisation, "slip_regularisation");
   if (robot.wheels.empty()) fail("needs at least one drive wheel (got 0)");
@@ -277,6 +282,7 @@ Eigen::Vector3d PlanarCoulombModel::solve_friction_step(const Eigen::Vector3d& p
     const double speed = wheel.side == WheelSide::kLeft ? wheel_speeds.x() : wheel_speeds.y();
     terms[i].rolling = Eigen::Vector2d(wheel.radius * speed, 0.0);
     terms[i].weight = dt * robot_.mu * wheels_[i].normal_force;
+    terms[i].scale = Eigen::Vector2d(1.0, robot_.lateral_ratio);
   }
   const Eigen::Vector3d mass(robot_.mass, robot_.mass, robot_.yaw_inertia);
   const ImplicitFrictionProblem problem(mass, predicted, terms);
@@ -289,9 +295,11 @@ Eigen::Vector3d PlanarCoulombModel::solve_friction_step(const Eigen::Vector3d& p
   }
   for (std::size_t i = 0; i < wheels_.size(); ++i) {
     const Eigen::Vector2d slip = terms[i].jacobian * u - terms[i].rolling;
+    const Eigen::Vector2d scaled = terms[i].scale.cwiseProduct(slip);
     wheels_[i].slip_velocity = slip;
-    wheels_[i].friction_force =
-        -robot_.mu * wheels_[i].normal_force * slip / std::sqrt(slip.squaredNorm() + eps * eps);
+    wheels_[i].friction_force = -robot_.mu * wheels_[i].normal_force *
+                                terms[i].scale.cwiseProduct(scaled) /
+                                std::sqrt(scaled.squaredNorm() + eps * eps);
   }
   return u;
 }

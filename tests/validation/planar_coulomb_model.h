@@ -33,6 +33,7 @@ struct PlanarRobot {
   double com_y{0.0};                 // [m]
   double com_height{0.0};            // COM above the ground [m], >= 0
   double mu{0.8};                    // wheel-ground Coulomb coefficient [-], >= 0
+  double lateral_ratio{1.0};         // mu across the wheels (along their axles) / mu [-], > 0
   double gravity{9.81};              // [m/s^2], > 0
   double slip_regularisation{1e-8};  // eps of the friction law [m/s], > 0 (class comment)
   std::vector<DriveWheel> wheels;    // at least one
@@ -61,13 +62,17 @@ struct WheelContact {
 };
 
 /// A planar rigid body on drive wheels with imposed spin speeds and ideal casters, with
-/// isotropic Coulomb friction and quasi-static load transfer: a reference to validate
-/// wmrsim's Bullet physics against, written independently of Bullet and of wmrsim.
+/// Coulomb friction and quasi-static load transfer: a reference to validate wmrsim's
+/// Bullet physics against, written independently of Bullet and of wmrsim. Friction is
+/// isotropic unless lateral_ratio a != 1: then the friction set is the ellipse
+/// |(F_x / mu, F_y / (a mu))| <= N (Gazebo's mu along the rolling direction x, mu2 = a mu
+/// along the axle y), and maximum dissipation puts a sliding force where the ellipse's
+/// normal is the slip, F = -mu N A^2 s / |A s|, A = diag(1, a).
 ///
 /// With c the COM, d_i = p_i - c a contact's position from it, u = (v_c, w) the COM's
 /// velocity in the body frame and the yaw rate, and omega_i the wheel's imposed speed:
 ///   slip      s_i = v_c + w e_z x d_i - r_i omega_i e_x
-///   friction  F_i = -mu N_i s_i / sqrt(|s_i|^2 + eps^2)
+///   friction  F_i = -mu N_i A^2 s_i / sqrt(|A s_i|^2 + eps^2)   (A = I when isotropic)
 ///   motion    m a_c = sum F_i,   I dw/dt = sum d_i x F_i   (a_c inertial, body axes)
 ///   loads     sum N_k = m g,   sum N_k d_k = -h m a_c - (dL/dt, w L)   (supports k)
 /// L = sum_i I_i omega_i is the drive wheels' spin momentum about the body y axis: the
@@ -85,7 +90,7 @@ struct WheelContact {
 /// Time step: implicit (backward Euler) in the friction, so it is stable at any dt and
 /// eps. The body frame turns by w dt: the COM velocity held in body axes is first turned
 /// by -w dt with the old w (first order), giving u*. The end-of-step u then minimises
-///   E(u) = 1/2 (u - u*)' M (u - u*) + dt sum_i mu N_i sqrt(|s_i(u)|^2 + eps^2),
+///   E(u) = 1/2 (u - u*)' M (u - u*) + dt sum_i mu N_i sqrt(|A s_i(u)|^2 + eps^2),
 /// strictly convex, whose stationarity is exactly M (u - u*) = dt sum_i J_i' F_i(u):
 /// friction evaluated at the end-of-step slip. Newton's method with a line search solves
 /// it to 1e-12 m/s, from the last step's u, falling back to continuation in eps. The pose

@@ -362,6 +362,54 @@ TEST(PlanarCoulombModel, SkidSteerSpinHasTheEffectiveTrackOfCoulombFriction) {
   }
 }
 
+TEST(PlanarCoulombModel, LockedWheelsSlideWithMuAlongAndMu2Across) {
+  // Friction ellipse mu along the wheels, mu2 = a mu across them. Locked wheels sliding
+  // along the body (slip (v, 0)) feel F = -mu N e_x: the robot decelerates at mu g; sliding
+  // across it (slip (0, v)), F = -mu N a^2 v / (a v) e_y = -a mu N e_y: at a mu g.
+  // Obliquely, at slip s = (c, s') |s|, maximum dissipation gives F = -mu N A^2 s / |A s|:
+  // a deceleration along the slip of mu g (c^2 + a^2 s'^2) / sqrt(c^2 + a^2 s'^2) at the
+  // first instant, and a force turned from -s towards the wheels' rolling direction.
+  const double mu = 0.6, a = 0.4, dt = 1e-4;
+  struct Case {
+    double v, v_lat, expected_ratio;  // deceleration / (mu g) at the start
+  };
+  const double c = std::cos(30.0 * kDeg), sn = std::sin(30.0 * kDeg);
+  const double oblique = (c * c + a * a * sn * sn) / std::sqrt(c * c + a * a * sn * sn);
+  for (const Case& k : {Case{3.0, 0.0, 1.0}, Case{0.0, 3.0, a}, Case{3.0 * c, 3.0 * sn, oblique}}) {
+    SCOPED_TRACE(testing::Message() << "v " << k.v << ", v_lat " << k.v_lat);
+    PlanarRobot robot = skid_steer(mu, 0.24, 0.44, 0.0);
+    robot.lateral_ratio = a;
+    PlanarCoulombModel model(robot, {0.0, 0.0, 0.0}, {k.v, k.v_lat, 0.0});
+    model.step(dt, 0.0, 0.0);
+    Eigen::Vector2d force = Eigen::Vector2d::Zero();
+    for (const WheelContact& wheel : model.wheels()) force += wheel.friction_force;
+    const Eigen::Vector2d along = Eigen::Vector2d(k.v, k.v_lat).normalized();
+    EXPECT_NEAR(-force.dot(along) / (robot.mass * mu * kG), k.expected_ratio, kRateTolerance);
+    // The force's direction: A^2 s, i.e. (c, a^2 s') for the oblique case.
+    const Eigen::Vector2d direction(along.x(), a * a * along.y());
+    EXPECT_NEAR(angle_between(-force, direction), 0.0, kAngleTolerance);
+  }
+}
+
+TEST(PlanarCoulombModel, SkidSteerSpinWithLowerLateralFrictionHasTheShorterEffectiveTrack) {
+  // As below with the ellipse F = -mu N A^2 s / |A s|, A = diag(1, a): the moment
+  // p x F = -(mu N / |A s|) (p_x a^2 s_y - p_y s_x), and with s = (-W p_y - r omega_side,
+  // W p_x) the steady spin needs W (a^2 p_x^2 + p_y^2) + p_y r omega_side = 0 on every
+  // wheel: W (a^2 L^2 + B^2) / 4 = B r omega / 2, hence
+  //   chi = 2 r omega / (B W) = 1 + a^2 (L/B)^2   (a = 1: the isotropic 1 + (L/B)^2).
+  const double r = 0.1, omega = 5.0, wheelbase = 0.30, track = 0.36;
+  for (const double a : {0.5, 0.25}) {
+    SCOPED_TRACE(a);
+    PlanarRobot robot = skid_steer(0.8, wheelbase, track, 0.0);
+    robot.lateral_ratio = a;
+    PlanarCoulombModel model(robot, {0.0, 0.0, 0.3}, {0.0, 0.0, 0.0});
+    run(model, 3.0, 1e-4, -omega, omega);
+    const double chi = 2.0 * r * omega / (track * model.velocity().w);
+    const double expected = 1.0 + a * a * std::pow(wheelbase / track, 2);  // 1.174, 1.043
+    EXPECT_NEAR(chi / expected, 1.0, kLoadTolerance);
+  }
+}
+
 // The paper robot driven with the wheel speeds of (1.5 m/s, 1.5 rad/s) on mu = 0.3, as in
 // scenarios/high_speed_circle.yaml: it needs v w = 2.25 m/s^2 and skids out.
 PlanarPose high_speed_skid(double dt, double eps, double heading) {
