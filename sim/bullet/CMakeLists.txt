@@ -15,6 +15,7 @@ add_library(wmr_bullet
   physics_plant.cc
   plant_state_readout.cc
   robot_placement.cc
+  support_loads.cc
   urdf_multibody_builder.cc
   wheel_actuation.cc)
 add_library(wmr::bullet ALIAS wmr_bullet)

@@ -1,14 +1,18 @@
 #include "sim/bullet/physics_plant.h"
 
 #include <array>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "sim/bullet/disturbance_wrenches.h"
 #include "sim/bullet/heading_frame.h"
 #include "sim/bullet/plant_state_readout.h"
 #include "sim/bullet/robot_placement.h"
+#include "sim/bullet/support_loads.h"
 #include "sim/bullet/wheel_actuation.h"
 #include "sim/io/input_error.h"
+#include "sim/io/warning.h"
 
 namespace wmr {
 
@@ -16,6 +20,39 @@ namespace wmr {
 // torques (WheelActuation), the disturbances' wrenches (DisturbanceWrenches), the frame
 // that turns with the robot (HeadingFrame), the initial placement (RobotPlacement) and
 // the state read off after each step (PlantStateReadout). This file orders them.
+namespace {
+
+/// A force [N] or height [mm] as a reader wants it: four significant digits.
+std::string figure(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+/// Drive wheels carrying under half of what a rigid chassis would put on them
+/// (SupportLoads::drive_wheels_rigid) after settling: the casters hold the robot up, and
+/// the wheels have little or no traction. Empty when they carry their share.
+std::string describe_caster_load(const RobotModel& robot, const SupportLoads& loads) {
+  if (loads.others.empty() || !(loads.drive_wheels < 0.5 * loads.drive_wheels_rigid)) return {};
+  std::string text = "the casters carry the robot: after settling the drive wheels carry " +
+                     figure(loads.drive_wheels) + " N";
+  for (const SupportLoad& other : loads.others) {
+    text += ", '" + other.link + "' " + figure(other.force) + " N";
+  }
+  text +=
+      " (a rigid chassis would put " + figure(loads.drive_wheels_rigid) + " N on the drive wheels)";
+  std::string heights;
+  for (const auto& [caster, height] : robot.fixed_caster_height) {
+    heights += std::string(heights.empty() ? "" : ", ") + "'" + caster + "' " +
+               figure(std::abs(height) * 1e3) + " mm " + (height < 0.0 ? "below" : "above");
+  }
+  if (!heights.empty())
+    text += "; the casters' lowest points lie " + heights + " the drive wheels' ground";
+  return text;
+}
+
+}  // namespace
+
 struct PhysicsPlant::Impl {
   Impl(const PhysicsPlantConfig& config, const MultibodyBuildOptions& options);
 
@@ -29,6 +66,7 @@ struct PhysicsPlant::Impl {
   std::unique_ptr<UrdfMultibody> robot;
   std::unique_ptr<WheelActuation> actuation;
   HeadingFrame frame;
+  std::string caster_load_problem;  // empty unless the casters carry the robot
   long step_count{0};
   PlantState state;
 };
@@ -59,6 +97,9 @@ PhysicsPlant::Impl::Impl(const PhysicsPlantConfig& config, const MultibodyBuildO
 
   RobotPlacement placement(*robot, world, axle_centre, wheel_radius);
   placement.settle(config.initial_pose, actuation->wheels());
+  caster_load_problem =
+      describe_caster_load(config.robot, read_support_loads(*robot, world, actuation->wheels()));
+  if (!caster_load_problem.empty()) warn(config.robot.source.string() + ": " + caster_load_problem);
   placement.set_velocity(config.initial_velocity, actuation->wheels(), true_radius);
   robot->update_transforms();
   frame.realign(*robot, world);
@@ -103,6 +144,8 @@ void PhysicsPlant::step() {
 }
 
 const PlantState& PhysicsPlant::state() const { return impl_->state; }
+
+std::string PhysicsPlant::failure_hint() const { return impl_->caster_load_problem; }
 
 double PhysicsPlant::time() const {
   return static_cast<double>(impl_->step_count) * impl_->world.physics().dt;

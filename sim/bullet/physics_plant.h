@@ -98,6 +98,10 @@ class PhysicsPlant final : public Plant {
 
   void step() override;
   const PlantState& state() const override;
+  /// "the casters carry the robot: ..." when, after settling, the drive wheels carry under
+  /// half the load a rigid chassis would put on them (also warned about at construction,
+  /// with each support's load [N] and each fixed caster's height against the wheels [mm]).
+  std::string failure_hint() const override;
 
   double time() const;  // simulated time since construction [s]
   double dt() const;    // physics step [s]

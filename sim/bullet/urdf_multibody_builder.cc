@@ -414,8 +414,10 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
     for (std::size_t group = 0; group < frictions.size(); ++group) {
       auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
       bool soft = false;
+      std::vector<std::string> child_links;
       for (const CollisionPart& part : plan.collisions) {
         if (part.friction != frictions[group]) continue;
+        child_links.push_back(part.link);
         Isometry3d pose = part.pose_in_body;
         std::unique_ptr<btCollisionShape> shape = make_shape(robot, part, options, &pose, &soft);
         compound->addChildShape(to_bullet(plan.inertial_frame.inverse() * pose), shape.get());
@@ -457,6 +459,7 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
       }
       shapes_.push_back(std::move(compound));
       colliders_.push_back(std::move(collider));
+      child_links_.push_back(std::move(child_links));
     }
   }
   update_transforms();
@@ -509,6 +512,18 @@ std::optional<int> UrdfMultibody::link_of_collider(const btCollisionObject* obje
   const btMultiBodyLinkCollider* collider = btMultiBodyLinkCollider::upcast(object);
   if (collider == nullptr || collider->m_multiBody != body_.get()) return std::nullopt;
   return collider->m_link;
+}
+
+std::string UrdfMultibody::urdf_link_of(const btCollisionObject* object, int child) const {
+  for (std::size_t i = 0; i < colliders_.size(); ++i) {
+    if (colliders_[i].get() != object) continue;
+    const std::vector<std::string>& links = child_links_[i];
+    if (child >= 0 && static_cast<std::size_t>(child) < links.size()) {
+      return links[static_cast<std::size_t>(child)];
+    }
+    return links.empty() ? std::string() : links.front();
+  }
+  return {};
 }
 
 double UrdfMultibody::total_mass() const {

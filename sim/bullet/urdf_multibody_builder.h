@@ -129,6 +129,9 @@ class UrdfMultibody {
 
   /// Bullet link index (-1: base) when `object` is one of this robot's colliders.
   std::optional<int> link_of_collider(const btCollisionObject* object) const;
+  /// The URDF link whose <collision> became child `child` of the collider `object` (a
+  /// contact point's m_index0 or m_index1); empty when it is not one of this robot's.
+  std::string urdf_link_of(const btCollisionObject* object, int child) const;
 
   double total_mass() const;  // [kg], payload included
 
@@ -145,6 +148,8 @@ class UrdfMultibody {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
   std::vector<std::unique_ptr<AnisotropicFriction>> anisotropic_;  // colliders' user pointers
+  std::vector<std::vector<std::string>> child_links_;  // per collider (colliders_' order): the
+                                                       // URDF link of each compound child
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
   std::vector<std::string> joint_names_;   // per Bullet link
   std::vector<btTransform> link_in_base_;  // per Bullet link: its joint frame in the root

@@ -75,6 +75,11 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
       outcome.result.reason = std::move(*problem);
     }
   }
+  if (outcome.result.status == RunStatus::kDiverged) {
+    if (const std::string hint = simulation->plant_failure_hint(); !hint.empty()) {
+      outcome.result.reason += "; " + hint;
+    }
+  }
   outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);
   if (outcome.result.status == RunStatus::kOk && !all_passed(outcome.checks)) {
     outcome.result.status = RunStatus::kThresholdMissed;

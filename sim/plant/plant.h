@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "controller/differential_drive.h"
 #include "controller/pose.h"
@@ -56,6 +57,10 @@ class Plant {
 
   /// The state after the last step (or the initial state before any step).
   virtual const PlantState& state() const = 0;
+
+  /// What about the plant as built explains a run that fails (a failed run's reason names
+  /// it); empty when nothing does.
+  virtual std::string failure_hint() const { return {}; }
 };
 
 }  // namespace wmr

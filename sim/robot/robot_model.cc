@@ -319,9 +319,11 @@ std::optional<double> lowest_point(const RobotModel& model, const urdf::Link& li
 
 /// Links fixed to the root's body whose collision geometry reaches within
 /// max(3 mm, r / 10) of the ground the drive wheels stand on: what the chassis rests on besides its
-/// wheels, i.e. a ball or skid caster drawn as a box, cylinder or sphere.
-std::vector<std::string> fixed_casters(const RobotModel& model, const urdf::ModelInterface& urdf) {
-  std::vector<std::string> casters;
+/// wheels, i.e. a ball or skid caster drawn as a box, cylinder or sphere; each with its
+/// lowest point's height above that ground [m] (< 0: below it).
+std::map<std::string, double> fixed_casters(const RobotModel& model,
+                                            const urdf::ModelInterface& urdf) {
+  std::map<std::string, double> casters;
   const double ground = model.axle_centre.z();
   std::vector<const urdf::Link*> pending{urdf.getRoot().get()};
   while (!pending.empty()) {
@@ -329,13 +331,12 @@ std::vector<std::string> fixed_casters(const RobotModel& model, const urdf::Mode
     pending.pop_back();
     const std::optional<double> lowest = lowest_point(model, *link, link_in_root(*link));
     const double reach = std::max(0.003, 0.1 * model.wheel_radius);
-    if (lowest && *lowest < ground + reach) casters.push_back(link->name);
+    if (lowest && *lowest < ground + reach) casters[link->name] = *lowest - ground;
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
       if (joint->type != urdf::Joint::FIXED) continue;
       pending.push_back(urdf.getLink(joint->child_link_name).get());
     }
   }
-  std::sort(casters.begin(), casters.end());
   return casters;
 }
 
@@ -559,7 +560,9 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
   }
 
   orient_link_friction(document, *parsed, model);
-  model.fixed_casters = fixed_casters(model, *parsed);
+  model.fixed_caster_height = fixed_casters(model, *parsed);
+  for (const auto& [caster, height] : model.fixed_caster_height)
+    model.fixed_casters.push_back(caster);
 
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   for (const auto& [name, link] : parsed->links_) {

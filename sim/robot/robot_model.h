@@ -99,6 +99,8 @@ struct RobotModel {
   std::vector<std::string> fixed_casters;  // links fixed to the root's body whose colliders
                                            // reach within max(3 mm, r / 10) of the ground: ball or
                                            // skid casters drawn as a box, cylinder or sphere
+  // each fixed caster's lowest point above the drive wheels' ground [m] (< 0: below)
+  std::map<std::string, double> fixed_caster_height;
   std::map<std::string, double> joint_effort_limit;    // drive joint -> <limit effort> [N m]
   std::map<std::string, double> joint_velocity_limit;  // drive joint -> <limit velocity> [rad/s]
   std::shared_ptr<const urdf::ModelInterface> urdf;    // the whole parsed model

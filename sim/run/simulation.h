@@ -87,6 +87,8 @@ class Simulation {
   RunResult finish();
 
   const PlantState& state() const { return plant_->state(); }
+  /// Plant::failure_hint of the plant it runs.
+  std::string plant_failure_hint() const { return plant_->failure_hint(); }
   /// The odometry's pose at its last encoder read (every control tick and at finish()).
   const Pose2& odometry_pose() const { return odometry_.pose(); }
 

@@ -13,3 +13,5 @@ wmr_add_test(physics_plant_terrain_test physics_plant_terrain_test.cc wmr::execu
 wmr_add_test(coulomb_friction_solver_test coulomb_friction_solver_test.cc wmr::bullet)
 wmr_add_test(friction_disk_test friction_disk_test.cc wmr::bullet)
 wmr_add_test(friction_ellipse_test friction_ellipse_test.cc wmr::bullet)
+# Runs a scenario (execute_run) to see a failed run's reason.
+wmr_add_test(physics_plant_caster_load_test physics_plant_caster_load_test.cc wmr::execution)

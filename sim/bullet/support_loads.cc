@@ -1,0 +1,83 @@
+#include "sim/bullet/support_loads.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <map>
+
+namespace wmr {
+
+SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& world,
+                                const std::vector<DrivenWheel>& wheels) {
+  struct Support {
+    double force{0.0};                // [N]
+    btVector3 position_sum{0, 0, 0};  // of its contact points [m]
+    int points{0};
+    bool drive_wheel{false};
+  };
+  std::map<std::string, Support> supports;  // by URDF link: a deterministic order
+  const double dt = world.physics().dt;
+  btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world.world()).getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const std::optional<int> link_a = robot.link_of_collider(manifold->getBody0());
+    const std::optional<int> link_b = robot.link_of_collider(manifold->getBody1());
+    if (link_a.has_value() == link_b.has_value()) continue;  // not robot-versus-world
+    const int link = link_a ? *link_a : *link_b;
+    const double sign = link_a ? 1.0 : -1.0;  // normalWorldOnB points from B towards A
+    const bool drive_wheel = std::any_of(wheels.begin(), wheels.end(),
+                                         [&](const DrivenWheel& w) { return w.link.link == link; });
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      const std::string name =
+          robot.urdf_link_of(link_a ? manifold->getBody0() : manifold->getBody1(),
+                             link_a ? point.m_index0 : point.m_index1);
+      const double force = sign * point.m_normalWorldOnB.z() * point.m_appliedImpulse / dt;
+      Support& support = supports[name];
+      support.force += force;
+      support.position_sum += point.getPositionWorldOnB();
+      ++support.points;
+      support.drive_wheel = drive_wheel;
+    }
+  }
+  SupportLoads loads;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // sum [1 x y]^T [1 x y] over supports
+  std::vector<Eigen::Vector3d> rows;
+  double weight = 0.0;
+  for (const auto& [name, support] : supports) {
+    weight += support.force;
+    if (support.drive_wheel) {
+      loads.drive_wheels += support.force;
+    } else {
+      loads.others.push_back({name, support.force});
+    }
+    const btVector3 at = support.position_sum / support.points;
+    rows.emplace_back(1.0, at.x(), at.y());
+    normal += rows.back() * rows.back().transpose();
+  }
+  // The centre of mass: each Bullet link frame sits at its link's.
+  const btMultiBody& body = robot.body();
+  btVector3 com = body.getBasePos() * body.getBaseMass();
+  double mass = body.getBaseMass();
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    com += body.localPosToWorld(i, btVector3(0, 0, 0)) * body.getLinkMass(i);
+    mass += body.getLinkMass(i);
+  }
+  com /= mass;
+  loads.drive_wheels_rigid = weight;
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+  if (lu.rank() == 3) {
+    const Eigen::Vector3d coefficients = lu.solve(weight * Eigen::Vector3d(1.0, com.x(), com.y()));
+    loads.drive_wheels_rigid = 0.0;
+    std::size_t k = 0;
+    for (const auto& [name, support] : supports) {
+      if (support.drive_wheel) loads.drive_wheels_rigid += rows[k].dot(coefficients);
+      ++k;
+    }
+  }
+  return loads;
+}
+
+}  // namespace wmr
