@@ -10,12 +10,14 @@ add_library(wmr_bullet
   coulomb_friction_solver.cc
   disturbance_wrenches.cc
   friction_disk.cc
+  friction_ellipse.cc
   ground_world.cc
   heading_frame.cc
   joint_dynamics.cc
   physics_plant.cc
   plant_state_readout.cc
   robot_placement.cc
+  support_loads.cc
   urdf_multibody_builder.cc
   wheel_actuation.cc)
 add_library(wmr::bullet ALIAS wmr_bullet)

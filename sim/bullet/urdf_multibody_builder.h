@@ -22,6 +22,8 @@ class btMultiBodyLinkCollider;
 
 namespace wmr {
 
+struct AnisotropicFriction;
+
 /// How the drive wheels touch the ground.
 /// Measured on the paper robot (tests/sim/physics_straight_line_test.cc and the turn in
 /// physics_rolling_test.cc): heading drift over 5 m under equal torques is 8.0 deg for the
@@ -93,7 +95,9 @@ struct UrdfJointDynamics {
 ///   points); drive wheels are spheres of the wheel radius under the default contact model;
 /// - friction is the robot side's coefficient of each link (scenario override, else the
 ///   URDF's Gazebo mu1/mu2, else 0 for a fixed caster (RobotModel::fixed_casters: an ideal
-///   ball caster), else collider_friction): one collider per body and coefficient;
+///   ball caster), else collider_friction): one collider per body and coefficients; a link
+///   with mu1 != mu2 gets friction max(mu1, mu2) and an AnisotropicFriction along its
+///   joint's axis (mu1 along the rolling direction, mu2 along the axle);
 /// - damping 0, no sleeping, self-collision off, restitution 0, no rolling friction.
 /// Joint <dynamics> (damping, friction) is kept per link (joint_dynamics()) for the plant
 /// to apply (JointDynamics, WheelActuation); the multibody itself has none.
@@ -135,6 +139,9 @@ class UrdfMultibody {
 
   /// Bullet link index (-1: base) when `object` is one of this robot's colliders.
   std::optional<int> link_of_collider(const btCollisionObject* object) const;
+  /// The URDF link whose <collision> became child `child` of the collider `object` (a
+  /// contact point's m_index0 or m_index1); empty when it is not one of this robot's.
+  std::string urdf_link_of(const btCollisionObject* object, int child) const;
 
   double total_mass() const;  // [kg], payload included
 
@@ -150,6 +157,9 @@ class UrdfMultibody {
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::vector<std::unique_ptr<AnisotropicFriction>> anisotropic_;  // colliders' user pointers
+  std::vector<std::vector<std::string>> child_links_;  // per collider (colliders_' order): the
+                                                       // URDF link of each compound child
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
   std::vector<std::string> joint_names_;           // per Bullet link
   std::vector<btTransform> link_in_base_;          // per Bullet link: its joint frame in the root
