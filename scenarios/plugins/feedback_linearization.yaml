@@ -1,9 +1,10 @@
-# A law brought as a C++ plugin (README "Bring your own controller"): the example in
+# A law brought as a C++ plugin (tools/examples/README.md): the example in
 # tools/examples/feedback_linearization_plugin (input-output linearisation about a point
 # 0.3 m ahead of the axle), on the physics figure eight of compare_controllers_physics.yaml
 # (robot 0.5 m off the path and turned 0.5 rad; encoder odometry in the loop).
-# Needs the plugin built first: tools/dev/plugin_example builds it against an installed
-# wmrsim and checks this file. It lives in a sub-folder so that `wmrsim check scenarios/`
+# Needs the plugin built first, into build/examples/feedback_linearization (the commands in
+# tools/examples/README.md; tools/dev/plugin_example builds it against an installed wmrsim
+# and checks this file). It lives in a sub-folder so that `wmrsim check scenarios/`
 # does not need the plugin.
 # Guards: the plugin loads from an install, runs in the loop and tracks the path
 # (gain 1 /s and offset 0.3 m were the best of a 4 x 4 sweep of gain 0.5-3 and offset

@@ -354,4 +354,25 @@ TEST(ReadmeExample, ShowsTheExamplePluginThatCiBuildsVerbatim) {
   }
 }
 
+// The guide's build lands where the shipped scenario looks (its `cmake -S . -B build` did
+// not: "controller.library: no such file"), the folder tools/dev/plugin_example (run by
+// CI) builds into.
+TEST(ReadmeExample, TheGuidesBuildLandsWhereTheShippedScenarioLooks) {
+  const std::string readme = slurp(kSource / "tools/examples/README.md");
+  const std::string folder = "build/examples/feedback_linearization";
+  EXPECT_NE(readme.find("cmake -S tools/examples/feedback_linearization_plugin -B " + folder),
+            std::string::npos);
+  EXPECT_NE(readme.find("cmake --build " + folder), std::string::npos);
+  EXPECT_NE(slurp(kSource / "tools/dev/plugin_example").find("/" + folder + "\""),
+            std::string::npos);
+  const std::string scenario = slurp(kSource / "scenarios/plugins/feedback_linearization.yaml");
+  const std::string key = "library: ";
+  const std::size_t at = scenario.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::string library =
+      scenario.substr(at + key.size(), scenario.find('\n', at) - at - key.size());
+  EXPECT_EQ((fs::path("scenarios/plugins") / library).lexically_normal().parent_path().string(),
+            folder);
+}
+
 }  // namespace
