@@ -145,6 +145,40 @@ TEST_F(ScenarioLoader, GainsLeftOutTakeTheLawsDefaults) {
             "s.yaml:12:14: controller.gains.c: must be >= 0 (got -1)");
 }
 
+// The first-scenario template (scenarios/templates/first_scenario.yaml) holds exactly the
+// required keys: it loads, and without any one of its keys it does not.
+TEST(FirstScenarioTemplate, HoldsExactlyTheRequiredKeys) {
+  const std::filesystem::path file =
+      std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios/templates/first_scenario.yaml";
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GT(lines.size(), 10u);
+  std::string text;
+  for (const auto& l : lines) text += l + "\n";
+  const Scenario s = parse_scenario(text, file);
+  EXPECT_EQ(s.controller.type, "improved_smc");
+  EXPECT_EQ(s.controller.gains.number("h2"), 1.0);  // left out: the paper's gain
+  int keys = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos || line[first] == '#' || line == "controller:") continue;
+    ++keys;
+    std::string without;
+    for (std::size_t j = 0; j < lines.size(); ++j) {
+      if (j != i) without += lines[j] + "\n";
+    }
+    try {
+      parse_scenario(without, file);
+      ADD_FAILURE() << "loads without its line " << i + 1 << ": " << line;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("missing required key"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(keys, 8);  // name robot duration physics trajectory initial_pose type period
+}
+
 TEST_F(ScenarioLoader, DuplicateKey) {
   EXPECT_EQ(error_of(with_extra("duration: 6.0")),
             "s.yaml:13:1: duration: duplicate key (got duration)");
