@@ -18,8 +18,11 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, int line, const std::string& what,
                        const std::string& got) {
-  throw InputError(file.string() + ":" + std::to_string(line) + ": " + what + " (got " +
-                   quoted_text(got) + ")");
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on one long chain of +.
+  std::string message = file.string();
+  message.append(":").append(std::to_string(line)).append(": ").append(what);
+  message.append(" (got ").append(quoted_text(got)).append(")");
+  throw InputError(message);
 }
 
 std::string_view trimmed(std::string_view text) {

@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "controller/path_parameters.h"
 #include "controller/pose.h"
+#include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/scenario/schema.h"
 #include "sim/scenario/yaml_reader.h"
@@ -34,6 +36,31 @@ KeyDoc parameter_doc(const ParameterSchema& parameter);
 /// A number within a bound, read from one located node (throws InputError).
 double read_bounded_number(const std::filesystem::path& file, const YAML::Node& node,
                            const std::string& path, Bound bound);
+
+/// Problems of one file gathered in one pass: every key problem (missing, unknown,
+/// misspelt) and the first value problem, once each place.
+class ErrorCollector {
+ public:
+  void add(const InputError& error) {
+    for (const InputError& part : error.parts()) {
+      const std::optional<InputLocation>& where = part.location();
+      const bool key_problem = where && where->key_problem;
+      if (!key_problem && value_problem_) continue;
+      value_problem_ = value_problem_ || !key_problem;
+      const std::string place = where ? InputError::place(*where) : std::string(part.what());
+      if (!places_.insert(place).second) continue;  // e.g. a typo met by required and finish
+      errors_.push_back(part);
+    }
+  }
+  void throw_if_any() {
+    if (!errors_.empty()) throw InputError::combined(std::move(errors_));
+  }
+
+ private:
+  std::vector<InputError> errors_;
+  std::set<std::string> places_;
+  bool value_problem_{false};
+};
 
 /// One section's declared keys bound to the fields of a plain struct T: read()
 /// validates a YAML map against the declarations, in order, and stores each value into
@@ -188,15 +215,28 @@ class StructSchema {
   void read(const YAML::Node& node, const std::string& path, const std::filesystem::path& file,
             T& target) const {
     YamlMap map(node, path, file);
+    // Every key problem of the map (and the first problem of a value) in one pass: a first
+    // scenario took six runs when errors came one at a time. Later values may depend on
+    // one that failed, so only the first value problem is kept.
+    ErrorCollector errors;
     for (const Field& field : fields_) {
       const std::string key_path = map.path_of(field.doc.name);
-      if (field.required) {
-        field.read(map.required(field.doc.name), key_path, file, target);
-      } else if (const std::optional<YAML::Node> value = map.optional(field.doc.name)) {
-        field.read(*value, key_path, file, target);
+      try {
+        if (field.required) {
+          field.read(map.required(field.doc.name), key_path, file, target);
+        } else if (const std::optional<YAML::Node> value = map.optional(field.doc.name)) {
+          field.read(*value, key_path, file, target);
+        }
+      } catch (const InputError& e) {
+        errors.add(e);
       }
     }
-    map.finish();
+    try {
+      map.finish();
+    } catch (const InputError& e) {
+      errors.add(e);
+    }
+    errors.throw_if_any();
   }
 
   const std::string& path() const { return path_; }

@@ -212,14 +212,18 @@ YAML::Node YamlMap::required(const std::string& key) {
       const std::string& written = entry.first.Scalar();
       if (read_.count(written) != 0 || written.size() < kMinNameForTypos) continue;
       if (edit_distance(written, key, kMaxTypoEdits) <= kMaxTypoEdits) {
-        throw InputError(located(file_, entry.first.Mark(), path_of(written),
-                                 "unknown key, did you mean " + key + "?", written));
+        InputLocation where = located(file_, entry.first.Mark(), path_of(written),
+                                      "unknown key, did you mean " + key + "?", written);
+        where.key_problem = true;
+        throw InputError(std::move(where));
       }
     }
   }
-  throw InputError(
+  InputLocation where =
       located(file_, node_.Mark(), path_of(key), "missing required key",
-              path_.empty() ? std::string("a document without it") : path_ + " without it"));
+              path_.empty() ? std::string("a document without it") : path_ + " without it");
+  where.key_problem = true;
+  throw InputError(std::move(where));
 }
 
 std::optional<YAML::Node> YamlMap::optional(const std::string& key) {
@@ -235,15 +239,19 @@ std::optional<YAML::Node> YamlMap::optional(const std::string& key) {
 
 void YamlMap::finish() const {
   const std::vector<std::string> allowed(asked_.begin(), asked_.end());
+  std::vector<InputError> unknown;  // every one at once: each is a typo of its own
   for (const auto& entry : node_) {
     const std::string& key = entry.first.Scalar();
     if (read_.count(key) == 0) {
-      throw InputError(located(
+      InputLocation where = located(
           file_, entry.first.Mark(), path_of(key),
           "unknown key" + (allowed.empty() ? std::string() : ", expected one of " + join(allowed)),
-          key));
+          key);
+      where.key_problem = true;
+      unknown.emplace_back(std::move(where));
     }
   }
+  if (!unknown.empty()) throw InputError::combined(std::move(unknown));
 }
 
 namespace {

@@ -199,7 +199,9 @@ CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_
     write_run_report(scenario, outcome, out);
   } catch (const InputError& e) {
     set_status(RunStatus::kBadInput, test_case, scenario_report);
-    test_case.message = e.what();
+    for (const std::string& message : e.messages()) {
+      test_case.message += (test_case.message.empty() ? "" : "; ") + message;
+    }
   } catch (const OutputError& e) {
     set_status(RunStatus::kOutputError, test_case, scenario_report);
     test_case.message = e.what();

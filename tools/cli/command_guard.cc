@@ -19,7 +19,7 @@ int guarded_exit_code(const std::function<int()>& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    print_error(e.what());
+    for (const std::string& message : e.messages()) print_error(message);
     return kExitBadInput;
   } catch (const OutputError& e) {
     print_error(e.what());

@@ -179,6 +179,32 @@ TEST(FirstScenarioTemplate, HoldsExactlyTheRequiredKeys) {
   EXPECT_EQ(keys, 8);  // name robot duration physics trajectory initial_pose type period
 }
 
+// Independent problems come in one pass, in line order: every key problem (a misspelt
+// required key, an unknown one, in a section too) and the first bad value; later values
+// may depend on a bad one, so no second value problem is reported. They came one at a
+// time: a first scenario took six runs.
+TEST_F(ScenarioLoader, AllKeyProblemsAndTheFirstBadValueComeInOnePass) {
+  auto lines = base_lines();
+  lines[3] = "duraton: 5.0";  // 4: misspelt, required
+  lines[5] = "  dt: -0.001";  // 6: the first bad value
+  lines[6] = "trajectory: {type: circle, speed: -1.0, angular_speed: 1.0}";  // 7: not reported
+  lines.push_back("colour: red");                                            // 13: unknown
+  lines.push_back("physics_extra: 1");                                       // 14: unknown
+  try {
+    parse_scenario(text(lines), file_);
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    const std::vector<std::string> messages = e.messages();
+    ASSERT_EQ(messages.size(), 4u) << e.what();
+    EXPECT_EQ(messages[0],
+              "s.yaml:4:1: duraton: unknown key, did you mean duration? (got duraton)");
+    EXPECT_EQ(messages[1].rfind("s.yaml:6:7: physics.dt: must be ", 0), 0u) << messages[1];
+    EXPECT_EQ(messages[2].rfind("s.yaml:13:1: colour: unknown key", 0), 0u) << messages[2];
+    EXPECT_EQ(messages[3].rfind("s.yaml:14:1: physics_extra: unknown key", 0), 0u) << messages[3];
+    EXPECT_EQ(std::string(e.what()), messages[0]);  // what() stays the first, one line
+  }
+}
+
 TEST_F(ScenarioLoader, DuplicateKey) {
   EXPECT_EQ(error_of(with_extra("duration: 6.0")),
             "s.yaml:13:1: duration: duplicate key (got duration)");
