@@ -7,6 +7,7 @@
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
 #include "sim/io/text_file.h"
+#include "sim/io/warning.h"
 #include "sim/outputs/log_writer.h"
 #include "sim/scenario/controller_registry.h"
 #include "sim/scenario/key_path.h"
@@ -200,12 +201,21 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
   Scenario sc;
   sc.source = file;
   scenario_root_schema().read(document, file, sc);
+  const PlantMode file_mode = sc.mode;
   if (options.mode_override) sc.mode = *options.mode_override;
   // Kinematic runs default to the paper's ideal pose feedback, physics runs to what a
   // robot has: encoder odometry.
   if (!document["feedback"]) {
     sc.feedback =
         sc.mode == PlantMode::kKinematic ? FeedbackSource::kGroundTruth : FeedbackSource::kOdometry;
+    if (sc.mode != file_mode) {
+      // Never silently: the same file now runs on other feedback.
+      warn(file.string() + ": --mode " + to_string(sc.mode) + " also makes the feedback " +
+           to_string(sc.feedback) + " (the " + to_string(file_mode) + " mode's is " +
+           to_string(file_mode == PlantMode::kKinematic ? FeedbackSource::kGroundTruth
+                                                        : FeedbackSource::kOdometry) +
+           "); set feedback: in the scenario to keep one");
+    }
   }
   check_across_sections(document, file, sc, options);
   const RobotLoadOptions robot_options{sc.drive_joints, sc.package_paths, sc.robot_args};

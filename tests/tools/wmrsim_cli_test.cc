@@ -202,8 +202,8 @@ TEST_F(WmrsimCli, ARerunRemovesTheEarlierRunsOutputsFirst) {
 TEST_F(WmrsimCli, UnwritableOutputFolder) {
   // A regular file where the output folder should go.
   std::ofstream(dir_ / "occupied") << "x";
-  const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle.yaml").string() +
-                          " --mode kinematic --out " + (dir_ / "occupied").string());
+  const Result r = wmrsim("run " + (kSource / "scenarios/paper_circle_kinematic.yaml").string() +
+                          " --out " + (dir_ / "occupied").string());
   EXPECT_EQ(r.exit_code, 5);  // an output failure, not bad input
   EXPECT_EQ(r.err.rfind("wmrsim: error: " + (dir_ / "occupied").string() +
                             ": cannot create the output folder",

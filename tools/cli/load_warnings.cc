@@ -3,13 +3,12 @@
 #include <string>
 
 #include "sim/execution/run_execution.h"
+#include "sim/io/warning.h"
 
 namespace wmr {
 
-void print_load_warnings(const Scenario& scenario, std::FILE* out) {
-  for (const std::string& warning : load_warnings(scenario)) {
-    std::fprintf(out, "wmrsim: warning: %s\n", warning.c_str());
-  }
+void print_load_warnings(const Scenario& scenario) {
+  for (const std::string& warning : load_warnings(scenario)) warn(warning);
 }
 
 }  // namespace wmr

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <cstdio>
-
 #include "sim/scenario/scenario.h"
 
 namespace wmr {
 
-/// Writes each of the scenario's load_warnings as "wmrsim: warning: ..." to `out`.
-void print_load_warnings(const Scenario& scenario, std::FILE* out = stderr);
+/// Reports each of the scenario's load_warnings through warn() (sim/io/warning.h), where
+/// every other warning goes: "wmrsim: warning: ..." on stderr.
+void print_load_warnings(const Scenario& scenario);
 
 }  // namespace wmr

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/io/input_error.h"
+#include "sim/io/warning.h"
 #include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/schema.h"
 #include "tests/support/registered_names.h"
@@ -89,9 +90,23 @@ TEST_F(ScenarioLoader, LoadsTheBaseScenario) {
 TEST_F(ScenarioLoader, ModeOverrideChangesTheFeedbackDefault) {
   ScenarioLoadOptions options;
   options.mode_override = PlantMode::kPhysics;
+  std::vector<std::string> warnings;
+  const WarningHandler previous =
+      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
   const Scenario s = parse_scenario(text(base_lines()), file_, options);
   EXPECT_EQ(s.mode, PlantMode::kPhysics);
   EXPECT_EQ(s.feedback, FeedbackSource::kOdometry);
+  // Never silently: the file's kinematic mode would have used ground truth.
+  EXPECT_EQ(warnings, (std::vector<std::string>{
+                          "s.yaml: --mode physics also makes the feedback odometry (the "
+                          "kinematic mode's is ground_truth); set feedback: in the scenario to "
+                          "keep one"}));
+  warnings.clear();
+  parse_scenario(text(base_lines()), file_);      // no override: nothing to say
+  options.mode_override = PlantMode::kKinematic;  // the file's own mode: nothing either
+  parse_scenario(text(base_lines()), file_, options);
+  EXPECT_TRUE(warnings.empty());
+  set_warning_handler(previous);
 }
 
 TEST_F(ScenarioLoader, ResolvesTheRobotAgainstTheScenarioFolder) {
