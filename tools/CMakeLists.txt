@@ -7,6 +7,7 @@ add_library(wmr_tools
   cli/command_guard.cc
   cli/compare_command.cc
   cli/comparison_table.cc
+  cli/executable_directory.cc
   cli/junit_report.cc
   cli/load_warnings.cc
   cli/merge_command.cc
@@ -46,9 +47,16 @@ target_include_directories(wmr_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wmr_tools
   PUBLIC wmr::sim CLI11::CLI11
   PRIVATE PkgConfig::TINYXML2 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} wmrsim_warnings)
-# The plot script is found in the source tree (WMRSIM_PLOT_SCRIPT overrides it).
+# The plot scripts are installed to share/wmrsim/plots/; an installed wmrsim finds them
+# there, relative to its own bin/, and a build-tree one in the source tree
+# (cli/plot_script.h).
+set(WMRSIM_PLOTS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/wmrsim/plots)
+file(RELATIVE_PATH WMRSIM_PLOTS_FROM_BINARY "/${CMAKE_INSTALL_BINDIR}" "/${WMRSIM_PLOTS_INSTALL_DIR}")
 set_source_files_properties(cli/plot_script.cc PROPERTIES COMPILE_DEFINITIONS
-  "WMRSIM_PLOT_SCRIPT_DEFAULT=\"${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py\"")
+  "WMRSIM_PLOTS_FROM_BINARY=\"${WMRSIM_PLOTS_FROM_BINARY}\";WMRSIM_PLOTS_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/plots\"")
+install(PROGRAMS plots/plot_run.py plots/plot_sweep.py plots/robustness_table.py
+  DESTINATION ${WMRSIM_PLOTS_INSTALL_DIR} COMPONENT runtime)
+install(FILES plots/sweep_csv.py DESTINATION ${WMRSIM_PLOTS_INSTALL_DIR} COMPONENT runtime)
 
 add_executable(wmrsim cli/wmrsim_main.cc)
 target_link_libraries(wmrsim PRIVATE wmr::tools wmrsim_warnings)

@@ -32,3 +32,8 @@ add_dependencies(report_browser_test wmrsim)
 wmr_add_test(render_module_test render_module_test.cc wmr::render)
 add_dependencies(render_module_test wmrsim)
 wmr_add_test(async_frame_recording_test async_frame_recording_test.cc wmr::tools)
+# `cmake --install` of the built tree: the installed wmrsim runs from its prefix alone.
+wmr_add_test(install_test install_test.cc wmr::tools)
+target_compile_definitions(install_test PRIVATE WMRSIM_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  WMRSIM_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(install_test wmrsim)

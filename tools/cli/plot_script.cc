@@ -7,6 +7,10 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
+#include <system_error>
+
+#include "tools/cli/executable_directory.h"
 
 extern char** environ;
 
@@ -25,7 +29,7 @@ std::string from_environment(const char* name, const char* fallback) {
 // stderr is captured so that its one-line error becomes the exception's message.
 void run_plot_script(const std::vector<std::string>& args) {
   const std::string python = from_environment("WMRSIM_PYTHON", kDefaultPython);
-  const std::string script = from_environment("WMRSIM_PLOT_SCRIPT", WMRSIM_PLOT_SCRIPT_DEFAULT);
+  const std::string script = plot_script_path().string();
   std::vector<std::string> words{python, script};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -82,6 +86,26 @@ void run_plot_script(const std::vector<std::string>& args) {
 }
 
 }  // namespace
+
+std::filesystem::path plot_script_path() {
+  if (const char* chosen = std::getenv("WMRSIM_PLOT_SCRIPT"); chosen != nullptr && *chosen) {
+    return chosen;
+  }
+  std::error_code ec;
+  std::string looked;
+  if (const std::optional<std::filesystem::path> bin = executable_directory()) {
+    const std::filesystem::path installed =
+        (*bin / WMRSIM_PLOTS_FROM_BINARY / "plot_run.py").lexically_normal();
+    if (std::filesystem::is_regular_file(installed, ec)) return installed;
+    looked = installed.string() + " nor ";
+  }
+  const std::filesystem::path source =
+      std::filesystem::path(WMRSIM_PLOTS_SOURCE_DIR) / "plot_run.py";
+  if (std::filesystem::is_regular_file(source, ec)) return source;
+  throw PlotError("plots: no plot script: neither " + looked + source.string() +
+                  " exists (cmake --install puts it beside bin/; WMRSIM_PLOT_SCRIPT names "
+                  "another)");
+}
 
 void write_run_plots(const std::filesystem::path& run_dir) {
   run_plot_script({"run", run_dir.string()});

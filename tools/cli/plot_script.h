@@ -16,11 +16,16 @@ class PlotError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The plot script wmrsim runs: WMRSIM_PLOT_SCRIPT when set; else the installed copy,
+/// PREFIX/share/wmrsim/plots/plot_run.py beside the executable's PREFIX/bin/; else, for a
+/// binary in its build tree, the source tree's tools/plots/plot_run.py. Throws PlotError
+/// naming both places when neither holds it.
+std::filesystem::path plot_script_path();
+
 /// Writes RUN_DIR/plots/*.png from RUN_DIR/log.csv (and summary.json) by running
-/// tools/plots/plot_run.py under Debian's /usr/bin/python3, which sees python3-matplotlib
-/// whatever python3 comes first on PATH. WMRSIM_PYTHON and WMRSIM_PLOT_SCRIPT
-/// override the interpreter and the script. Blocks until the script ends; throws
-/// PlotError when it fails.
+/// plot_script_path() under Debian's /usr/bin/python3, which sees python3-matplotlib
+/// whatever python3 comes first on PATH. WMRSIM_PYTHON overrides the interpreter.
+/// Blocks until the script ends; throws PlotError when it fails.
 void write_run_plots(const std::filesystem::path& run_dir);
 
 /// Writes OUT_DIR/plots/compare_trajectory.png and compare_error.png overlaying the

@@ -2,10 +2,11 @@
 
 #include <dlfcn.h>
 
+#include <optional>
 #include <string>
-#include <system_error>
 
 #include "sim/io/input_error.h"
+#include "tools/cli/executable_directory.h"
 
 namespace wmr {
 namespace {
@@ -34,10 +35,9 @@ MakeFrameRecording load_entry_point() {
 }  // namespace
 
 std::filesystem::path render_module_path() {
-  std::error_code ec;
-  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return kRenderModuleName;  // no /proc: the name alone, so that dlopen names it
-  return executable.parent_path() / kRenderModuleName;
+  const std::optional<std::filesystem::path> folder = executable_directory();
+  if (!folder) return kRenderModuleName;  // no /proc: the name alone, so that dlopen names it
+  return *folder / kRenderModuleName;
 }
 
 std::unique_ptr<FrameRecording> make_frame_recording(const Scenario& scenario,
