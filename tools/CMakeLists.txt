@@ -17,6 +17,7 @@ add_library(wmr_tools
   cli/reference_command.cc
   cli/render_module.cc
   cli/run_command.cc
+  cli/run_files_written.cc
   cli/run_output_folder.cc
   cli/run_report.cc
   cli/run_with_frames.cc

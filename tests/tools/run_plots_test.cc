@@ -45,6 +45,22 @@ TEST_F(RunPlots, WritesEveryFigureAtItsSizeAndAReportLinkingThem) {
   }
 }
 
+TEST_F(RunPlots, SummaryNamesEveryFileWritten) {
+  // 2 s at render.fps 30 (the default): ceil(2 * 30) = 60 frames (render/frame_schedule.h).
+  circle_scenario("circle.yaml", 2.0, "");
+  const auto r = wmrsim("run circle.yaml --out o --plots --frames --video");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\n  wrote o: log.csv, summary.json, frames/ (60 PNG), video.mp4, plots/ (" +
+                       std::to_string(run_plot_names().size()) + " PNG) and report.md\n"),
+            std::string::npos)
+      << r.out;
+  // A plain run names only what it wrote.
+  const auto plain = wmrsim("run circle.yaml --out o");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("\n  wrote o: log.csv, summary.json and report.md\n"), std::string::npos)
+      << plain.out;
+}
+
 TEST_F(RunPlots, ReportWithoutPlotsHasNoPlotSectionAndNoStaleVideo) {
   // A video an earlier run left is this run's no more: removed, and not linked.
   circle_scenario("circle.yaml", 2.0, "");

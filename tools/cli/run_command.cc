@@ -15,6 +15,7 @@
 #include "tools/cli/load_warnings.h"
 #include "tools/cli/mode_option.h"
 #include "tools/cli/plot_script.h"
+#include "tools/cli/run_files_written.h"
 #include "tools/cli/run_output_folder.h"
 #include "tools/cli/run_report.h"
 #include "tools/cli/run_with_frames.h"
@@ -36,8 +37,7 @@ struct RunOptions {
   std::vector<std::string> settings;  // --set KEY=VALUE, in order
 };
 
-void print_report(const Scenario& scenario, const RunOutcome& outcome,
-                  const std::filesystem::path& out) {
+void print_report(const Scenario& scenario, const RunOutcome& outcome) {
   const RunResult& result = outcome.result;
   std::printf("wmrsim: %s (%s mode, %s, %s feedback): %s\n", scenario.name.c_str(),
               to_string(scenario.mode), controller_name(scenario.controller).c_str(),
@@ -63,8 +63,6 @@ void print_report(const Scenario& scenario, const RunOutcome& outcome,
                   c.passed ? "pass" : "FAIL");
     }
   }
-  std::printf("  wrote %s and %s\n", (out / "log.csv").string().c_str(),
-              (out / "summary.json").string().c_str());
 }
 
 int run(const RunOptions& options) {
@@ -86,7 +84,7 @@ int run(const RunOptions& options) {
       outcome = execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video},
                                         stop.flag());
     }
-    if (!options.quiet) print_report(scenario, outcome, out);
+    if (!options.quiet) print_report(scenario, outcome);
     if (outcome.result.status == RunStatus::kDiverged) {
       // "diverged at step N (t = ...): why", or a reason of the whole run as it stands.
       const std::string& reason = outcome.result.reason;
@@ -104,6 +102,9 @@ int run(const RunOptions& options) {
       }
     }
     write_run_report(scenario, outcome, out);  // last: it links the plots and video present
+    if (!options.quiet) {
+      std::printf("  wrote %s: %s\n", out.string().c_str(), run_files_written(out).c_str());
+    }
     return code;
   });
 }
