@@ -13,6 +13,7 @@
 
 #include "sim/run/metrics.h"
 #include "tests/tools/cli_test_support.h"
+#include "tools/report/metric_direction.h"
 
 namespace wmr {
 namespace {
@@ -95,10 +96,18 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
   EXPECT_NE(md.find("| +100 % |"), std::string::npos) << md;
   EXPECT_NE(md.find("new: fresh"), std::string::npos) << md;
   EXPECT_NE(md.find("- gone ("), std::string::npos) << md;
+  // Both reports state the floors a regression must also pass.
+  EXPECT_NE(md.find(std::string("and by at least ") + regression_floors_text() + "."),
+            std::string::npos)
+      << md;
 
   // index.html: regression badge, escaped names, links to every scenario's page.
   const std::string index = slurp(dir_ / "now/index.html");
   EXPECT_NE(index.find("badge regression"), std::string::npos);
+  EXPECT_NE(index.find(std::string("and by at least ") + regression_floors_text() + "."),
+            std::string::npos);
+  EXPECT_NE(index.find("2 steps for counts, 1 mm for lengths, 1 mrad for angles, 0.1 s"),
+            std::string::npos);
   EXPECT_NE(index.find("regression beyond 5 %: rms_position_error_m = "), std::string::npos);
   EXPECT_NE(index.find("odd&lt;&amp;&quot;&#39;"), std::string::npos);
   EXPECT_EQ(index.find("odd<"), std::string::npos);

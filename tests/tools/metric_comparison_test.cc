@@ -91,9 +91,36 @@ TEST(MetricComparison, RegressionOnlyBeyondTheThreshold) {
   EXPECT_FALSE(is_regression(b, 0.0));  // better is never a regression
 }
 
+TEST(MetricComparison, ARegressionNeedsTheRelativeChangeAndTheFloor) {
+  // Each pair is worse by far more than 5 % (the relative change alone would fail it);
+  // the first moves by less than its floor (metric_direction.cc), the second by more.
+  struct Case {
+    const char* metric;
+    double baseline, noise, real;  // noise: below the floor; real: above it
+  };
+  for (const Case& k : {
+           Case{"saturated_steps", 17.0, 18.0, 19.0},                  // 2 steps
+           Case{"final_position_error_m", 0.91e-3, 1.44e-3, 1.92e-3},  // 1 mm
+           Case{"rms_heading_error_rad", 1.0e-3, 1.8e-3, 2.1e-3},      // 1 mrad
+           Case{"settling_time_s", 0.5, 0.58, 0.61},                   // 0.1 s
+       }) {
+    const MetricChange noise = only({{k.metric, k.baseline}}, {{k.metric, k.noise}}, 0.01);
+    EXPECT_EQ(noise.verdict, MetricVerdict::kWorse) << k.metric;  // still reported as worse
+    EXPECT_GT(noise.relative_change, 0.05) << k.metric;
+    EXPECT_FALSE(is_regression(noise, 0.05)) << k.metric;
+    const MetricChange real = only({{k.metric, k.baseline}}, {{k.metric, k.real}}, 0.01);
+    EXPECT_TRUE(is_regression(real, 0.05)) << k.metric;
+  }
+}
+
 TEST(MetricDirection, EveryMetricIsJudgedWithAPositiveFloor) {
   for (const std::string& name : metric_names()) {
-    EXPECT_GT(metric_judgement(name).absolute_floor, 0.0) << name << " has no judgement";
+    const MetricJudgement judgement = metric_judgement(name);
+    EXPECT_GT(judgement.absolute_floor, 0.0) << name << " has no judgement";
+    // A regression floor at least as coarse as "same"'s, for every judged metric.
+    if (judgement.direction == MetricDirection::kLowerIsBetter) {
+      EXPECT_GE(judgement.regression_floor, judgement.absolute_floor) << name;
+    }
   }
   EXPECT_EQ(metric_judgement("max_wheel_torque_nm").direction, MetricDirection::kNeutral);
   EXPECT_EQ(metric_judgement("rms_heading_error_rad").direction, MetricDirection::kLowerIsBetter);

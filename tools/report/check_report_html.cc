@@ -9,6 +9,7 @@
 #include "tools/cli/run_report.h"
 #include "tools/report/html_page.h"
 #include "tools/report/html_text.h"
+#include "tools/report/metric_direction.h"
 #include "tools/report/path_svg.h"
 
 namespace wmr {
@@ -149,12 +150,11 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
   }
   body += "</tbody></table></div>\n";
   if (compared && report.baseline->fail_beyond) {
-    char note[128];
-    std::snprintf(note, sizeof note,
-                  "<p class=\"muted\">▲: a metric worse by more than %g %% "
-                  "(--fail-on-regression).</p>\n",
-                  100.0 * *report.baseline->fail_beyond);
-    body += note;
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%g", 100.0 * *report.baseline->fail_beyond);
+    body += std::string("<p class=\"muted\">▲: a metric worse by more than ") + percent +
+            " % (--fail-on-regression) and by at least " + html_escape(regression_floors_text()) +
+            ".</p>\n";
   }
   if (!report.missing.empty()) {
     body += "<h2>Missing: in the baseline, not checked now</h2>\n<ul>\n";

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "tools/report/html_text.h"
+#include "tools/report/metric_direction.h"
 
 namespace wmr {
 namespace {
@@ -119,8 +120,14 @@ std::string check_report_markdown(const CheckReport& report) {
   } else {
     std::snprintf(heading, sizeof heading, "\n### Worse\n\n");
   }
+  md += heading;
+  if (failing) {
+    // The floors keep run-to-run noise (one clipped step more) from failing the check.
+    md += std::string("A regression is worse by more than the percentage and by at least ") +
+          regression_floors_text() + ".\n\n";
+  }
   const std::string worse = change_rows(report, true);
-  md += heading + (worse.empty() ? std::string("None.\n") : header + worse);
+  md += worse.empty() ? std::string("None.\n") : header + worse;
   const std::string better = change_rows(report, false);
   md += "\n### Better\n\n" + (better.empty() ? std::string("None.\n") : header + better);
   if (!report.missing.empty()) {

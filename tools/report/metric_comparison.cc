@@ -84,7 +84,14 @@ std::vector<MetricChange> compare_metrics(const MetricTable& baseline, const Met
 }
 
 bool is_regression(const MetricChange& change, double fail_beyond) {
-  return change.verdict == MetricVerdict::kWorse && std::abs(change.relative_change) > fail_beyond;
+  if (change.verdict != MetricVerdict::kWorse ||
+      !(std::abs(change.relative_change) > fail_beyond)) {
+    return false;
+  }
+  // A value that turned non-finite is a regression whatever its size.
+  if (!std::isfinite(*change.baseline) || !std::isfinite(*change.current)) return true;
+  return std::abs(*change.current - *change.baseline) >=
+         metric_judgement(change.metric).regression_floor;
 }
 
 std::string change_text(const MetricChange& change) {

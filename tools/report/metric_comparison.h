@@ -42,7 +42,8 @@ std::vector<MetricChange> compare_metrics(const MetricTable& baseline, const Met
                                           double same_within);
 
 /// Whether `change` is a regression beyond `fail_beyond` (a fraction): worse, by a
-/// relative change larger than fail_beyond.
+/// relative change larger than fail_beyond and by at least the metric's regression floor
+/// (metric_direction.h) in its own unit; a value turning non-finite always is.
 bool is_regression(const MetricChange& change, double fail_beyond);
 
 /// The relative change as text: "+26.6 %", "-3.1 %", "0 %", "from 0", "n/a".

@@ -17,7 +17,14 @@ struct MetricJudgement {
   // a metric near zero (the kinematic plant's 0 lateral velocity) does not flip between
   // better and worse on rounding. Unit: the metric's own.
   double absolute_floor{0.0};
+  // A worse change smaller than this is no regression under --fail-on-regression, however
+  // large relative to the baseline: run-to-run noise (17 -> 18 clipped steps, 0.9 -> 1.4 mm
+  // of final error) is not what a gate should fail on. Unit: the metric's own.
+  double regression_floor{0.0};
 };
+
+/// The regression floors in words, for reports: "2 steps for counts, 1 mm for lengths, ...".
+const char* regression_floors_text();
 
 /// The judgement of a metric by name. Every metric of sim/run/metrics.h is listed;
 /// an unknown name (a baseline from another version) is lower-is-better with a floor of 0.
