@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -128,6 +129,29 @@ TEST_F(CheckCommand, FolderRunsItsYamlSortedAndBadInputOutranksAMiss) {
   const auto* error = c->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
   EXPECT_STREQ(error->Attribute("type"), "bad_input");
+}
+
+TEST_F(CheckCommand, IndexListsFailuresThenErrorsThenPassesEachInTheOrderChecked) {
+  // Checked in name order: a_pass, b_bad, c_miss, d_pass, e_miss.
+  circle_scenario("suite/a_pass.yaml", 2.0, "{rms_position_error_m: {max: 1.0}}");
+  std::ofstream(dir_ / "suite/b_bad.yaml") << "name: b_bad\nduration: -1\n";
+  circle_scenario("suite/c_miss.yaml", 2.0, "{rms_position_error_m: {max: 0.001}}");
+  circle_scenario("suite/d_pass.yaml", 2.0, "{rms_position_error_m: {max: 1.0}}");
+  circle_scenario("suite/e_miss.yaml", 2.0, "{rms_position_error_m: {max: 0.001}}");
+  const auto r = wmrsim("check suite --out o");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  const std::string index = slurp(dir_ / "o/index.html");
+  std::vector<std::size_t> rows;
+  for (const std::string& name : {"c_miss", "e_miss", "b_bad", "a_pass", "d_pass"}) {
+    const std::string cell =
+        "<td class=\"name\">" +
+        (name == "b_bad" ? name  // it did not run: no page to link
+                         : "<a href=\"" + name + "/report.html\">" + name + "</a>") +
+        "<br>";
+    rows.push_back(index.find(cell));
+    EXPECT_NE(rows.back(), std::string::npos) << cell << "\n" << index;
+  }
+  EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end())) << index;
 }
 
 TEST_F(CheckCommand, AllPassingExitsZero) {

@@ -2,7 +2,8 @@
 // Chromium (Debian's `chromium`, which tools/setup installs): each page loads with no
 // console message (the pages carry no script, so any message is an error), every
 // relative src/href resolves to a file next to it and none points at the network, and
-// the screenshot at laptop and phone widths is not blank.
+// the screenshot at laptop and phone widths is not blank; the check's index keeps its
+// key columns and fits at phone width.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,7 +109,65 @@ class ReportBrowser : public CliTest {
     EXPECT_GT(stddev, 8.0) << shot << " looks blank";
     EXPECT_GT(static_cast<double>(inked) / static_cast<double>(n), 0.02) << shot << " looks blank";
   }
+
+  // The layout Chromium gives `page` at width x height, measured by a copy of it with a
+  // script at its end (the page itself carries none): "PROBE {...}" with how far the
+  // scores table and the page overflow their boxes [px] and the column headings shown.
+  std::string layout_probe(const fs::path& page, int width, int height) {
+    const fs::path probe = page.parent_path() / ("probe_" + std::to_string(width) + ".html");
+    std::string html = slurp(page);
+    html.insert(html.rfind("</body>"),
+                "<pre id=\"probe\"></pre><script>\n"
+                "const box = document.querySelector('.scroll');\n"
+                "const shown = [...document.querySelectorAll('thead th')]\n"
+                "  .filter(th => th.getClientRects().length > 0).map(th => th.textContent);\n"
+                "const root = document.documentElement;\n"
+                "document.getElementById('probe').textContent = 'PROBE ' + JSON.stringify({\n"
+                "  table_overflow: box.scrollWidth - box.clientWidth,\n"
+                "  page_overflow: root.scrollWidth - root.clientWidth, shown});\n"
+                "</script>");
+    std::ofstream(probe) << html;
+    const fs::path dom = dir_ / ("probe_" + std::to_string(width) + ".dom");
+    const std::string command =
+        "cd " + dir_.string() + " && timeout 120 chromium --headless --disable-gpu --no-sandbox " +
+        "--no-first-run --user-data-dir=" + (dir_ / "chromium-profile").string() +
+        " --window-size=" + std::to_string(width) + "," + std::to_string(height) +
+        " --dump-dom 'file://" + fs::absolute(probe).string() + "' > " + dom.string() +
+        " 2> /dev/null";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    fs::remove(probe);
+    const std::string text = slurp(dom);
+    const std::size_t at = text.find("PROBE {");
+    if (at == std::string::npos) return "";
+    return text.substr(at + 6, text.find("</pre>", at) - at - 6);
+  }
 };
+
+TEST_F(ReportBrowser, CheckIndexReadsAtPhoneWidth) {
+  if (!have_chromium()) GTEST_SKIP() << "chromium is not installed (tools/setup installs it)";
+  // A long file name and a baseline: the widest rows the index writes.
+  circle_scenario("suite/alpha.yaml", 2.0, "{rms_position_error_m: {max: 1.0}}");
+  circle_scenario("suite/a_scenario_with_a_long_descriptive_name.yaml", 2.0,
+                  "{rms_position_error_m: {max: 0.001}}");
+  ASSERT_EQ(wmrsim("check suite --out base").exit_code, 1);
+  ASSERT_EQ(wmrsim("check suite --out now --baseline base --fail-on-regression 5").exit_code, 1);
+  // Phone (390 px, an iPhone 12-15's CSS width): status, scenario and the main metric,
+  // with nothing to scroll sideways; the rest is on the scenario's page.
+  const std::string phone = layout_probe(dir_ / "now/index.html", 390, 844);
+  EXPECT_NE(phone.find("\"table_overflow\":0,"), std::string::npos) << phone;
+  EXPECT_NE(phone.find("\"page_overflow\":0,"), std::string::npos) << phone;
+  EXPECT_NE(phone.find("\"shown\":[\"status\",\"scenario\",\"RMS position error [m]\"]"),
+            std::string::npos)
+      << phone;
+  // Laptop (1280 px): every column.
+  const std::string laptop = layout_probe(dir_ / "now/index.html", 1280, 800);
+  EXPECT_NE(laptop.find("\"shown\":[\"\",\"status\",\"scenario\",\"RMS position error "
+                        "[m]\",\"max position error [m]\",\"final position error [m]\",\"RMS "
+                        "heading error [rad]\",\"settling time [s]\",\"worse\",\"better\","
+                        "\"details\"]"),
+            std::string::npos)
+      << laptop;
+}
 
 TEST_F(ReportBrowser, CheckIndexAndScenarioPagesLoadAndAreNotBlank) {
   if (!have_chromium()) GTEST_SKIP() << "chromium is not installed (tools/setup installs it)";

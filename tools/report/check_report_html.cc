@@ -104,6 +104,24 @@ std::string change_cell(const ScenarioReport& s, const std::string& metric, bool
          "</small>";
 }
 
+// Where a scenario's row goes on the index: what needs a reviewer first.
+int reading_rank(const CheckReport& report, const ScenarioReport& s) {
+  if (s.run.status == RunStatus::kThresholdMissed) return 0;  // failed
+  if (s.run.status != RunStatus::kOk) return 1;               // diverged or could not run
+  return regressions(report, s).empty() ? 2 : 0;              // passed, or regressed
+}
+
+// Failures and regressions, then divergences and errors, then passes; each group in the
+// order checked.
+std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report) {
+  std::vector<const ScenarioReport*> order;
+  for (const ScenarioReport& s : report.scenarios) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(), [&](const auto* a, const auto* b) {
+    return reading_rank(report, *a) < reading_rank(report, *b);
+  });
+  return order;
+}
+
 }  // namespace
 
 std::string check_index_html(const CheckReport& report, const fs::path& root) {
@@ -117,24 +135,32 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
         "No baseline (<code>wmrsim check --baseline DIR</code> compares with an earlier check).";
   }
   body += " <a href=\"check.md\">check.md</a></p>\n";
-  body += "<div class=\"scroll\"><table>\n<thead><tr><th></th><th>scenario</th>";
-  for (const KeyMetric& k : key_metrics()) {
-    body += "<th class=\"num\">" + html_escape(k.heading) + "</th>";
+  // At phone width only status, scenario and the first key metric stay (class "more" is
+  // hidden, html_page.cc); the rest is one tap away on the scenario's page.
+  const std::vector<KeyMetric>& metrics = key_metrics();
+  body +=
+      "<div class=\"scroll\"><table>\n<thead><tr><th class=\"more\"></th><th>status</th>"
+      "<th>scenario</th>";
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    body += std::string("<th class=\"num") + (i > 0 ? " more" : "") + "\">" +
+            html_escape(metrics[i].heading) + "</th>";
   }
-  if (compared) body += "<th class=\"num\">worse</th><th class=\"num\">better</th>";
-  body += "<th>details</th></tr></thead>\n<tbody>\n";
-  for (const ScenarioReport& s : report.scenarios) {
+  if (compared) body += "<th class=\"num more\">worse</th><th class=\"num more\">better</th>";
+  body += "<th class=\"more\">details</th></tr></thead>\n<tbody>\n";
+  for (const ScenarioReport* listed : in_reading_order(report)) {
+    const ScenarioReport& s = *listed;
     const bool regressed = !regressions(report, s).empty();
-    body += "<tr><td>" + thumbnail(s, root) + "</td><td class=\"name\">";
+    body += "<tr><td class=\"more\">" + thumbnail(s, root) + "</td><td>" +
+            status_badge(s.run.status, regressed) + "</td><td class=\"name\">";
     body += s.ran ? "<a href=\"" + html_href(s.run.folder + "/report.html") + "\">" +
                         html_escape(s.run.name) + "</a>"
                   : html_escape(s.run.name);
-    body += "<br>" + status_badge(s.run.status, regressed) + "<br><small class=\"muted\">" +
-            html_escape(s.run.file) + "</small></td>";
-    for (const KeyMetric& k : key_metrics()) {
-      body += "<td class=\"num\">" +
-              (s.ran ? html_escape(report_number(find_metric(s.run.metrics, k.metric))) : "") +
-              change_cell(s, k.metric, compared) + "</td>";
+    body += "<br><small class=\"muted\">" + html_escape(s.run.file) + "</small></td>";
+    for (std::size_t i = 0; i < metrics.size(); ++i) {
+      body +=
+          std::string("<td class=\"num") + (i > 0 ? " more" : "") + "\">" +
+          (s.ran ? html_escape(report_number(find_metric(s.run.metrics, metrics[i].metric))) : "") +
+          change_cell(s, metrics[i].metric, compared) + "</td>";
     }
     if (compared) {
       int worse = 0, better = 0;
@@ -142,11 +168,11 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
         worse += c.verdict == MetricVerdict::kWorse ? 1 : 0;
         better += c.verdict == MetricVerdict::kBetter ? 1 : 0;
       }
-      body += "<td class=\"num" + std::string(worse > 0 ? " worse" : "") + "\">" +
-              std::to_string(worse) + (regressed ? " ▲" : "") + "</td><td class=\"num" +
+      body += "<td class=\"num more" + std::string(worse > 0 ? " worse" : "") + "\">" +
+              std::to_string(worse) + (regressed ? " ▲" : "") + "</td><td class=\"num more" +
               (better > 0 ? " better" : "") + "\">" + std::to_string(better) + "</td>";
     }
-    body += "<td class=\"wrap\">" + html_escape(details(report, s)) + "</td></tr>\n";
+    body += "<td class=\"wrap more\">" + html_escape(details(report, s)) + "</td></tr>\n";
   }
   body += "</tbody></table></div>\n";
   if (compared && report.baseline->fail_beyond) {

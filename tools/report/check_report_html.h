@@ -8,11 +8,13 @@
 namespace wmr {
 
 /// ROOT/index.html of a check: its totals and baseline summary, a row per scenario
-/// (thumbnail, name linking to its page, status, key metrics with their change against
+/// (thumbnail, status, name linking to its page, key metrics with their change against
 /// the baseline, counts of worse and better metrics, what failed) and the baseline's
-/// scenarios missing now. The thumbnail is the last rendered frame when the run wrote
-/// frames, else plots/trajectory.png, else an inline plan-view drawing from log.csv.
-/// Every page is self-contained (html_page.h): assets are the run folders' own files,
+/// scenarios missing now. Rows list failures and regressions first, then divergences
+/// and errors, then passes, each group in the order checked. At phone width (600 px and
+/// less) a row keeps status, name and the first key metric. The thumbnail is the last rendered
+/// frame when the run wrote frames, else plots/trajectory.png, else an inline plan-view drawing
+/// from log.csv. Every page is self-contained (html_page.h): assets are the run folders' own files,
 /// linked relatively, so ROOT can be published or moved as it is.
 std::string check_index_html(const CheckReport& report, const std::filesystem::path& root);
 

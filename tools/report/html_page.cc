@@ -19,9 +19,9 @@ nav { font-size: 0.9em; margin-bottom: 4px; }
 table { border-collapse: collapse; width: 100%; font-size: 0.92em; }
 th, td { padding: 5px 8px; border-bottom: 1px solid var(--rule); text-align: left; vertical-align: middle; white-space: nowrap; }
 th { background: var(--head); font-weight: 600; white-space: normal; min-width: 5em; }
-td.name { white-space: normal; min-width: 11em; max-width: 22em; }
-td.name small { word-break: break-all; }
-td.wrap { white-space: normal; min-width: 12em; }
+td.name { white-space: normal; min-width: 9em; max-width: 18em; }
+td.name small, td.name a { overflow-wrap: anywhere; }
+td.wrap { white-space: normal; min-width: 10em; }
 .num { text-align: right; font-variant-numeric: tabular-nums; }
 code { font-size: 0.92em; overflow-wrap: anywhere; }
 .ok, .better { color: #14703a; }
@@ -44,6 +44,7 @@ dl.facts { display: grid; grid-template-columns: max-content 1fr; gap: 2px 14px;
 dl.facts dt { color: var(--muted); }
 dl.facts dd { margin: 0; overflow-wrap: anywhere; }
 @media (max-width: 600px) { body { padding: 8px 10px 24px; font-size: 14px; }
+  .more { display: none; } td.name, th { min-width: 0; }
   img.thumb, svg.thumb { width: 72px; height: 48px; } th, td { padding: 4px 5px; }
   .plots { grid-template-columns: 1fr; } dl.facts { grid-template-columns: 1fr; } dl.facts dd { margin-bottom: 4px; } }
 )css";
