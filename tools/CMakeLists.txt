@@ -40,6 +40,7 @@ add_library(wmr_tools
   report/metric_comparison.cc
   report/metric_direction.cc
   report/path_svg.cc
+  report/ran_scenario_report.cc
   report/svg_number.cc
   report/sweep_report_html.cc)
 add_library(wmr::tools ALIAS wmr_tools)

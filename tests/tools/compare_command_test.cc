@@ -67,6 +67,26 @@ TEST_F(CompareCommand, OneRowPerControllerAndOverlaidPlots) {
   }
   EXPECT_EQ(paths, 4u);  // the reference and three controllers
   EXPECT_NE(html.find("src=\"plots/compare_trajectory.png\""), std::string::npos);
+  // Each controller links a page a browser shows, not raw Markdown: check's per-run page
+  // with its metrics and its path over the reference (two polylines).
+  EXPECT_EQ(html.find("/report.md\""), std::string::npos) << html;
+  for (const char* law : {"kanayama", "improved_smc", "classic_smc"}) {
+    EXPECT_NE(html.find(std::string("href=\"") + law + "/report.html\">" + law + "</a>"),
+              std::string::npos)
+        << law;
+    const std::string page = slurp(dir_ / "c" / law / "report.html");
+    EXPECT_NE(page.find("<a href=\"../index.html\">← the comparison</a>"), std::string::npos)
+        << law;
+    EXPECT_NE(page.find("<dt>controller</dt><dd>" + std::string(law) + "</dd>"), std::string::npos)
+        << page;
+    EXPECT_NE(page.find("<code>rms_position_error_m</code>"), std::string::npos) << law;
+    std::size_t lines_drawn = 0;
+    for (std::size_t at = page.find("<polyline"); at != std::string::npos;
+         at = page.find("<polyline", at + 1)) {
+      ++lines_drawn;
+    }
+    EXPECT_EQ(lines_drawn, 2u) << law;  // reference and this run; no baseline
+  }
 }
 
 TEST_F(CompareCommand, UnknownControllerIsBadInputAndWritesNothing) {

@@ -34,6 +34,7 @@
 #include "tools/report/check_report_html.h"
 #include "tools/report/check_report_markdown.h"
 #include "tools/report/comparison_text.h"
+#include "tools/report/ran_scenario_report.h"
 
 namespace wmr {
 namespace {
@@ -106,22 +107,6 @@ std::string check_lines(const std::vector<ExpectationResult>& checks) {
   return text;
 }
 
-std::vector<std::pair<std::string, std::string>> run_facts(const Scenario& scenario,
-                                                           const RunOutcome& outcome) {
-  char times[96];
-  std::snprintf(times, sizeof times, "%.6g s simulated in %.3g s", outcome.result.simulated_time,
-                outcome.wall_time);
-  std::vector<std::pair<std::string, std::string>> facts{
-      {"robot", scenario.robot.name},
-      {"mode", to_string(scenario.mode)},
-      {"controller", controller_name(scenario.controller)},
-      {"feedback", to_string(scenario.feedback)},
-      {"steps", std::to_string(outcome.result.steps)},
-      {"time", times}};
-  if (!outcome.result.reason.empty()) facts.emplace_back("reason", outcome.result.reason);
-  return facts;
-}
-
 // The JUnit outcome and type a status gives (a regression is added later).
 void set_status(RunStatus status, JunitTestCase& test_case, ScenarioReport& scenario_report) {
   scenario_report.run.status = status;
@@ -168,25 +153,10 @@ CheckedScenarioResult check_one(const fs::path& file, const std::string& folder_
     const RunOutcome outcome =
         execute_run_with_frames(scenario, out, FrameOutputs{options.frames, options.video}, stop);
     code = exit_code_for(outcome.result.status);
-    scenario_report.ran = true;
+    scenario_report = ran_scenario_report(scenario, outcome, file.string(), folder_name);
     set_status(outcome.result.status, test_case, scenario_report);
-    for (const auto& [name, value] : metric_values(outcome.metrics)) {
-      scenario_report.run.metrics.emplace_back(std::string(name), value);
-    }
-    scenario_report.checks = outcome.checks;
-    scenario_report.facts = run_facts(scenario, outcome);
     test_case.details = check_lines(outcome.checks);
-    if (outcome.result.status == RunStatus::kThresholdMissed) {
-      for (const ExpectationResult& c : outcome.checks) {
-        if (c.passed) continue;
-        test_case.message += (test_case.message.empty() ? "" : "; ") + miss_text(c);
-      }
-    } else if (outcome.result.status == RunStatus::kDiverged) {
-      test_case.message = "diverged: " + outcome.result.reason;
-    } else if (outcome.result.status == RunStatus::kInterrupted) {
-      test_case.message =
-          "interrupted at t = " + std::to_string(outcome.result.simulated_time) + " s";
-    }
+    test_case.message = scenario_report.message;
     if (options.plots && outcome.result.status != RunStatus::kInterrupted) {
       try {
         write_run_plots(out);

@@ -22,7 +22,9 @@
 #include "tools/cli/run_report.h"
 #include "tools/cli/set_option.h"
 #include "tools/cli/stop_on_signal.h"
+#include "tools/report/check_report_html.h"
 #include "tools/report/compare_report_html.h"
+#include "tools/report/ran_scenario_report.h"
 
 namespace wmr {
 namespace {
@@ -141,6 +143,7 @@ int compare(const CompareOptions& options) {
         options.out.empty() ? fs::path("out") / (base.name + "_compare") : fs::path(options.out);
     std::vector<ComparisonRow> rows;
     std::vector<std::pair<std::string, fs::path>> runs;
+    CheckReport pages;  // each controller's run, for its report.html (no baseline)
     int code = kExitOk;
     {
       StopOnSignal stop;
@@ -152,6 +155,12 @@ int compare(const CompareOptions& options) {
         const fs::path dir = out / name;
         const RunOutcome outcome = execute_run(scenario, dir, {}, stop.flag());
         write_run_report(scenario, outcome, dir);
+        // The page a browser opens, as check writes it; report.md stays for Markdown viewers.
+        pages.scenarios.push_back(
+            ran_scenario_report(scenario, outcome, options.scenario.string(), name));
+        write_file_atomically(
+            dir / "report.html",
+            scenario_report_html(pages, pages.scenarios.back(), out, "the comparison"));
         rows.push_back({name, outcome.result.status, outcome.metrics});
         runs.emplace_back(name, dir);
         std::printf("  %-13s %-12s rms position error %.4f m, settling %.2f s\n", name.c_str(),

@@ -194,7 +194,7 @@ std::string check_index_html(const CheckReport& report, const fs::path& root) {
 }
 
 std::string scenario_report_html(const CheckReport& report, const ScenarioReport& s,
-                                 const fs::path& root) {
+                                 const fs::path& root, const std::string& index_name) {
   const fs::path dir = root / s.run.folder;
   std::string body = "<p>" + status_badge(s.run.status, !regressions(report, s).empty()) + " " +
                      html_escape(details(report, s)) + "</p>\n";
@@ -287,7 +287,8 @@ std::string scenario_report_html(const CheckReport& report, const ScenarioReport
   body +=
       "<h2>Files</h2>\n<p><a href=\"summary.json\">summary.json</a> · <a href=\"log.csv\">"
       "log.csv</a> · <a href=\"report.md\">report.md</a></p>\n";
-  return html_page(s.run.name, body, "<a href=\"../index.html\">← all scenarios</a>");
+  return html_page(s.run.name, body,
+                   "<a href=\"../index.html\">← " + html_escape(index_name) + "</a>");
 }
 
 void write_check_html(const CheckReport& report, const fs::path& root) {

@@ -22,8 +22,10 @@ std::string check_index_html(const CheckReport& report, const std::filesystem::p
 /// expect: limit and verdict and its baseline value, change and verdict, the trajectory
 /// over the reference and the baseline's trajectory (inline SVG from both log.csv), the
 /// plots present, and video.mp4 inline when present.
+/// Its navigation links back to ROOT/index.html as "← `index_name`".
 std::string scenario_report_html(const CheckReport& report, const ScenarioReport& scenario,
-                                 const std::filesystem::path& root);
+                                 const std::filesystem::path& root,
+                                 const std::string& index_name = "all scenarios");
 
 /// Writes ROOT/index.html and each run scenario's report.html, atomically. Throws
 /// OutputError.

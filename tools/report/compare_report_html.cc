@@ -28,7 +28,7 @@ std::string compare_report_html(
   }
   body += "</tr></thead>\n<tbody>\n";
   for (const ComparisonRow& row : rows) {
-    body += "<tr><td><a href=\"" + html_href(row.controller + "/report.md") + "\">" +
+    body += "<tr><td><a href=\"" + html_href(row.controller + "/report.html") + "\">" +
             html_escape(row.controller) + "</a></td><td class=\"" +
             (row.status == RunStatus::kOk ? "ok" : "fail") + "\">" + to_string(row.status) +
             "</td>";
