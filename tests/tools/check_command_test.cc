@@ -142,7 +142,7 @@ TEST_F(CheckCommand, IndexListsFailuresThenErrorsThenPassesEachInTheOrderChecked
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   const std::string index = slurp(dir_ / "o/index.html");
   std::vector<std::size_t> rows;
-  for (const std::string& name : {"c_miss", "e_miss", "b_bad", "a_pass", "d_pass"}) {
+  for (const std::string name : {"c_miss", "e_miss", "b_bad", "a_pass", "d_pass"}) {
     const std::string cell =
         "<td class=\"name\">" +
         (name == "b_bad" ? name  // it did not run: no page to link
