@@ -1,12 +1,14 @@
 # What talks to Bullet: the multibody built from a robot model (urdf_multibody_builder),
 # the ground world with its terrain, obstacles and friction patches (ground_world), the
-# contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk)
+# contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk),
+# the fixed casters' sprung mounts (caster_mount)
 # and the physics plant, made of a component per job: the drive train's torques
 # (wheel_actuation), the URDF's joint damping and friction (joint_dynamics), disturbance
 # wrenches, the frame that turns with the robot
 # (heading_frame), the initial placement (robot_placement) and the state read off after
 # each step (plant_state_readout). No YAML.
 add_library(wmr_bullet
+  caster_mount.cc
   coulomb_friction_solver.cc
   disturbance_wrenches.cc
   friction_disk.cc

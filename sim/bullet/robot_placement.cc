@@ -177,7 +177,11 @@ void RobotPlacement::set_velocity(const BodyVelocity& velocity,
   for (int link = 0; link < body.getNumLinks(); ++link) {
     const bool driven = std::any_of(wheels.begin(), wheels.end(),
                                     [&](const DrivenWheel& w) { return w.link.link == link; });
-    if (driven || robot_.parent_link(link) != -1) continue;
+    // A vertical prismatic joint (a fixed caster's mount) slides, it does not swivel.
+    if (driven || robot_.parent_link(link) != -1 ||
+        body.getLink(link).m_jointType == btMultibodyLink::ePrismatic) {
+      continue;
+    }
     const btVector3 axis = robot_.joint_axis_in_base(link);
     if (std::abs(axis.z()) < 0.99) continue;
     const btVector3 pivot = robot_.joint_pivot_in_base(link) - axle_centre_;

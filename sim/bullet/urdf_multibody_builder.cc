@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "sim/bullet/anisotropic_friction.h"
+#include "sim/bullet/caster_mount.h"
 #include "sim/io/input_error.h"
 
 namespace wmr {
@@ -56,6 +57,7 @@ struct BodyPlan {
   double mass{0.0};                                   // [kg]
   Isometry3d inertial_frame{Isometry3d::Identity()};  // COM + principal axes in body frame
   Vector3d principal_inertia{Vector3d::Zero()};       // [kg m^2]
+  bool caster_mount{false};  // a fixed caster's body on its mount's prismatic joint
 };
 
 Isometry3d to_isometry(const urdf::Pose& pose) {
@@ -126,10 +128,7 @@ class Planner {
     LinkFriction friction{options_.collider_friction, options_.collider_friction};
     // A caster fixed to the chassis stands for a ball or skid caster that rolls or swivels
     // freely: frictionless unless the URDF or the scenario gives it a coefficient.
-    if (std::find(robot_.fixed_casters.begin(), robot_.fixed_casters.end(), link.name) !=
-        robot_.fixed_casters.end()) {
-      friction = {0.0, 0.0};
-    }
+    if (is_fixed_caster(link)) friction = {0.0, 0.0};
     if (const auto urdf = robot_.link_friction.find(link.name);
         urdf != robot_.link_friction.end()) {
       friction = urdf->second;
@@ -159,7 +158,18 @@ class Planner {
       if (!child) fail(robot_, "joint " + joint->name + ": child link missing");
       const Isometry3d joint_in_body =
           link_in_body * to_isometry(joint->parent_to_joint_origin_transform);
-      if (joint->type == urdf::Joint::FIXED) {
+      if (joint->type == urdf::Joint::FIXED && body == 0 && is_fixed_caster(*child) &&
+          !holds_moving_joint(*child)) {
+        // A fixed caster becomes a body of its own on a vertical mount (CasterMountConstraint).
+        BodyPlan plan;
+        plan.link_name = child->name;
+        plan.parent = body;
+        plan.joint = caster_mount_joint(*joint, joint_in_body);
+        plan.joint_in_parent_body = joint_in_body;
+        plan.caster_mount = true;
+        plans_.push_back(std::move(plan));
+        collect(*child, static_cast<int>(plans_.size()) - 1, Isometry3d::Identity());
+      } else if (joint->type == urdf::Joint::FIXED) {
         collect(*child, body, joint_in_body);
       } else if (is_moving_joint(joint->type)) {
         BodyPlan plan;
@@ -182,6 +192,38 @@ class Planner {
                          ": only fixed, continuous, revolute and prismatic joints are supported");
       }
     }
+  }
+
+  bool is_fixed_caster(const urdf::Link& link) const {
+    const std::vector<std::string>& casters = robot_.fixed_casters;
+    return std::find(casters.begin(), casters.end(), link.name) != casters.end();
+  }
+
+  // A mount carries a caster and what is fixed to it: never a moving joint (a chassis low
+  // enough to count as a caster keeps its wheels on the base).
+  bool holds_moving_joint(const urdf::Link& link) const {
+    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+      if (joint->type != urdf::Joint::FIXED) return true;
+      const urdf::LinkConstSharedPtr child = robot_.urdf->getLink(joint->child_link_name);
+      if (child && holds_moving_joint(*child)) return true;
+    }
+    return false;
+  }
+
+  // The fixed joint of a caster as the prismatic joint of its mount: along the root link's
+  // z axis (the chassis's vertical; URDF gives a joint's axis in its child's frame), its
+  // travel limited to kCasterMountTravel either way.
+  static urdf::JointConstSharedPtr caster_mount_joint(const urdf::Joint& fixed,
+                                                      const Isometry3d& joint_in_body) {
+    auto mount = std::make_shared<urdf::Joint>(fixed);
+    mount->type = urdf::Joint::PRISMATIC;
+    const Vector3d up = joint_in_body.linear().transpose() * Vector3d::UnitZ();
+    mount->axis = urdf::Vector3(up.x(), up.y(), up.z());
+    mount->dynamics = nullptr;
+    mount->limits = std::make_shared<urdf::JointLimits>();
+    mount->limits->lower = -kCasterMountTravel;
+    mount->limits->upper = kCasterMountTravel;
+    return mount;
   }
 
   bool is_left_wheel(const urdf::Link& link) const {
@@ -482,9 +524,27 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
     world.addMultiBodyConstraint(limit.get());
     joint_limits_.push_back(std::move(limit));
   }
+  // Each caster's mount is sprung for the weight shared evenly by every drive wheel and
+  // fixed caster (the robot's mass, payload included).
+  double mass = 0.0;
+  int casters = 0;
+  for (const BodyPlan& plan : plans) {
+    mass += plan.mass;
+    casters += plan.caster_mount ? 1 : 0;
+  }
+  const double gravity = world.getGravity().length();
+  const int supports = static_cast<int>(drive_wheels_.size()) + casters;
+  for (int link = 0; link < link_count && gravity > 0.0; ++link) {
+    if (!plans[static_cast<std::size_t>(link + 1)].caster_mount) continue;
+    auto mount = std::make_unique<CasterMountConstraint>(
+        body_.get(), link, caster_mount_spring(mass * gravity / supports, gravity));
+    world.addMultiBodyConstraint(mount.get());
+    caster_mounts_.push_back(std::move(mount));
+  }
 }
 
 UrdfMultibody::~UrdfMultibody() {
+  for (const auto& mount : caster_mounts_) world_->removeMultiBodyConstraint(mount.get());
   for (const auto& limit : joint_limits_) world_->removeMultiBodyConstraint(limit.get());
   for (const auto& collider : colliders_) world_->removeCollisionObject(collider.get());
   if (body_) world_->removeMultiBody(body_.get());

@@ -1,3 +1,4 @@
+wmr_add_test(caster_mount_test caster_mount_test.cc wmr::bullet)
 wmr_add_test(ground_world_test ground_world_test.cc wmr::bullet)
 wmr_add_test(physics_plant_determinism_test physics_plant_determinism_test.cc wmr::bullet)
 wmr_add_test(physics_plant_rest_test physics_plant_rest_test.cc wmr::bullet)
