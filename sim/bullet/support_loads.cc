@@ -2,6 +2,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -42,6 +43,17 @@ SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& w
       support.drive_wheel = drive_wheel;
     }
   }
+  // A drive wheel off the ground (no contact point: a chassis on casters lower than their
+  // mounts' travel) is still a support of the rigid split, under its hub.
+  const btMultiBody& body = robot.body();
+  for (const DrivenWheel& wheel : wheels) {
+    const btMultiBodyLinkCollider* collider = body.getLink(wheel.link.link).m_collider;
+    Support& support = supports[robot.urdf_link_of(collider, 0)];
+    support.drive_wheel = true;
+    if (support.points > 0) continue;
+    support.position_sum = body.localPosToWorld(wheel.link.link, btVector3(0, 0, 0));
+    support.points = 1;
+  }
   SupportLoads loads;
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // sum [1 x y]^T [1 x y] over supports
   std::vector<Eigen::Vector3d> rows;
@@ -58,7 +70,6 @@ SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& w
     normal += rows.back() * rows.back().transpose();
   }
   // The centre of mass: each Bullet link frame sits at its link's.
-  const btMultiBody& body = robot.body();
   btVector3 com = body.getBasePos() * body.getBaseMass();
   double mass = body.getBaseMass();
   for (int i = 0; i < body.getNumLinks(); ++i) {

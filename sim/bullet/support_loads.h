@@ -23,7 +23,8 @@ struct SupportLoads {
   /// The drive wheels' load on a rigid chassis over evenly stiff supports at the same
   /// contacts: the least-norm N_k = a + b . p_k with sum N_k = W, sum N_k p_k = W c (c the
   /// centre of mass; with three supports the only static split) [N]; the measured total
-  /// when the supports lie on one line.
+  /// when the supports lie on one line. A drive wheel off the ground counts as a support
+  /// under its hub.
   double drive_wheels_rigid{0.0};
 };
 
