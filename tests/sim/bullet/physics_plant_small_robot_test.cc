@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "sim/bullet/caster_mount.h"
 #include "sim/bullet/physics_plant.h"
 #include "sim/drive/motor_sizing.h"
 #include "sim/execution/plant_factory.h"
@@ -175,8 +176,12 @@ constexpr double kMiniMass = 0.984;                                  // [kg]
 constexpr double kMiniComX = (0.9 * -0.02 + 0.01 * -0.085) / 0.984;  // [m]
 constexpr double kMiniCasterX = -0.085;                              // [m]
 
+// Its drivers are the sized motors a scenario gets: the paper robot's, 50 times too strong
+// for these wheels, make a speed loop so stiff that holding the wheels still shakes the
+// chassis on its sprung caster (the caster leaves the ground within 12 steps).
 TEST(PhysicsSmallRobotTest, AtRestBothWheelsAndTheCasterCarryTheWeight) {
-  PhysicsPlant plant(plant_config(mini_robot(), MotorConfig{}));
+  const RobotModel robot = mini_robot();
+  PhysicsPlant plant(plant_config(robot, sized_motors(robot)));
   const double weight = kMiniMass * kGravity;
   const double caster = weight * kMiniComX / kMiniCasterX;
   const double wheel = 0.5 * (weight - caster);
@@ -204,10 +209,17 @@ TEST(PhysicsSmallRobotTest, AtRestBothWheelsAndTheCasterCarryTheWeight) {
   RecordProperty("normal_right_N", std::to_string(n_r));
   RecordProperty("normal_caster_N", std::to_string(n_c));
   EXPECT_NEAR(n_l + n_r + n_c, weight, 0.01 * weight);
-  EXPECT_NEAR(n_c, caster, 0.01 * caster);
+  // The caster's 3 % (the chassis pitched back on its sprung caster, below, carries its
+  // COM 0.2 mm further behind the axle: +1.1 %, measured +1.7 %).
+  EXPECT_NEAR(n_c, caster, 0.03 * caster);
   EXPECT_NEAR(n_l, wheel, 0.01 * wheel);
   EXPECT_NEAR(n_r, wheel, 0.01 * wheel);
-  EXPECT_LT(plant.state().tilt, 1e-3);
+  // The caster's mount (k = (m g / 3) / 3 mm = 1072.9 N/m, caster_mount.h) gives
+  // (N_c - 0.01 kg g) / k = 1.94 mm under it: the chassis pitches back about the axle by
+  // 1.94 mm / 0.085 m = 0.0228 rad (bounds 5 %: the pitch itself moves N_c 1.2 %).
+  const double mount = caster_mount_spring(weight / 3.0, kGravity).stiffness;
+  const double pitch = (caster - 0.01 * kGravity) / mount / -kMiniCasterX;
+  EXPECT_NEAR(plant.state().tilt, pitch, 0.05 * pitch);
 }
 
 // --- (d): mesh chassis collide as their convex hulls ------------------------------------
