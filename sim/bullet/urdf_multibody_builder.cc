@@ -539,12 +539,11 @@ UrdfMultibody::UrdfMultibody(const RobotModel& robot, const std::optional<Payloa
     auto mount = std::make_unique<CasterMountConstraint>(
         body_.get(), link, caster_mount_spring(mass * gravity / supports, gravity));
     world.addMultiBodyConstraint(mount.get());
-    caster_mounts_.push_back(std::move(mount));
+    joint_limits_.push_back(std::move(mount));
   }
 }
 
 UrdfMultibody::~UrdfMultibody() {
-  for (const auto& mount : caster_mounts_) world_->removeMultiBodyConstraint(mount.get());
   for (const auto& limit : joint_limits_) world_->removeMultiBodyConstraint(limit.get());
   for (const auto& collider : colliders_) world_->removeCollisionObject(collider.get());
   if (body_) world_->removeMultiBody(body_.get());

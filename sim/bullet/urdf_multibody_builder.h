@@ -23,7 +23,6 @@ class btMultiBodyLinkCollider;
 namespace wmr {
 
 struct AnisotropicFriction;
-class CasterMountConstraint;
 
 /// How the drive wheels touch the ground.
 /// Measured on the paper robot (tests/sim/physics_straight_line_test.cc and the turn in
@@ -80,13 +79,7 @@ struct UrdfJointDynamics {
 ///   links; fixed joints are merged into their parent: masses add, the COM is the mass
 ///   average, inertias are moved to the common COM by the parallel-axis theorem,
 ///   c = sum m_k c_k / M,  I = sum R_k I_k R_k^T + m_k (|p_k|^2 E - p_k p_k^T),  p_k = c_k - c,
-///   and collision shapes keep their pose in the merged frame;
-/// - a fixed caster (RobotModel::fixed_casters) fixed to the base's body is not merged but
-///   becomes a body of its own (its mass, inertia, colliders and fixed descendants) on a
-///   prismatic joint along the root link's z axis, named as its fixed joint, with a travel
-///   of kCasterMountTravel either way (a joint limit) and a spring-damper holding it
-///   (CasterMountConstraint, caster_mount_spring for the weight m g / n shared by the n
-///   drive wheels and fixed casters), as a real caster's mount gives under load;
+///   colliders keep their pose in the merged frame; not a fixed caster's (caster_mount.h);
 /// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
 ///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
 /// - an optional payload adds a point-like rigid mass to the base (same merge rule);
@@ -168,7 +161,6 @@ class UrdfMultibody {
   std::vector<std::vector<std::string>> child_links_;  // per collider (colliders_' order): the
                                                        // URDF link of each compound child
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_limits_;
-  std::vector<std::unique_ptr<CasterMountConstraint>> caster_mounts_;
   std::vector<std::string> joint_names_;           // per Bullet link
   std::vector<btTransform> link_in_base_;          // per Bullet link: its joint frame in the root
                                                    // link frame at zero joint positions
