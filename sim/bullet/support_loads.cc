@@ -43,8 +43,8 @@ SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& w
       support.drive_wheel = drive_wheel;
     }
   }
-  // A drive wheel off the ground (no contact point: a chassis on casters lower than their
-  // mounts' travel) is still a support of the rigid split, under its hub.
+  // A drive wheel off the ground (no contact point: a chassis standing on casters some
+  // millimetres lower than its wheels) is still a support of the rigid split, under its hub.
   const btMultiBody& body = robot.body();
   for (const DrivenWheel& wheel : wheels) {
     const btMultiBodyLinkCollider* collider = body.getLink(wheel.link.link).m_collider;

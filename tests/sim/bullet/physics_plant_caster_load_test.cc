@@ -1,7 +1,7 @@
 // Tests fixed casters on their sprung mounts: a caster a fraction of a millimetre off the
-// wheels' ground leaves the wheels their load and the robot drives; one past its mount's
-// travel still carries the robot, and the warning after settling gives the load split and
-// the casters' heights, and the reason of the run that then fails says so.
+// wheels' ground leaves the wheels their load and the robot drives; casters millimetres low
+// still carry the robot, and the warning after settling gives the load split and the
+// casters' heights, and the reason of the run that then fails says so.
 
 #include <gtest/gtest.h>
 
@@ -51,13 +51,14 @@ PhysicsPlantConfig on_flat_ground(RobotModel robot) {
   return config;
 }
 
-// Casters 12 mm below the wheels' ground, more than their mounts can give: the chassis
+// Casters 12 mm below the wheels' ground, far more than their mounts give under the robot
+// (the wheels keep half their rigid share down to h = (5/6) W / (4 k) = 3.75 mm): the chassis
 // rests on its four casters (each mount takes W / 4 less its caster's weight, 93.2 N, at
 // q = 4.4 mm on k = (W / 6) / 3 mm = 21.3 kN/m), the wheels hang 7.6 mm above the ground
 // and carry nothing of the 382.6 N. A rigid chassis on six evenly stiff supports (the
 // wheels counted under their hubs) would load each with W / 6 by symmetry (COM over the
 // axle centre), W / 3 = 127.5 N on the two wheels.
-TEST(PhysicsPlantCasterLoad, CastersBelowTheirMountsTravelAreWarnedAboutWithTheLoadSplit) {
+TEST(PhysicsPlantCasterLoad, CastersMillimetresLowAreWarnedAboutWithTheLoadSplit) {
   WarningCapture warnings;
   const PhysicsPlant plant(on_flat_ground(four_caster_bot("0.012")));
   ASSERT_EQ(warnings.lines.size(), 1u);
@@ -134,7 +135,7 @@ RunOutcome drive_paper_circle(const std::string& drop, double duration, bool on_
   return execute_run(scenario, {});
 }
 
-// The paper circle driven by the robot on its bottomed-out casters: its wheels cannot
+// The paper circle driven by the robot standing on its casters 12 mm low: its wheels cannot
 // drive it, the run fails, and its reason says why.
 TEST(PhysicsPlantCasterLoad, AFailedRunSaysTheCastersCarryTheRobot) {
   WarningCapture warnings;
