@@ -106,9 +106,9 @@ TEST(PhysicsPlantDisturbance, OnFrictionlessGroundForceAndTorqueAreAllThatActs) 
 
 TEST(PhysicsPlantDisturbance, BodyFrameForceTurnsWithTheRobot) {
   // Facing world +y, a body-frame force along the robot's x pushes it along world +y: the
-  // logged world force is F (cos theta, sin theta) of its heading (to 1e-8: the heading at
-  // the step's start, theta at its end), and
-  // the robot moves forward.
+  // logged world force is F cos(pitch) (cos theta, sin theta) of its heading (to 1e-8: the
+  // heading at the step's start, theta at its end; the mini robot's chassis pitches back
+  // 0.023 rad on its sprung caster, and its x axis with it), and the robot moves forward.
   DisturbanceConfig push;
   push.value = {2.0, 0.0, 0.0};
   push.frame = DisturbanceConfig::Frame::kBody;
@@ -118,8 +118,9 @@ TEST(PhysicsPlantDisturbance, BodyFrameForceTurnsWithTheRobot) {
   plant.set_joint_torques(0.0, 0.0);  // free wheels: the push rolls it forward
   physics_test::run_for(plant, 0.3);
   const PlantState& s = plant.state();
-  EXPECT_NEAR(s.disturbance_force[0], 2.0 * std::cos(s.pose.theta), 1e-8);
-  EXPECT_NEAR(s.disturbance_force[1], 2.0 * std::sin(s.pose.theta), 1e-8);
+  const double horizontal = 2.0 * std::cos(s.pitch);
+  EXPECT_NEAR(s.disturbance_force[0], horizontal * std::cos(s.pose.theta), 1e-8);
+  EXPECT_NEAR(s.disturbance_force[1], horizontal * std::sin(s.pose.theta), 1e-8);
   EXPECT_NEAR(s.pose.theta, std::numbers::pi / 2, 1e-3);
   EXPECT_GT(s.pose.y, 0.01);
   EXPECT_NEAR(s.pose.x, 0.0, 0.1 * s.pose.y);

@@ -98,14 +98,15 @@ TEST_F(RobotModelConventions, MasslessFootprintRootLoadsWithTheMergedMassAndCent
 }
 
 TEST_F(RobotModelConventions, MasslessFootprintAndMasslessWheelLinksBuildInBullet) {
-  // Fixed links merge into the body they hang from: the base carries base_link, the
-  // battery and the caster (2.55 kg), each wheel its rim (0.2 kg).
+  // Fixed links merge into the body they hang from: the base carries base_link and the
+  // battery (2.5 kg), each wheel its rim (0.2 kg); the caster (0.05 kg) rides on its own
+  // sprung mount (sim/bullet/caster_mount.h).
   const RobotModel model = load("footprint_robot.urdf");
   GroundWorld world(PhysicsConfig{});
   const UrdfMultibody built(model, std::nullopt, btTransform::getIdentity(),
                             MultibodyBuildOptions{}, world.world());
   EXPECT_NEAR(built.total_mass(), 2.95, 1e-12);
-  EXPECT_NEAR(built.body().getBaseMass(), 2.55, 1e-12);
+  EXPECT_NEAR(built.body().getBaseMass(), 2.5, 1e-12);
   for (const char* joint : {"left_wheel_joint", "right_wheel_joint"}) {
     const std::optional<int> link = built.link_of_joint(joint);
     ASSERT_TRUE(link) << joint;
