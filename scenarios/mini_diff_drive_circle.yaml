@@ -21,7 +21,10 @@ controller:
   limits: {v: 0.5, w: 2.0}
 render: {camera: follow}
 expect:
-  rms_position_error_m: {max: 0.045}       # measured 0.0402 (0.1 m initial offset included)
-  final_position_error_m: {max: 0.02}      # measured 0.0066
-  odometry_drift_m: {max: 0.008}           # measured 0.0066
-  max_lateral_velocity_mps: {max: 0.001}   # measured 9e-6: no skid
+  rms_position_error_m: {max: 0.045}       # measured 0.0390 (0.1 m initial offset included)
+  final_position_error_m: {max: 0.02}      # measured 0.0055
+  odometry_drift_m: {max: 0.008}           # measured 0.0056
+  # measured 8.6e-4 (at the launch; 4.7e-4 on the circle): no skid. The chassis pitches back
+  # 0.023 rad on its sprung caster, which puts the tracked point (the ground under the axle,
+  # fixed to the chassis) r sin(pitch) = 0.76 mm off the wheels' contact line: w x 0.76 mm.
+  max_lateral_velocity_mps: {max: 0.002}
