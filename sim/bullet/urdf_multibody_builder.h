@@ -79,7 +79,7 @@ struct UrdfJointDynamics {
 ///   links; fixed joints are merged into their parent: masses add, the COM is the mass
 ///   average, inertias are moved to the common COM by the parallel-axis theorem,
 ///   c = sum m_k c_k / M,  I = sum R_k I_k R_k^T + m_k (|p_k|^2 E - p_k p_k^T),  p_k = c_k - c,
-///   and collision shapes keep their pose in the merged frame;
+///   colliders keep their pose in the merged frame; not a fixed caster's (caster_mount.h);
 /// - each Bullet link frame is its principal inertial frame (origin at the COM, axes the
 ///   eigenvectors of I; a diagonal tensor keeps the URDF axes);
 /// - an optional payload adds a point-like rigid mass to the base (same merge rule);
