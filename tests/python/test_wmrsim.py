@@ -182,15 +182,16 @@ def test_no_parsing_depends_on_the_locale(tmp_path):
 
 
 def test_ctrl_c_stops_a_run_at_once(tmp_path):
-    # A run holds the GIL, so Python's SIGINT handler ran only once it had ended (38 s for a
-    # long kinematic run). Here SIGALRM 0.2 s in raises KeyboardInterrupt as Ctrl-C does; the
-    # run must stop there: its log, written as an interrupted run's is, ends far before the
-    # 2000 s it was given (about 70 s of wall time if it ran to the end).
+    # A run holds the GIL, so Python's SIGINT handler ran only once it had ended. Here
+    # SIGALRM 0.3 s in raises KeyboardInterrupt as Ctrl-C does; the run must stop there: its
+    # log, written as an interrupted run's is, ends far before the 200 s of physics it was
+    # given (about 5 s of wall time on a quiet machine, longer on a busy one).
+    physics_circle = SOURCE / "scenarios" / "paper_circle.yaml"
     child = (
         "import signal, wmrsim\n"
         "signal.signal(signal.SIGALRM, signal.default_int_handler)\n"
-        f"sc = wmrsim.load_scenario({str(CIRCLE)!r}, overrides={{'duration': 2000.0}})\n"
-        "signal.setitimer(signal.ITIMER_REAL, 0.2)\n"
+        f"sc = wmrsim.load_scenario({str(physics_circle)!r}, overrides={{'duration': 200.0}})\n"
+        "signal.setitimer(signal.ITIMER_REAL, 0.3)\n"
         "try:\n"
         f"    wmrsim.run(sc, out={str(tmp_path)!r})\n"
         "    print('finished')\n"
@@ -202,4 +203,4 @@ def test_ctrl_c_stops_a_run_at_once(tmp_path):
     assert done.stdout.strip() == "interrupted"
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["status"] == "interrupted"
-    assert summary["simulated_time_s"] < 1000.0
+    assert summary["simulated_time_s"] < 100.0
