@@ -8,6 +8,9 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 # stb_image (Debian libstb-dev), header-only: texture_image.cc compiles its decoder.
 find_path(STB_IMAGE_INCLUDE_DIR stb/stb_image.h REQUIRED)
+# meshoptimizer (Debian libmeshoptimizer-dev) simplifies heavy visual meshes at load
+# (mesh_simplification.cc); only the render module links it.
+find_package(meshoptimizer REQUIRED)
 
 add_library(wmr_render
   camera.cc
@@ -15,6 +18,7 @@ add_library(wmr_render
   frame_schedule.cc
   ground_trail.cc
   mesh_loader.cc
+  mesh_simplification.cc
   osmesa_context.cc
   png_writer.cc
   robot_visuals.cc
@@ -32,7 +36,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(wmr_render
   PUBLIC wmr::sim
   PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::FREETYPE PkgConfig::FONTCONFIG
-          PkgConfig::LIBPNG PkgConfig::LIBDEFLATE PkgConfig::FFMPEG Threads::Threads wmrsim_warnings)
+          PkgConfig::LIBPNG PkgConfig::LIBDEFLATE PkgConfig::FFMPEG meshoptimizer::meshoptimizer
+          Threads::Threads wmrsim_warnings)
 
 # The render module, wmrsim-render.so (render/frame_recording.h): everything above and
 # the libraries it needs, loaded by `wmrsim` with dlopen only when a run asks for frames

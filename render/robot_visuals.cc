@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <map>
 
 #include "render/mesh_loader.h"
+#include "render/mesh_simplification.h"
 #include "render/render_error.h"
 #include "sim/io/input_error.h"
+#include "sim/io/warning.h"
 
 namespace wmr {
 namespace {
@@ -26,6 +29,55 @@ Eigen::Vector4f contrasting(const Eigen::Vector4f& colour) {
   const float luminance = 0.2126f * colour[0] + 0.7152f * colour[1] + 0.0722f * colour[2];
   return luminance < 0.5f ? Eigen::Vector4f(0.95f, 0.95f, 0.95f, 1.0f)
                           : Eigen::Vector4f(0.1f, 0.1f, 0.1f, 1.0f);
+}
+
+// Where a part's triangles came from: the surface read from a mesh file (null for a
+// primitive or a marker), so that each surface is simplified once however many parts draw it.
+struct PartSource {
+  const MeshSurface* surface{nullptr};
+  std::filesystem::path file;
+  std::string link;
+};
+
+// Simplifies the largest mesh surfaces until the robot draws at most kRobotTriangleBudget
+// triangles (triangle_cap), each no further than that needs; warns where the error bound
+// stops a surface above its share.
+void simplify_to_budget(std::vector<VisualPart>& parts, const std::vector<PartSource>& sources,
+                        const std::filesystem::path& urdf) {
+  std::size_t total = 0, fixed = 0;
+  std::vector<std::size_t> mesh_triangles;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::size_t triangles = parts[i].mesh.corner_count() / 3;
+    total += triangles;
+    if (sources[i].surface != nullptr) {
+      mesh_triangles.push_back(triangles);
+    } else {
+      fixed += triangles;
+    }
+  }
+  if (total <= kRobotTriangleBudget) return;
+  const std::size_t cap = triangle_cap(mesh_triangles, fixed, kRobotTriangleBudget);
+  std::map<const MeshSurface*, TriangleMesh> simplified;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const PartSource& source = sources[i];
+    if (source.surface == nullptr || source.surface->mesh.corner_count() / 3 <= cap) continue;
+    auto found = simplified.find(source.surface);
+    if (found == simplified.end()) {
+      SimplifiedMesh result = simplify_mesh(source.surface->mesh, cap);
+      const std::size_t kept = result.mesh.corner_count() / 3;
+      if (kept > cap) {
+        char bound[16];
+        std::snprintf(bound, sizeof bound, "%g", 100.0 * kSimplificationError);
+        warn(urdf.string() + ": link '" + source.link + "': mesh " + source.file.string() +
+             ": simplified from " + std::to_string(source.surface->mesh.corner_count() / 3) +
+             " to " + std::to_string(kept) + " triangles, not " + std::to_string(cap) +
+             ": fewer would move its surface by over " + bound +
+             " % of its size (frames render slower)");
+      }
+      found = simplified.emplace(source.surface, std::move(result.mesh)).first;
+    }
+    parts[i].mesh = found->second;
+  }
 }
 
 }  // namespace
@@ -69,11 +121,14 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
   // assimp's OBJ reader alone spends ~50 ms on a 16 MB line buffer per file.
   std::map<std::pair<std::filesystem::path, std::array<double, 3>>, std::vector<MeshSurface>>
       read_meshes;
+  std::vector<PartSource> sources;  // one per part
   for (std::size_t i = 0; i < order.size(); ++i) {
     const urdf::Link& link = *order[i];
     for (const urdf::VisualSharedPtr& visual : link.visual_array) {
       if (!visual || !visual->geometry) continue;
       std::vector<MeshSurface> surfaces;  // of a <mesh>; one untextured for a primitive
+      const std::vector<MeshSurface>* read = nullptr;  // the surfaces' originals (a <mesh>)
+      std::filesystem::path mesh_file;
       const auto add_primitive = [&surfaces](TriangleMesh mesh) {
         surfaces.emplace_back().mesh = std::move(mesh);
       };
@@ -115,6 +170,8 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
                           .first;
             }
             surfaces = found->second;
+            read = &found->second;
+            mesh_file = file;
           } catch (const RenderError& e) {
             // The robot's files are bad input (exit 2), found when a run first draws them.
             throw InputError(model.source.string() + ":" + std::to_string(resolved.line) +
@@ -123,7 +180,9 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
           break;
         }
       }
-      for (MeshSurface& surface : surfaces) {
+      for (std::size_t s = 0; s < surfaces.size(); ++s) {
+        MeshSurface& surface = surfaces[s];
+        const PartSource source{read != nullptr ? &(*read)[s] : nullptr, mesh_file, link.name};
         VisualPart part;
         part.link = static_cast<int>(i);
         part.link_to_visual = to_isometry(visual->origin);
@@ -142,12 +201,17 @@ RobotVisuals::RobotVisuals(const RobotModel& model) {
           marker.colour = contrasting(part.colour);
           parts_.push_back(std::move(part));
           parts_.push_back(std::move(marker));
+          sources.push_back(source);
+          sources.push_back({});
         } else {
           parts_.push_back(std::move(part));
+          sources.push_back(source);
         }
       }
     }
   }
+
+  simplify_to_budget(parts_, sources, model.source);
 
   const std::vector<Eigen::Isometry3d> rest = link_poses(Pose2{}, 0.0, 0.0);
   for (const VisualPart& part : parts_) {

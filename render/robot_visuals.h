@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -12,6 +13,12 @@
 #include "sim/robot/robot_model.h"
 
 namespace wmr {
+
+/// The most triangles a robot's visuals draw before their largest meshes are simplified
+/// (simplify_mesh). The paper robot draws 3,566; llvmpipe costs about 0.14 us of CPU a
+/// triangle more, so a robot at the budget renders a frame in about 1.3x the paper
+/// robot's time (tests/bench/README.md, heavy_mesh).
+inline constexpr std::size_t kRobotTriangleBudget = 10000;
 
 /// One URDF <visual>, or one material's surface of its mesh: its triangles in the
 /// visual's frame, its colour and, for a textured surface, its texture.
@@ -33,6 +40,10 @@ struct VisualPart {
 /// resolved at load (package://, file://, relative paths).
 /// A <cylinder> on a link that a revolute or continuous joint turns gets a radial
 /// marker strip in a contrasting colour, so that its rotation can be seen.
+/// A robot whose visuals draw over kRobotTriangleBudget triangles has its largest mesh
+/// surfaces simplified at load to share what the budget leaves (triangle_cap), each
+/// within kSimplificationError of its surface; a surface that bound stops above its
+/// share draws more triangles, with a warning naming the URDF, the link and the mesh.
 class RobotVisuals {
  public:
   /// Throws InputError (bad input, exit 2) naming the URDF, its line, the link and the

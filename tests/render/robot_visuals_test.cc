@@ -1,16 +1,20 @@
 // Tests render/robot_visuals.h: a Z_UP Collada visual stays tall along z in its link
 // frame, a mesh's texture wins over the URDF colour, mesh errors name the URDF and the
-// link, and the rest bounds of the paper robot.
+// link, the rest bounds of the paper robot, and a heavy chassis mesh simplified to the
+// triangle budget.
 #include "render/robot_visuals.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
+#include "render/mesh_simplification.h"
 #include "render/render_error.h"
 #include "sim/io/input_error.h"
+#include "sim/io/warning.h"
 #include "tests/render/render_test_files.h"
 
 namespace wmr {
@@ -117,6 +121,95 @@ TEST_F(RobotVisualsTest, RestBoundsOfThePaperRobotSpanItsChassisAndWheels) {
   EXPECT_NEAR(box.min().y(), -0.2735, 1e-6);
   EXPECT_NEAR(box.min().z(), 0.0, 1e-3);
   EXPECT_NEAR(box.max().z(), 0.085 + 0.2225, 1e-6);
+}
+
+// Writes `mesh` as a binary STL in millimetres, as CAD tools export it.
+void write_binary_stl_mm(const std::filesystem::path& file, const TriangleMesh& mesh) {
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const auto count = static_cast<std::uint32_t>(mesh.corner_count() / 3);
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (std::size_t t = 0; t < count; ++t) {
+    float record[12];
+    for (int k = 0; k < 3; ++k) record[k] = mesh.normals[9 * t + static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < 9; ++k) record[3 + k] = 1000.0f * mesh.positions[9 * t + k];
+    out.write(reinterpret_cast<const char*>(record), sizeof record);
+    const std::uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+}
+
+std::size_t drawn_triangles(const RobotVisuals& visuals) {
+  std::size_t total = 0;
+  for (const VisualPart& part : visuals.parts()) total += part.mesh.corner_count() / 3;
+  return total;
+}
+
+TEST_F(RobotVisualsTest, HeavyChassisMeshIsSimplifiedToTheTriangleBudget) {
+  // A 0.1 m sphere of 90,000 triangles as the chassis; the two wheel cylinders (40
+  // facets: 4 x 40 triangles) and their markers (4 triangles) draw 328 more.
+  const double r = 0.1;
+  write_binary_stl_mm(dir_ / "meshes" / "heavy.stl", make_sphere_mesh(r, 300, 150));
+  const RobotModel model = testing::load_test_robot(
+      dir_, testing::box_robot_urdf(
+                1.0, "<mesh filename=\"meshes/heavy.stl\" scale=\"0.001 0.001 0.001\"/>"));
+  std::vector<std::string> warnings;
+  const WarningHandler previous =
+      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
+  const RobotVisuals visuals(model);
+  set_warning_handler(previous);
+  EXPECT_TRUE(warnings.empty()) << (warnings.empty() ? "" : warnings.front());
+  // Down to the budget, and not far below it: the chassis keeps what the wheels leave.
+  const std::size_t chassis = visuals.parts()[0].mesh.corner_count() / 3;
+  EXPECT_LE(drawn_triangles(visuals), kRobotTriangleBudget);
+  EXPECT_GE(chassis, (kRobotTriangleBudget - 328) * 95 / 100);
+  // Its silhouette stays: the sphere's diameter within three times the error bound
+  // (relative to the extent 2r; see mesh_simplification_test for why three).
+  const Eigen::Vector3d size = link_frame_bounds(visuals.parts()[0]).sizes();
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_NEAR(size[axis], 2 * r, 3 * kSimplificationError * 2 * r) << "axis " << axis;
+  }
+}
+
+TEST_F(RobotVisualsTest, MeshTheErrorBoundStopsAboveItsShareIsNamedInAWarning) {
+  // Bumps of 5 % of the radius, 60 around and 30 up: each costs more than the bound
+  // (0.1 % of the extent) to flatten, so the mesh keeps more than the budget leaves it.
+  const double r = 0.1;
+  const TriangleMesh sphere = make_sphere_mesh(r, 300, 150);
+  TriangleMesh bumpy;
+  for (std::size_t i = 0; i < sphere.corner_count(); ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(sphere.positions[3 * i], sphere.positions[3 * i + 1],
+                                              sphere.positions[3 * i + 2])
+                                  .normalized();
+    const double bump = 1 + 0.05 * std::sin(60 * std::atan2(d.y(), d.x())) * std::sin(30 * d.z());
+    bumpy.add_corner(r * bump * d, d);
+  }
+  write_binary_stl_mm(dir_ / "meshes" / "bumpy.stl", bumpy);
+  const RobotModel model = testing::load_test_robot(
+      dir_, testing::box_robot_urdf(
+                1.0, "<mesh filename=\"meshes/bumpy.stl\" scale=\"0.001 0.001 0.001\"/>"));
+  std::vector<std::string> warnings;
+  const WarningHandler previous =
+      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
+  const RobotVisuals visuals(model);
+  set_warning_handler(previous);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(std::regex_match(
+      warnings[0], std::regex(".*/robot\\.urdf: link 'base_link': mesh .*/meshes/bumpy\\.stl: "
+                              "simplified from 90000 to [0-9]+ triangles, not 9672: fewer would "
+                              "move its surface by over 0\\.1 % of its size \\(frames render "
+                              "slower\\)")))
+      << warnings[0];
+  EXPECT_GT(drawn_triangles(visuals), kRobotTriangleBudget);
+}
+
+TEST_F(RobotVisualsTest, ThePaperRobotDrawsUnderTheBudget) {
+  // So its frames are drawn from its meshes as they are, unsimplified.
+  const RobotModel model = load_robot_model(
+      std::filesystem::path(WMRSIM_SOURCE_DIR) / "robots" / "paper_wmr" / "paper_wmr.urdf", {});
+  EXPECT_LT(drawn_triangles(RobotVisuals(model)), kRobotTriangleBudget);
 }
 
 }  // namespace
