@@ -2,12 +2,12 @@
 """wmrsim's performance figures (tests/bench/README.md), each a ratio against a baseline
 measured in the same run, side by side, so that the machine's load hurts both alike.
 
-    tools/dev/bench [startup] [rss] [stepping] [frames] [sweep] [sweep1000] [check]
+    tools/dev/bench [startup] [rss] [stepping] [frames] [heavy_mesh] [sweep] [sweep1000] [check]
 
 Each figure times whole processes (what a user or CI waits for) and keeps the best of
 several interleaved repeats; it prints wall time and CPU time (user + system, which a
 busy neighbour disturbs less). A ratio >= 1 means wmrsim is at least as fast as the
-baseline. MuJoCo (Debian libmujoco-dev) is a benchmark-only dependency: without it the
+baseline (heavy_mesh's is a cost ratio: at most 1.5 is its target). MuJoCo (Debian libmujoco-dev) is a benchmark-only dependency: without it the
 MuJoCo figures are skipped with a message.
 """
 import os
@@ -159,6 +159,49 @@ def frames(out):
     print(f"  ratio serial limit / wmrsim: {limit / ours.wall:.2f} wall (target >= 1.5: {verdict})")
 
 
+def frame_cost(scenario):
+    """One 640x480 follow frame with llvmpipe on one thread (render_benchmark, 300 frames):
+    (wall ms, CPU ms of the whole process, llvmpipe's thread included)."""
+    printed = subprocess.run([RENDER_BENCH, scenario, "--mode", "physics", "--frame-rate-only", "--frames", "300"],
+                             check=True, capture_output=True, text=True).stdout
+    wall = 1000.0 / float(re.search(r"([0-9.]+) frames/s wall", printed).group(1))
+    cpu = float(re.search(r"([0-9.]+) ms of process CPU a frame", printed).group(1))
+    return wall, cpu
+
+
+def heavy_mesh(out):
+    print("heavy_mesh: frames of the paper robot with a 100,000-vertex chassis STL vs the paper robot's")
+    made = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "dev", "make_heavy_robot.py"), out],
+                          check=True, capture_output=True, text=True).stdout.strip()
+    print(f"  {made}")
+    paper = os.path.join(BENCH, "frames_10s.yaml")
+    with open(paper) as f:
+        text = f.read()
+    heavy = os.path.join(out, "frames_10s_heavy.yaml")
+    with open(heavy, "w") as f:
+        f.write(text.replace("name: frames_10s", "name: frames_10s_heavy")
+                .replace("robot: ../../robots/paper_wmr/paper_wmr.urdf", "robot: heavy_wmr.urdf"))
+    wall, cpu = {}, {}
+    for _ in range(3):  # interleaved, the best of each
+        for name, scenario in (("paper", paper), ("heavy", heavy)):
+            w, c = frame_cost(scenario)
+            wall[name], cpu[name] = min(wall.get(name, w), w), min(cpu.get(name, c), c)
+    ratio = cpu["heavy"] / cpu["paper"]
+    verdict = "meets" if ratio <= 1.5 else "MISSES"
+    print(f"  one frame (render, readback, overlay; llvmpipe on one thread), best of 3: paper robot "
+          f"{cpu['paper']:.2f} ms CPU, {wall['paper']:.2f} ms wall; heavy {cpu['heavy']:.2f} ms CPU, "
+          f"{wall['heavy']:.2f} ms wall")
+    print(f"  ratio heavy / paper: {ratio:.2f} CPU (target <= 1.5: {verdict}), {wall['heavy'] / wall['paper']:.2f} wall")
+    runs = {}
+    for _ in range(2):
+        for name, scenario in (("paper", paper), ("heavy", heavy)):
+            t = timed([WMRSIM, "run", scenario, "--frames", "--video", "--quiet", "--out", os.path.join(out, name)])
+            runs[name] = t if name not in runs or t.wall < runs[name].wall else runs[name]
+    print(f"  wmrsim run --frames --video (300 frames, load included), best of 2: paper {runs['paper'].wall:.2f} s wall, "
+          f"{runs['paper'].cpu:.2f} s CPU; heavy {runs['heavy'].wall:.2f} s wall, {runs['heavy'].cpu:.2f} s CPU: "
+          f"ratio {runs['heavy'].wall / runs['paper'].wall:.2f} wall, {runs['heavy'].cpu / runs['paper'].cpu:.2f} CPU")
+
+
 def sweep(out, name, jobs_list, target_line):
     results = {}
     for jobs in jobs_list:
@@ -208,7 +251,7 @@ def check_scaling(out):
           f"logs {'byte-identical' if logs_same else 'DIFFER'}")
 
 
-SECTIONS = {"startup": startup, "rss": rss, "stepping": stepping, "frames": frames,
+SECTIONS = {"startup": startup, "rss": rss, "stepping": stepping, "frames": frames, "heavy_mesh": heavy_mesh,
             "sweep": sweep_scaling, "sweep1000": sweep_1000, "check": check_scaling}
 
 

@@ -4,6 +4,7 @@
 //   2. wall time of a 60 s scenario headless, with PNG frames and with video at 30 fps,
 //      printed as ratios to the headless run measured in the same process.
 // Usage: render_benchmark [SCENARIO.yaml] [--mode kinematic|physics] [--frames N]
+//                         [--frame-rate-only]   (1. alone: tools/dev/bench heavy_mesh)
 //
 // With --serial-limit SCENARIO.yaml it prints instead the serial limit of that
 // scenario's `--frames --video` (tools/dev/bench frames): its frames rendered bare, one
@@ -199,11 +200,14 @@ int main(int argc, char** argv) {
       std::filesystem::path(WMRSIM_SOURCE_DIR) / "scenarios" / "paper_circle.yaml";
   std::string mode = "kinematic";
   int frames = 600;
+  bool frame_rate_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--mode") == 0 && i + 1 < argc) {
       mode = argv[++i];
     } else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
       frames = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--frame-rate-only") == 0) {
+      frame_rate_only = true;
     } else {
       scenario_file = argv[i];
     }
@@ -230,29 +234,33 @@ int main(int argc, char** argv) {
   state.v = 1.0;
   state.w = 1.0;
   double render_fps = 0.0, render_cpu_fps = 0.0, png_ms = 0.0;
+  double process_cpu_ms = 0.0;  // a frame's CPU time on every thread, llvmpipe's included
   {
     wmr::SceneRenderer renderer(scenario, wmr::make_offscreen_gl_context(640, 480));
     for (int i = 0; i < 20; ++i) renderer.render(state, truth, odometry);
     auto start = std::chrono::steady_clock::now();
     const double cpu_start = thread_cpu_seconds();
+    const double process_cpu_start = process_cpu_seconds();
     for (int i = 0; i < frames; ++i) {
       state.wheel_angle_l = 0.01 * i;
       renderer.render(state, truth, odometry);
     }
     render_fps = frames / seconds_since(start);
     render_cpu_fps = frames / (thread_cpu_seconds() - cpu_start);
+    process_cpu_ms = 1000 * (process_cpu_seconds() - process_cpu_start) / frames;
     const wmr::RgbImage& image = renderer.render(state, truth, odometry);
     start = std::chrono::steady_clock::now();
     for (int i = 0; i < 50; ++i) wmr::encode_png(image);
     png_ms = 1000 * seconds_since(start) / 50;
   }
   std::printf(
-      "render + readback + overlay 640x480 (%s camera, 12k-point trails): %.0f frames/s "
-      "wall, %.0f frames/s of CPU time; PNG encode %.2f ms\n",
+      "render + readback + overlay 640x480 (%s camera, 12k-point trails): %.1f frames/s "
+      "wall, %.0f frames/s of CPU time (%.3f ms of process CPU a frame); PNG encode %.2f ms\n",
       scenario.render.camera == wmr::CameraMode::kTop     ? "top"
       : scenario.render.camera == wmr::CameraMode::kFixed ? "fixed"
                                                           : "follow",
-      render_fps, render_cpu_fps, png_ms);
+      render_fps, render_cpu_fps, process_cpu_ms, png_ms);
+  if (frame_rate_only) return 0;
 
   // 2. A 60 s run, three ways.
   scenario.duration = 60.0;
