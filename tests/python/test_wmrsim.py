@@ -87,6 +87,18 @@ def test_bad_input_raises_the_command_lines_message():
         wmrsim.load_scenario(SOURCE / "scenarios" / "missing.yaml")
 
 
+def test_every_problem_of_a_file_is_in_the_message(tmp_path):
+    text = CIRCLE.read_text().replace("duration:", "duraton:") + "colour: red\n"
+    text = text.replace("../robots/", str(SOURCE / "robots") + "/")
+    (tmp_path / "two.yaml").write_text(text)
+    with pytest.raises(wmrsim.InputError) as bad:
+        wmrsim.load_scenario(tmp_path / "two.yaml")
+    lines = str(bad.value).splitlines()
+    assert len(lines) == 2, lines
+    assert "duraton: unknown key, did you mean duration?" in lines[0]
+    assert "colour: unknown key" in lines[1]
+
+
 def test_a_python_law_reproduces_the_built_in_law():
     # The same equations in Python and C++: identical to rounding, so the metrics of the
     # 40 s figure eight agree to 1e-9 (measured: identical, also in physics mode).

@@ -208,7 +208,17 @@ class Stepper {
 PYBIND11_MODULE(_wmrsim, m) {
   using namespace wmr;
   m.doc() = "wmrsim: trajectory-tracking testbed for differential-drive robots";
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  // Every problem of a file, one per line, as the command line prints them.
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const InputError& e) {
+      std::string text;
+      for (const std::string& message : e.messages()) text += (text.empty() ? "" : "\n") + message;
+      input_error(text.c_str());
+    }
+  });
   py::register_exception<ControllerError>(m, "ControllerError", PyExc_RuntimeError);
 
   py::class_<Pose2>(m, "Pose", "A planar pose: x, y [m], theta [rad]")
