@@ -3,8 +3,8 @@
 #include <array>
 #include <cstdio>
 #include <stdexcept>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "sim/bullet/disturbance_wrenches.h"
 #include "sim/bullet/heading_frame.h"
