@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "controller/angle.h"
+#include "sim/bullet/robot_ground_contacts.h"
 
 namespace wmr {
 namespace {
@@ -40,28 +41,18 @@ void read_contacts(const UrdfMultibody& robot, const GroundWorld& world,
   double normal[3] = {0.0, 0.0, 0.0};  // left wheels, right wheels, everything else
   bool touching[3] = {false, false, false};
   const double dt = world.physics().dt;
-  btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world.world()).getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const std::optional<int> link_a = robot.link_of_collider(manifold->getBody0());
-    const std::optional<int> link_b = robot.link_of_collider(manifold->getBody1());
-    if (link_a.has_value() == link_b.has_value()) continue;  // not robot-versus-world
-    const int link = link_a ? *link_a : *link_b;
-    const double sign = link_a ? 1.0 : -1.0;  // normalWorldOnB points from B towards A
+  for_each_robot_ground_contact(robot, world, [&](const RobotGroundContact& c) {
     int group = 2;
     for (const DrivenWheel& wheel : actuation.wheels()) {
-      if (wheel.link.link == link) group = wheel.link.left ? 0 : 1;
+      if (wheel.link.link == c.link) group = wheel.link.left ? 0 : 1;
     }
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
-      const btVector3 impulse = point.m_normalWorldOnB * point.m_appliedImpulse +
-                                point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
-                                point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
-      const double vertical = sign * impulse.z() / dt;
-      normal[group] += vertical;
-      if (point.m_appliedImpulse > 0.0 || point.getDistance() <= 0.0) touching[group] = true;
-    }
-  }
+    const btManifoldPoint& point = c.point;
+    const btVector3 impulse = point.m_normalWorldOnB * point.m_appliedImpulse +
+                              point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                              point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
+    normal[group] += c.sign * impulse.z() / dt;
+    if (point.m_appliedImpulse > 0.0 || point.getDistance() <= 0.0) touching[group] = true;
+  });
   state.normal_force_l = normal[0];
   state.normal_force_r = normal[1];
   state.normal_force_caster = normal[2];

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <map>
 
+#include "sim/bullet/robot_ground_contacts.h"
+
 namespace wmr {
 
 SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& world,
@@ -20,29 +22,15 @@ SupportLoads read_support_loads(const UrdfMultibody& robot, const GroundWorld& w
   };
   std::map<std::string, Support> supports;  // by URDF link: a deterministic order
   const double dt = world.physics().dt;
-  btDispatcher* dispatcher = const_cast<btMultiBodyDynamicsWorld&>(world.world()).getDispatcher();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const std::optional<int> link_a = robot.link_of_collider(manifold->getBody0());
-    const std::optional<int> link_b = robot.link_of_collider(manifold->getBody1());
-    if (link_a.has_value() == link_b.has_value()) continue;  // not robot-versus-world
-    const int link = link_a ? *link_a : *link_b;
-    const double sign = link_a ? 1.0 : -1.0;  // normalWorldOnB points from B towards A
-    const bool drive_wheel = std::any_of(wheels.begin(), wheels.end(),
-                                         [&](const DrivenWheel& w) { return w.link.link == link; });
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
-      const std::string name =
-          robot.urdf_link_of(link_a ? manifold->getBody0() : manifold->getBody1(),
-                             link_a ? point.m_index0 : point.m_index1);
-      const double force = sign * point.m_normalWorldOnB.z() * point.m_appliedImpulse / dt;
-      Support& support = supports[name];
-      support.force += force;
-      support.position_sum += point.getPositionWorldOnB();
-      ++support.points;
-      support.drive_wheel = drive_wheel;
-    }
-  }
+  for_each_robot_ground_contact(robot, world, [&](const RobotGroundContact& c) {
+    const btManifoldPoint& point = c.point;
+    Support& support = supports[robot.urdf_link_of(c.robot_collider, c.robot_index)];
+    support.force += c.sign * point.m_normalWorldOnB.z() * point.m_appliedImpulse / dt;
+    support.position_sum += point.getPositionWorldOnB();
+    ++support.points;
+    support.drive_wheel = std::any_of(wheels.begin(), wheels.end(),
+                                      [&](const DrivenWheel& w) { return w.link.link == c.link; });
+  });
   // A drive wheel off the ground (no contact point: a chassis standing on casters some
   // millimetres lower than its wheels) is still a support of the rigid split, under its hub.
   const btMultiBody& body = robot.body();
