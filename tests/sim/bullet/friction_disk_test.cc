@@ -8,21 +8,15 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/friction_block_math.h"
+
 namespace wmr {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double objective(const FrictionBlock& k, const Tangent& g, const Tangent& l) {
-  return 0.5 * (k.k11 * l.first * l.first + 2.0 * k.k12 * l.first * l.second +
-                k.k22 * l.second * l.second) +
-         g.first * l.first + g.second * l.second;
-}
-
-Tangent end_velocity(const FrictionBlock& k, const Tangent& g, const Tangent& l) {
-  return {k.k11 * l.first + k.k12 * l.second + g.first,
-          k.k12 * l.first + k.k22 * l.second + g.second};
-}
+using wmr::testing::end_velocity;
+using wmr::testing::objective;
 
 // An isotropic block K = k I: the slip keeps its direction, so sliding gives
 // lambda = -radius g / |g| exactly, and sticking lambda = -g / k.
@@ -75,7 +69,7 @@ TEST(FrictionDiskTest, RandomBlocksMatchABruteForceSearch) {
     const FrictionBlock k{e1 * c * c + e2 * s * s, (e1 - e2) * c * s, e1 * s * s + e2 * c * c};
     const Tangent g{2.0 * unit(random) - 1.0, 2.0 * unit(random) - 1.0};
     const double radius = std::pow(10.0, -2.0 + 3.0 * unit(random));
-    SCOPED_TRACE(testing::Message()
+    SCOPED_TRACE(::testing::Message()
                  << "trial " << trial << ": K = (" << k.k11 << ", " << k.k12 << ", " << k.k22
                  << "), g = (" << g.first << ", " << g.second << "), radius " << radius);
     const Tangent l = minimise_on_friction_disk(k, g, radius);

@@ -8,21 +8,15 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/friction_block_math.h"
+
 namespace wmr {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double objective(const FrictionBlock& k, const Tangent& g, const Tangent& l) {
-  return 0.5 * (k.k11 * l.first * l.first + 2.0 * k.k12 * l.first * l.second +
-                k.k22 * l.second * l.second) +
-         g.first * l.first + g.second * l.second;
-}
-
-Tangent end_velocity(const FrictionBlock& k, const Tangent& g, const Tangent& l) {
-  return {k.k11 * l.first + k.k12 * l.second + g.first,
-          k.k12 * l.first + k.k22 * l.second + g.second};
-}
+using wmr::testing::end_velocity;
+using wmr::testing::objective;
 
 /// A vector's components along the ellipse's first axis and the axis 90 deg from it.
 Tangent in_axes(const FrictionEllipse& e, const Tangent& v) {
