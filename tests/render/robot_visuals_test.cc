@@ -16,6 +16,7 @@
 #include "sim/io/input_error.h"
 #include "sim/io/warning.h"
 #include "tests/render/render_test_files.h"
+#include "tests/support/warning_capture.h"
 
 namespace wmr {
 namespace {
@@ -156,10 +157,12 @@ TEST_F(RobotVisualsTest, HeavyChassisMeshIsSimplifiedToTheTriangleBudget) {
       dir_, testing::box_robot_urdf(
                 1.0, "<mesh filename=\"meshes/heavy.stl\" scale=\"0.001 0.001 0.001\"/>"));
   std::vector<std::string> warnings;
-  const WarningHandler previous =
-      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
-  const RobotVisuals visuals(model);
-  set_warning_handler(previous);
+  const RobotVisuals visuals = [&] {
+    const testing::WarningCapture capture;
+    RobotVisuals built(model);
+    warnings = capture.lines;
+    return built;
+  }();
   EXPECT_TRUE(warnings.empty()) << (warnings.empty() ? "" : warnings.front());
   // Down to the budget, and not far below it: the chassis keeps what the wheels leave.
   const std::size_t chassis = visuals.parts()[0].mesh.corner_count() / 3;
@@ -191,10 +194,12 @@ TEST_F(RobotVisualsTest, MeshTheErrorBoundStopsAboveItsShareIsNamedInAWarning) {
       dir_, testing::box_robot_urdf(
                 1.0, "<mesh filename=\"meshes/bumpy.stl\" scale=\"0.001 0.001 0.001\"/>"));
   std::vector<std::string> warnings;
-  const WarningHandler previous =
-      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
-  const RobotVisuals visuals(model);
-  set_warning_handler(previous);
+  const RobotVisuals visuals = [&] {
+    const testing::WarningCapture capture;
+    RobotVisuals built(model);
+    warnings = capture.lines;
+    return built;
+  }();
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_TRUE(std::regex_match(
       warnings[0], std::regex(".*/robot\\.urdf: link 'base_link': mesh .*/meshes/bumpy\\.stl: "

@@ -17,6 +17,7 @@
 #include "sim/robot/robot_model.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tests/sim/bullet/physics_test_support.h"
+#include "tests/support/warning_capture.h"
 
 namespace wmr {
 namespace {
@@ -25,18 +26,7 @@ const std::string kFourCasters =
     WMRSIM_SOURCE_DIR "/tests/data/robots/casters/four_caster_bot.urdf.xacro";
 constexpr double kMass = 39.0;  // [kg]: chassis 35, wheels 2 x 1.5, casters 4 x 0.25
 
-/// Collects the warnings given while it lives.
-class WarningCapture {
- public:
-  WarningCapture()
-      : previous_(set_warning_handler([this](const std::string& text) { lines.push_back(text); })) {
-  }
-  ~WarningCapture() { set_warning_handler(previous_); }
-  std::vector<std::string> lines;
-
- private:
-  WarningHandler previous_;
-};
+using wmr::testing::WarningCapture;
 
 /// The four-caster robot with its casters `drop` [m] below the wheels' ground.
 RobotModel four_caster_bot(const std::string& drop) {

@@ -21,6 +21,7 @@
 #include "sim/io/input_error.h"
 #include "sim/io/warning.h"
 #include "sim/robot/robot_model.h"
+#include "tests/support/warning_capture.h"
 
 namespace wmr {
 namespace {
@@ -354,18 +355,7 @@ TEST_F(RobotModelConventions, AnUnknownPackageIsNamedWithTheRootsSearched) {
                 "ROS_PACKAGE_PATH or package_paths)");
 }
 
-/// Collects the warnings given while it lives.
-class WarningCapture {
- public:
-  WarningCapture()
-      : previous_(set_warning_handler([this](const std::string& text) { lines.push_back(text); })) {
-  }
-  ~WarningCapture() { set_warning_handler(previous_); }
-  std::vector<std::string> lines;
-
- private:
-  WarningHandler previous_;
-};
+using wmr::testing::WarningCapture;
 
 TEST_F(RobotModelConventions, GazeboMuLiesAlongTheRollingDirectionAndMu2AlongTheAxle) {
   // left_wheel: mu1 1.2, mu2 0.9, kept both; right_wheel: mu1 0.7 alone -> 0.7 both ways;

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "sim/io/input_error.h"
-#include "sim/io/warning.h"
 #include "sim/robot/robot_model_cache.h"
 #include "sim/scenario/schema.h"
 #include "tests/support/registered_names.h"
+#include "tests/support/warning_capture.h"
 
 namespace wmr {
 namespace {
@@ -90,9 +90,8 @@ TEST_F(ScenarioLoader, LoadsTheBaseScenario) {
 TEST_F(ScenarioLoader, ModeOverrideChangesTheFeedbackDefault) {
   ScenarioLoadOptions options;
   options.mode_override = PlantMode::kPhysics;
-  std::vector<std::string> warnings;
-  const WarningHandler previous =
-      set_warning_handler([&](const std::string& text) { warnings.push_back(text); });
+  wmr::testing::WarningCapture capture;
+  std::vector<std::string>& warnings = capture.lines;
   const Scenario s = parse_scenario(text(base_lines()), file_, options);
   EXPECT_EQ(s.mode, PlantMode::kPhysics);
   EXPECT_EQ(s.feedback, FeedbackSource::kOdometry);
@@ -106,7 +105,6 @@ TEST_F(ScenarioLoader, ModeOverrideChangesTheFeedbackDefault) {
   options.mode_override = PlantMode::kKinematic;  // the file's own mode: nothing either
   parse_scenario(text(base_lines()), file_, options);
   EXPECT_TRUE(warnings.empty());
-  set_warning_handler(previous);
 }
 
 TEST_F(ScenarioLoader, ResolvesTheRobotAgainstTheScenarioFolder) {
