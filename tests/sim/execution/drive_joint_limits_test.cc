@@ -4,6 +4,7 @@
 #include "sim/execution/drive_joint_limits.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,10 +41,18 @@ std::string three_digits(double value) {
 
 class DriveJointLimits : public ::testing::Test {
  protected:
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure()) fs::remove_all(dir_);
+  }
   /// The ideal-caster paper robot with `limit` on both drive joints (none when empty), and
   /// the circle scenario driving it for 10 s.
   Scenario scenario(const std::string& limit, const std::string& extra = "") {
-    const fs::path dir = fs::path(::testing::TempDir()) / "drive_joint_limits";
+    // A folder per process and test: ctest runs this binary's tests in parallel, and they
+    // raced on one limited.urdf ("invalid XML: XML_ERROR_EMPTY_DOCUMENT").
+    const fs::path dir = fs::path(::testing::TempDir()) /
+                         ("drive_joint_limits_" + std::to_string(::getpid()) + "_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = dir;
     fs::create_directories(dir);
     std::ifstream in(kIdealCaster);
     std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -68,6 +77,7 @@ class DriveJointLimits : public ::testing::Test {
                         << extra;
     return load_scenario(file);
   }
+  fs::path dir_;  // this test's own folder
   fs::path urdf_;
 };
 
