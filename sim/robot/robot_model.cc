@@ -137,6 +137,23 @@ void check_joint_tags(const UrdfDocument& document, const urdf::ModelInterface& 
   }
 }
 
+/// urdfdom drops a <visual> or <collision> it cannot read (a material without a name, for
+/// one) with only a console message: a part missing from the parsed model is refused with
+/// that message, never simulated without it.
+void check_every_part_parsed(const UrdfDocument& document, const urdf::ModelInterface& model,
+                             const std::string& urdfdom_error) {
+  for (const auto& [name, link] : model.links_) {
+    for (const bool collision : {false, true}) {
+      const std::size_t parsed =
+          collision ? link->collision_array.size() : link->visual_array.size();
+      if (parsed == document.parts(name, collision)) continue;
+      throw InputError(document.at("link", name) + "link '" + name + "': a <" +
+                       (collision ? "collision" : "visual") + "> urdfdom could not read: " +
+                       (urdfdom_error.empty() ? "no reason given" : urdfdom_error));
+    }
+  }
+}
+
 /// Drops every zero-size box, cylinder or sphere from the parsed model (urdfdom keeps a
 /// link's <visual>s and <collision>s in file order) and says so in `warnings`: the
 /// renderer and the collider builder then never see it.
@@ -472,6 +489,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::filesystem::path
     throw InputError(urdf_file.string() + ": invalid URDF: " + why);
   }
 
+  check_every_part_parsed(document, *parsed, capture.first_error());
   for (const auto& [name, link] : parsed->links_) check_inertial(document, *link);
   check_body_masses(document, *parsed);
   check_joint_tags(document, *parsed);

@@ -1,10 +1,12 @@
 #include "sim/robot/urdf_document.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <vector>
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
@@ -48,6 +50,32 @@ struct NumberRule {
   bool non_negative;
   bool non_zero;
 };
+
+/// The attributes urdfdom needs on each URDF geometry: without one it drops the whole
+/// <visual> or <collision> with only a console message.
+struct GeometryRule {
+  const char* shape;
+  std::vector<const char*> attributes;
+  const char* needs;  // the attributes, in words
+};
+
+const std::vector<GeometryRule>& geometry_rules() {
+  static const std::vector<GeometryRule> rules = {
+      {"box", {"size"}, "a size"},
+      {"cylinder", {"radius", "length"}, "both radius and length"},
+      {"sphere", {"radius"}, "a radius"},
+      {"mesh", {"filename"}, "a filename"}};
+  return rules;
+}
+
+/// `<shape a="1" b="2">`, the element as written (its attributes in file order).
+std::string as_written(const tinyxml2::XMLElement& element) {
+  std::string text = std::string("<") + element.Name();
+  for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
+    text += std::string(" ") + a->Name() + "=\"" + a->Value() + "\"";
+  }
+  return text + ">";
+}
 
 // The numbers urdfdom reads (it takes "abc" as 0 and "nan" as NaN without a word).
 constexpr NumberRule kNumberRules[] = {
@@ -113,6 +141,7 @@ UrdfDocument::UrdfDocument(const std::string& xml, const std::filesystem::path& 
   }
   check_numbers(*root);
   check_joint_tree();
+  check_geometry();
   read_meshes();
   read_degenerate_geometry();
   read_gazebo_friction();
@@ -233,6 +262,51 @@ void UrdfDocument::check_joint_tree() const {
   }
 }
 
+void UrdfDocument::check_geometry() {
+  const tinyxml2::XMLElement* robot = document_.RootElement();
+  for (const auto* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const std::string link_name = link->Attribute("name") ? link->Attribute("name") : "";
+    for (const char* kind : {"visual", "collision"}) {
+      std::size_t count = 0;
+      for (const auto* part = link->FirstChildElement(kind); part != nullptr;
+           part = part->NextSiblingElement(kind), ++count) {
+        const auto refusal = [&](const tinyxml2::XMLElement& at, const std::string& what) {
+          return InputError(at_line(at.GetLineNum()) + "link '" + link_name + "': <" + kind +
+                            ">: " + what);
+        };
+        const auto* geometry = part->FirstChildElement("geometry");
+        if (geometry == nullptr)
+          throw refusal(*part, "no <geometry> (box, cylinder, sphere or mesh)");
+        // urdfdom reads the first element in <geometry> only.
+        const auto* shape = geometry->FirstChildElement();
+        if (shape == nullptr)
+          throw refusal(*geometry, "empty <geometry> (expected box, cylinder, sphere or mesh)");
+        const auto rule = std::find_if(
+            geometry_rules().begin(), geometry_rules().end(),
+            [&](const GeometryRule& r) { return std::strcmp(r.shape, shape->Name()) == 0; });
+        if (rule == geometry_rules().end()) {
+          throw refusal(*shape,
+                        as_written(*shape) +
+                            ": not a URDF geometry (expected box, cylinder, sphere or mesh)");
+        }
+        for (const char* attribute : rule->attributes) {
+          const char* value = shape->Attribute(attribute);
+          if (value != nullptr && *value != '\0') continue;
+          throw refusal(*shape, as_written(*shape) + ": missing " + attribute + " (a " +
+                                    rule->shape + " needs " + rule->needs + ")");
+        }
+      }
+      parts_[{link_name, std::strcmp(kind, "collision") == 0}] = count;
+    }
+  }
+}
+
+std::size_t UrdfDocument::parts(const std::string& link, bool collision) const {
+  const auto found = parts_.find({link, collision});
+  return found == parts_.end() ? 0 : found->second;
+}
+
 void UrdfDocument::read_meshes() {
   const tinyxml2::XMLElement* robot = document_.RootElement();
   for (const auto* link = robot->FirstChildElement("link"); link != nullptr;
@@ -244,13 +318,8 @@ void UrdfDocument::read_meshes() {
         const auto* geometry = part->FirstChildElement("geometry");
         const auto* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
         if (mesh == nullptr) continue;
-        const char* uri = mesh->Attribute("filename");
-        if (uri == nullptr || *uri == '\0') {
-          throw InputError(at_line(mesh->GetLineNum()) + "link '" + (link_name ? link_name : "") +
-                           "': <mesh>: missing filename");
-        }
-        meshes_.push_back({link_name ? link_name : "", mesh->GetLineNum(), uri,
-                           std::strcmp(kind, "collision") == 0});
+        meshes_.push_back({link_name ? link_name : "", mesh->GetLineNum(),
+                           mesh->Attribute("filename"), std::strcmp(kind, "collision") == 0});
       }
     }
   }
@@ -284,13 +353,8 @@ void UrdfDocument::read_degenerate_geometry() {
         const std::string type = shape->Name();
         if (type != "box" && type != "cylinder" && type != "sphere") continue;
         if (!zero_size(*shape)) continue;
-        std::string element = "<" + type;
-        for (const tinyxml2::XMLAttribute* a = shape->FirstAttribute(); a != nullptr;
-             a = a->Next()) {
-          element += std::string(" ") + a->Name() + "=\"" + a->Value() + "\"";
-        }
         degenerate_.push_back({link_name ? link_name : "", shape->GetLineNum(),
-                               std::strcmp(kind, "collision") == 0, index, element + ">"});
+                               std::strcmp(kind, "collision") == 0, index, as_written(*shape)});
       }
     }
   }

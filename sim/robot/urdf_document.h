@@ -52,8 +52,10 @@ class UrdfDocument {
   /// links and joints, numbers urdfdom would misread (every origin, axis, mass, inertia,
   /// geometry size, mesh scale, limit and dynamics attribute finite; sizes >= 0, scales
   /// != 0, damping and friction >= 0), joints that form a tree
-  /// (each link the child of at most one joint, no self-joint, no cycle), and numeric
-  /// Gazebo mu1/mu2.
+  /// (each link the child of at most one joint, no self-joint, no cycle), every <visual>
+  /// and <collision> a <geometry> whose first element is a box, cylinder, sphere or mesh
+  /// with the attributes urdfdom needs (else it drops the part with a console message),
+  /// and numeric Gazebo mu1/mu2.
   /// `line_origins`, when `xml` is a xacro expansion (XacroExpansion::line_origins):
   /// "FILE:LINE" for each line of `xml`, what messages name instead of `file`'s lines.
   UrdfDocument(const std::string& xml, const std::filesystem::path& file,
@@ -66,6 +68,8 @@ class UrdfDocument {
 
   const std::vector<MeshElement>& meshes() const { return meshes_; }
   const std::map<std::string, GazeboFriction>& gazebo_friction() const { return friction_; }
+  /// How many <collision>s (`collision`) or <visual>s `link` holds in the file.
+  std::size_t parts(const std::string& link, bool collision) const;
   /// Every zero-size box, cylinder or sphere, in file order.
   const std::vector<DegenerateGeometry>& degenerate_geometry() const { return degenerate_; }
 
@@ -73,6 +77,7 @@ class UrdfDocument {
   void check_no_xacro(const tinyxml2::XMLElement& element) const;
   void check_numbers(const tinyxml2::XMLElement& root) const;
   void check_joint_tree() const;
+  void check_geometry();
   void read_meshes();
   void read_degenerate_geometry();
   void read_gazebo_friction();
@@ -84,6 +89,7 @@ class UrdfDocument {
   std::vector<MeshElement> meshes_;
   std::map<std::string, GazeboFriction> friction_;
   std::vector<DegenerateGeometry> degenerate_;
+  std::map<std::pair<std::string, bool>, std::size_t> parts_;  // (link, collision) -> count
 };
 
 }  // namespace wmr

@@ -275,6 +275,52 @@ TEST_F(RobotModelConventions, ANegativeOrNonFiniteSizeIsStillBadInput) {
                                     ": <sphere radius>: expected finite numbers (got 'inf')");
 }
 
+TEST_F(RobotModelConventions, AGeometryUrdfdomWouldDropIsRefusedNamingTheLine) {
+  // urdfdom drops a <visual> or <collision> it cannot read with only a console message;
+  // each form is refused at its element's line instead of loading a robot without it.
+  const fs::path folder = fs::path(::testing::TempDir()) / "dropped_geometry";
+  fs::create_directories(folder);
+  const fs::path original = urdf("zero_size_geometry.urdf");
+  std::ifstream in(original);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string sphere = "<sphere radius=\"0\"/>";
+  const std::string at = ":" + std::to_string(line_of(original, sphere)) + ": ";
+  const std::string imu = "link 'imu_link': <collision>: ";
+  const std::map<std::string, std::string> refusals = {
+      {"<sphere/>", imu + "<sphere>: missing radius (a sphere needs a radius)"},
+      {"<box/>", imu + "<box>: missing size (a box needs a size)"},
+      {"<cylinder radius=\"0.02\" lenght=\"0.1\"/>",
+       imu + "<cylinder radius=\"0.02\" lenght=\"0.1\">: missing length (a cylinder needs "
+             "both radius and length)"},
+      {"<mesh filename=\"\"/>",
+       imu + "<mesh filename=\"\">: missing filename (a mesh needs a filename)"},
+      {"<capsule radius=\"0.02\" length=\"0.1\"/>",
+       imu + "<capsule radius=\"0.02\" length=\"0.1\">: not a URDF geometry (expected box, "
+             "cylinder, sphere or mesh)"},
+      {"", imu + "empty <geometry> (expected box, cylinder, sphere or mesh)"},
+  };
+  for (const auto& [shape, message] : refusals) {
+    std::string changed = text;
+    changed.replace(changed.find(sphere), sphere.size(), shape);
+    const fs::path file = folder / "robot.urdf";
+    std::ofstream(file) << changed;
+    EXPECT_EQ(error_of(file), file.string() + at + message) << shape;
+  }
+  // A material without a name: urdfdom's own reason, at the link.
+  std::string unnamed = text;
+  const std::string laser_visual = "<cylinder radius=\"0.03\"";
+  ASSERT_NE(unnamed.find(laser_visual), std::string::npos);
+  const std::size_t geometry_end = unnamed.find("</geometry>", unnamed.find(laser_visual));
+  unnamed.insert(geometry_end + std::string("</geometry>").size(),
+                 "<material><color rgba=\"1 0 0 1\"/></material>");
+  const fs::path file = folder / "robot.urdf";
+  std::ofstream(file) << unnamed;
+  EXPECT_EQ(error_of(file), file.string() + ":" +
+                                std::to_string(line_of(original, "<link name=\"laser_link\"")) +
+                                ": link 'laser_link': a <visual> urdfdom could not read: Visual "
+                                "material must contain a name attribute");
+}
+
 TEST_F(RobotModelConventions, SkidSteerHasFourDriveWheelsAndTheTrackOfTheSidesMeans) {
   // Left joints (0.2, 0.2) and (-0.1, 0.22), right (0.2, -0.21) and (-0.1, -0.21), 0.02 m
   // below base_link, r = 0.08: side means (0.05, 0.21) and (0.05, -0.21), so track 0.42 m
