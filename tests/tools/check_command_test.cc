@@ -131,7 +131,7 @@ TEST_F(CheckCommand, FolderRunsItsYamlSortedAndBadInputOutranksAMiss) {
   EXPECT_STREQ(error->Attribute("type"), "bad_input");
 }
 
-TEST_F(CheckCommand, IndexListsFailuresThenErrorsThenPassesEachInTheOrderChecked) {
+TEST_F(CheckCommand, IndexAndCheckMdListFailuresThenErrorsThenPassesEachInTheOrderChecked) {
   // Checked in name order: a_pass, b_bad, c_miss, d_pass, e_miss.
   circle_scenario("suite/a_pass.yaml", 2.0, "{rms_position_error_m: {max: 1.0}}");
   std::ofstream(dir_ / "suite/b_bad.yaml") << "name: b_bad\nduration: -1\n";
@@ -152,6 +152,18 @@ TEST_F(CheckCommand, IndexListsFailuresThenErrorsThenPassesEachInTheOrderChecked
     EXPECT_NE(rows.back(), std::string::npos) << cell << "\n" << index;
   }
   EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end())) << index;
+  // check.md, the page a CI job posts, in the same order.
+  const std::string markdown = slurp(dir_ / "o/check.md");
+  std::vector<std::size_t> lines;
+  for (const std::string name : {"c_miss", "e_miss", "b_bad", "a_pass", "d_pass"}) {
+    std::string shown = name;  // Markdown escapes the underscore
+    shown.insert(shown.find('_'), "\\");
+    const std::string cell =
+        "\n| " + (name == "b_bad" ? shown : "[" + shown + "](" + name + "/report.md)") + " |";
+    lines.push_back(markdown.find(cell));
+    EXPECT_NE(lines.back(), std::string::npos) << cell << "\n" << markdown;
+  }
+  EXPECT_TRUE(std::is_sorted(lines.begin(), lines.end())) << markdown;
 }
 
 TEST_F(CheckCommand, AllPassingExitsZero) {

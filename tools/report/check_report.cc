@@ -1,5 +1,6 @@
 #include "tools/report/check_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -64,6 +65,26 @@ VerdictCounts count_verdicts(const CheckReport& report) {
     counts.regressions += static_cast<int>(regressions(report, s).size());
   }
   return counts;
+}
+
+namespace {
+
+// Where a scenario's row goes: what needs a reviewer first.
+int reading_rank(const CheckReport& report, const ScenarioReport& s) {
+  if (s.run.status == RunStatus::kThresholdMissed) return 0;  // failed
+  if (s.run.status != RunStatus::kOk) return 1;               // diverged or could not run
+  return regressions(report, s).empty() ? 2 : 0;              // passed, or regressed
+}
+
+}  // namespace
+
+std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report) {
+  std::vector<const ScenarioReport*> order;
+  for (const ScenarioReport& s : report.scenarios) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(), [&](const auto* a, const auto* b) {
+    return reading_rank(report, *a) < reading_rank(report, *b);
+  });
+  return order;
 }
 
 std::string check_totals(const CheckReport& report) {

@@ -66,6 +66,10 @@ struct VerdictCounts {
 };
 VerdictCounts count_verdicts(const CheckReport& report);
 
+/// The scenarios as the reports list them: failures and regressions, then divergences and
+/// errors, then passes; each group in the order checked.
+std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report);
+
 /// "3 scenarios: 1 passed, 1 missed a threshold, 1 regressed, 0 diverged, 0 errors" (a
 /// scenario that passed its thresholds but regressed beyond --fail-on-regression counts
 /// as regressed, not passed).

@@ -104,24 +104,6 @@ std::string change_cell(const ScenarioReport& s, const std::string& metric, bool
          "</small>";
 }
 
-// Where a scenario's row goes on the index: what needs a reviewer first.
-int reading_rank(const CheckReport& report, const ScenarioReport& s) {
-  if (s.run.status == RunStatus::kThresholdMissed) return 0;  // failed
-  if (s.run.status != RunStatus::kOk) return 1;               // diverged or could not run
-  return regressions(report, s).empty() ? 2 : 0;              // passed, or regressed
-}
-
-// Failures and regressions, then divergences and errors, then passes; each group in the
-// order checked.
-std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report) {
-  std::vector<const ScenarioReport*> order;
-  for (const ScenarioReport& s : report.scenarios) order.push_back(&s);
-  std::stable_sort(order.begin(), order.end(), [&](const auto* a, const auto* b) {
-    return reading_rank(report, *a) < reading_rank(report, *b);
-  });
-  return order;
-}
-
 }  // namespace
 
 std::string check_index_html(const CheckReport& report, const fs::path& root) {

@@ -72,7 +72,8 @@ std::string check_report_markdown(const CheckReport& report) {
     rule += " ---: | ---: |";
   }
   md += "\n" + rule + "\n";
-  for (const ScenarioReport& s : report.scenarios) {
+  for (const ScenarioReport* listed : in_reading_order(report)) {
+    const ScenarioReport& s = *listed;
     // Appended piece by piece: `" " + std::string` trips GCC 12's -Wrestrict false positive.
     md += "| ";
     if (s.ran) {
