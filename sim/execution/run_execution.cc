@@ -86,11 +86,12 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   // A robot that never followed its path gives figures of no tracking at all: never ok.
   if (outcome.result.status == RunStatus::kOk) {
     if (std::optional<std::string> problem = progress.problem()) {
-      outcome.result.status = RunStatus::kDiverged;
+      outcome.result.status = RunStatus::kLostPath;
       outcome.result.reason = std::move(*problem);
     }
   }
-  if (outcome.result.status == RunStatus::kDiverged) {
+  if (outcome.result.status == RunStatus::kDiverged ||
+      outcome.result.status == RunStatus::kLostPath) {
     if (const std::string hint = simulation->plant_failure_hint(); !hint.empty()) {
       outcome.result.reason += "; " + hint;
     }

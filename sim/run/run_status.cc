@@ -6,12 +6,14 @@ namespace wmr {
 namespace {
 
 // In the order of RunStatus.
-constexpr std::array<RunStatusFacts, 10> kFacts{{
+constexpr std::array<RunStatusFacts, 11> kFacts{{
     {RunStatus::kOk, "ok", kExitOk, "pass", "ok", JunitKind::kPassed, true},
     {RunStatus::kThresholdMissed, "threshold_missed", kExitThresholdMissed, "FAIL", "fail",
      JunitKind::kFailure, true},
     {RunStatus::kDiverged, "diverged", kExitDiverged, "DIVERGED", "diverged", JunitKind::kError,
      false},
+    // A tracking failure, not a numerical one: the metrics describe the whole run.
+    {RunStatus::kLostPath, "lost_path", kExitDiverged, "FAIL", "fail", JunitKind::kFailure, true},
     {RunStatus::kInterrupted, "interrupted", kExitInterrupted, "ERROR", "error", JunitKind::kError,
      false},
     {RunStatus::kBadInput, "bad_input", kExitBadInput, "ERROR", "error", JunitKind::kError, false},

@@ -22,7 +22,8 @@ enum ExitCode : int {
 enum class RunStatus {
   kOk,               // ran to its end, every expectation met
   kThresholdMissed,  // ran to its end, an expectation missed
-  kDiverged,         // left its path or the plant's trusted range
+  kDiverged,         // left the plant's trusted range, or a metric overflowed
+  kLostPath,         // ran to its end, but never followed, never reached or ended far from its path
   kInterrupted,      // stopped by a signal
   kBadInput,         // the scenario, robot or a file it names is wrong
   kOutputError,      // an output could not be written
@@ -58,10 +59,10 @@ std::optional<RunStatus> parse_run_status(std::string_view name);
 int exit_code_for(RunStatus status);
 
 /// The code a command that ran several scenarios exits with: the more severe of two,
-/// ranked 0 < 1 (threshold missed) < 3 (diverged) < 2 (bad input) < 5 (output failed)
-/// < 4 (internal error) < 130 (interrupted). A scenario that could not be checked at all (bad
-/// input) hides whatever it would have shown, so it outranks a divergence; a divergence makes the
-/// metrics meaningless, so it outranks a missed threshold. Unknown codes rank as 4.
+/// ranked 0 < 1 (threshold missed) < 3 (diverged or lost its path) < 2 (bad input) < 5 (output
+/// failed) < 4 (internal error) < 130 (interrupted). A scenario that could not be checked at all
+/// (bad input) hides whatever it would have shown, so it outranks a divergence; a divergence makes
+/// the metrics meaningless, so it outranks a missed threshold. Unknown codes rank as 4.
 int worse_exit_code(int a, int b);
 
 }  // namespace wmr

@@ -128,12 +128,12 @@ std::string row_status_field(const std::string& row) {
   return status;
 }
 
-// The statuses a sweep's row may hold: a run that ended (ok, missed, diverged), one that
-// threw, one whose worker crashed. An interrupted run writes no row.
+// The statuses a sweep's row may hold: a run that ended (ok, missed, diverged, lost its
+// path), one that threw, one whose worker crashed. An interrupted run writes no row.
 bool can_end_a_sweep_run(RunStatus status) {
   return status == RunStatus::kOk || status == RunStatus::kThresholdMissed ||
-         status == RunStatus::kDiverged || status == RunStatus::kError ||
-         status == RunStatus::kCrashed;
+         status == RunStatus::kDiverged || status == RunStatus::kLostPath ||
+         status == RunStatus::kError || status == RunStatus::kCrashed;
 }
 
 }  // namespace

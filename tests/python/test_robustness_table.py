@@ -22,6 +22,7 @@ ROWS = [
     ("b", 0, "", "", "diverged"),             # not a success, no RMS
     ("b", 0, 0.01, 0.2, "ok"),
     ("b", 100, 0.05, 0.4, "ok"),              # at the tolerance: a success
+    ("b", 100, 0.9, 0.8, "lost_path"),        # ran to the end far off: its RMS counts
 ]
 
 
@@ -49,7 +50,7 @@ def test_counts_successes_and_mean_rms_per_law_and_level(tmp_path):
              for r in csv.DictReader(open(tmp_path / "robustness.csv"))}
     expected = {  # (runs, successes, mean rms of the runs that ran to the end)
         ("a", 0.0): (2, 2, 0.2), ("a", 100.0): (2, 1, 0.3),
-        ("b", 0.0): (2, 1, 0.2), ("b", 100.0): (1, 1, 0.4),
+        ("b", 0.0): (2, 1, 0.2), ("b", 100.0): (2, 1, 0.6),
     }
     assert set(table) == set(expected)
     for key, (runs, successes, rms) in expected.items():
@@ -58,7 +59,7 @@ def test_counts_successes_and_mean_rms_per_law_and_level(tmp_path):
         assert int(row["successes"]) == successes, key
         assert abs(float(row["success_rate"]) - successes / runs) < 1e-12, key
         assert abs(float(row["mean_rms_position_error_m"]) - rms) < 1e-12, key
-    assert "| 100 | 50 % (1/2), rms 0.3 | 100 % (1/1), rms 0.4 |" in done.stdout
+    assert "| 100 | 50 % (1/2), rms 0.3 | 50 % (1/2), rms 0.6 |" in done.stdout
 
 
 def test_a_missing_column_is_bad_input(tmp_path):

@@ -166,6 +166,35 @@ TEST_F(CheckCommand, IndexAndCheckMdListFailuresThenErrorsThenPassesEachInTheOrd
   EXPECT_TRUE(std::is_sorted(lines.begin(), lines.end())) << markdown;
 }
 
+// A stable law too weak to close a 0.5 m start error: its error stays at about 0.45 m on a
+// 20 m path, above half its start (PathProgressObserver). It lost its path, a tracking
+// failure with whole-run metrics, not a numerical divergence: JUnit <failure
+// type="lost_path">, exit 3 as documented.
+TEST_F(CheckCommand, AStableLawThatNeverReachesItsPathLostItsPathAndDidNotDiverge) {
+  std::string text = slurp(circle_scenario("lost.yaml", 20.0, ""));
+  const std::string law = "  type: improved_smc\n  period: 0.1\n";
+  text = text.substr(0, text.find(law)) + "  type: kanayama\n  period: 0.1\n" +
+         "  gains: {kx: 0.01, ky: 0.01, ktheta: 0.01}\n";
+  std::ofstream(dir_ / "lost.yaml") << text;
+  const auto r = wmrsim("check lost.yaml --out o --junit o/junit.xml");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_NE(r.out.find("lost its path: the robot never reached its path"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("1 scenarios: 0 passed, 1 failed, 0 diverged, 0 errors"), std::string::npos)
+      << r.out;
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((dir_ / "o/junit.xml").c_str()), tinyxml2::XML_SUCCESS);
+  const auto* c = doc.FirstChildElement("testsuites")
+                      ->FirstChildElement("testsuite")
+                      ->FirstChildElement("testcase");
+  ASSERT_NE(c->FirstChildElement("failure"), nullptr);
+  EXPECT_STREQ(c->FirstChildElement("failure")->Attribute("type"), "lost_path");
+  EXPECT_NE(slurp(dir_ / "o/check.md").find("1 lost their path, 0 regressed, 0 diverged"),
+            std::string::npos);
+  EXPECT_NE(slurp(dir_ / "o/lost/summary.json").find("\"status\": \"lost_path\""),
+            std::string::npos);
+}
+
 TEST_F(CheckCommand, AllPassingExitsZero) {
   circle_scenario("ok.yaml", 3.0, "{rms_position_error_m: {max: 1.0}}");
   const auto r = wmrsim("check ok.yaml --out o");

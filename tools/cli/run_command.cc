@@ -85,7 +85,8 @@ int run(const RunOptions& options) {
                                         stop.flag());
     }
     if (!options.quiet) print_report(scenario, outcome);
-    if (outcome.result.status == RunStatus::kDiverged) {
+    if (outcome.result.status == RunStatus::kDiverged ||
+        outcome.result.status == RunStatus::kLostPath) {
       // "diverged at step N (t = ...): why", or a reason of the whole run as it stands.
       const std::string& reason = outcome.result.reason;
       std::fprintf(stderr, "wmrsim: error: %s: %s%s\n", options.scenario.string().c_str(),

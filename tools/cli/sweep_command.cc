@@ -264,7 +264,7 @@ int sweep(const SweepOptions& options) {
       mine.emplace(index, row);
       const RunStatus status = row_status(row);
       any_error = any_error || status == RunStatus::kError || status == RunStatus::kCrashed;
-      any_diverged = any_diverged || status == RunStatus::kDiverged;
+      any_diverged = any_diverged || exit_code_for(status) == kExitDiverged;
     }
     if (mine.size() != owned) {
       std::fprintf(stderr,
@@ -288,7 +288,7 @@ int sweep(const SweepOptions& options) {
                   table.string().c_str());
     }
     // As run and check: 4 for a run that errored or crashed (or a row that could not be
-    // written), else 3 for a divergence, else 0.
+    // written), else 3 for a divergence or a lost path, else 0.
     if (any_error || any_no_row) return kExitInternalError;
     return any_diverged ? kExitDiverged : kExitOk;
   });

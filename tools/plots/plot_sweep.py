@@ -9,8 +9,8 @@ e.g. the slip-onset map of scenarios/sweeps/slip_onset.yaml:
         --x physics.ground_friction --y trajectory.speed --metric rms_position_error_m
 
 Each cell is one (x, y) grid point; with Monte Carlo samples per point it shows their
-mean. Cells whose runs did not all end `ok` or `threshold_missed` (diverged, error,
-crashed) are hatched and labelled with their status. The default output is
+mean. Cells whose runs did not all end `ok`, `threshold_missed` or `lost_path` (diverged,
+error, crashed) are hatched and labelled with their status. The default output is
 <folder of RESULTS_CSV>/plots/<metric>.png, written under a temporary name and renamed
 into place. Run it with Debian's interpreter (/usr/bin/python3) and python3-matplotlib.
 Exit status: 0 done, 2 bad input (missing file, column or non-numeric value).

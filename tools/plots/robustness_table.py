@@ -9,8 +9,8 @@ e.g. for scenarios/sweeps/push_robustness.yaml (three laws x push force x 4 draw
     /usr/bin/python3 tools/plots/robustness_table.py out/push_robustness/results.csv \\
         --level disturbances.0.force.1 --tolerance 0.05
 
-A run succeeds when it ran to the end without diverging (status ok or threshold_missed:
-its own expect: thresholds do not count here) and its final_position_error_m is at most
+A run succeeds when it ran to the end without diverging (status ok, threshold_missed or
+lost_path: its own expect: thresholds do not count here) and its final_position_error_m is at most
 the tolerance. Per (law, level): the success rate over its runs and the mean of their
 rms_position_error_m (over the runs that ran to the end). Prints the table as Markdown,
 and writes DIR/robustness.csv (law, level, runs, successes, success_rate,

@@ -4,7 +4,8 @@ import csv
 import os
 import sys
 
-GOOD_STATUSES = {"ok", "threshold_missed"}  # runs whose metrics were measured to the end
+# Runs whose metrics were measured to the end (RunStatusFacts::finished in sim/run/run_status.cc).
+GOOD_STATUSES = {"ok", "threshold_missed", "lost_path"}
 
 
 def fail(tool, message):

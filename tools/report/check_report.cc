@@ -88,7 +88,7 @@ std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report) {
 }
 
 std::string check_totals(const CheckReport& report) {
-  int passed = 0, missed = 0, regressed = 0, diverged = 0, errors = 0;
+  int passed = 0, missed = 0, lost = 0, regressed = 0, diverged = 0, errors = 0;
   for (const ScenarioReport& s : report.scenarios) {
     switch (s.run.status) {
       case RunStatus::kOk:
@@ -96,6 +96,9 @@ std::string check_totals(const CheckReport& report) {
         break;
       case RunStatus::kThresholdMissed:
         ++missed;
+        break;
+      case RunStatus::kLostPath:
+        ++lost;
         break;
       case RunStatus::kDiverged:
         ++diverged;
@@ -105,10 +108,11 @@ std::string check_totals(const CheckReport& report) {
     }
   }
   char text[200];
-  std::snprintf(text, sizeof text,
-                "%zu scenarios: %d passed, %d missed a threshold, %d regressed, %d diverged, "
-                "%d errors",
-                report.scenarios.size(), passed, missed, regressed, diverged, errors);
+  std::snprintf(
+      text, sizeof text,
+      "%zu scenarios: %d passed, %d missed a threshold, %d lost their path, %d regressed, "
+      "%d diverged, %d errors",
+      report.scenarios.size(), passed, missed, lost, regressed, diverged, errors);
   return text;
 }
 

@@ -70,9 +70,9 @@ VerdictCounts count_verdicts(const CheckReport& report);
 /// errors, then passes; each group in the order checked.
 std::vector<const ScenarioReport*> in_reading_order(const CheckReport& report);
 
-/// "3 scenarios: 1 passed, 1 missed a threshold, 1 regressed, 0 diverged, 0 errors" (a
-/// scenario that passed its thresholds but regressed beyond --fail-on-regression counts
-/// as regressed, not passed).
+/// "3 scenarios: 1 passed, 1 missed a threshold, 0 lost their path, 1 regressed, 0 diverged,
+/// 0 errors" (a scenario that passed its thresholds but regressed beyond
+/// --fail-on-regression counts as regressed, not passed).
 std::string check_totals(const CheckReport& report);
 
 /// "3 worse (1 beyond 5 %), 2 better, 120 same; new: a, b; missing: c" for summaries.

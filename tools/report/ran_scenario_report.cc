@@ -35,6 +35,9 @@ std::string run_message(const RunOutcome& outcome) {
     case RunStatus::kDiverged:
       message = "diverged: " + outcome.result.reason;
       break;
+    case RunStatus::kLostPath:
+      message = "lost its path: " + outcome.result.reason;
+      break;
     case RunStatus::kInterrupted:
       message = "interrupted at t = " + std::to_string(outcome.result.simulated_time) + " s";
       break;

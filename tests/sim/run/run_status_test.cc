@@ -11,16 +11,11 @@
 namespace wmr {
 namespace {
 
-constexpr RunStatus kAll[] = {RunStatus::kOk,
-                              RunStatus::kThresholdMissed,
-                              RunStatus::kDiverged,
-                              RunStatus::kInterrupted,
-                              RunStatus::kBadInput,
-                              RunStatus::kOutputError,
-                              RunStatus::kControllerError,
-                              RunStatus::kInternalError,
-                              RunStatus::kError,
-                              RunStatus::kCrashed};
+constexpr RunStatus kAll[] = {
+    RunStatus::kOk,          RunStatus::kThresholdMissed, RunStatus::kDiverged,
+    RunStatus::kLostPath,    RunStatus::kInterrupted,     RunStatus::kBadInput,
+    RunStatus::kOutputError, RunStatus::kControllerError, RunStatus::kInternalError,
+    RunStatus::kError,       RunStatus::kCrashed};
 
 TEST(RunStatus, EveryStatusRoundTripsThroughItsDistinctName) {
   std::set<std::string> names;
@@ -39,6 +34,7 @@ TEST(RunStatus, ExitCodesAndVerdictsAreTheDocumentedOnes) {
   EXPECT_EQ(exit_code_for(RunStatus::kThresholdMissed), 1);
   EXPECT_EQ(exit_code_for(RunStatus::kBadInput), 2);
   EXPECT_EQ(exit_code_for(RunStatus::kDiverged), 3);
+  EXPECT_EQ(exit_code_for(RunStatus::kLostPath), 3);
   EXPECT_EQ(exit_code_for(RunStatus::kControllerError), 4);
   EXPECT_EQ(exit_code_for(RunStatus::kInternalError), 4);
   EXPECT_EQ(exit_code_for(RunStatus::kOutputError), 5);
@@ -46,11 +42,15 @@ TEST(RunStatus, ExitCodesAndVerdictsAreTheDocumentedOnes) {
   EXPECT_STREQ(facts_of(RunStatus::kOk).verdict, "pass");
   EXPECT_STREQ(facts_of(RunStatus::kThresholdMissed).verdict, "FAIL");
   EXPECT_STREQ(facts_of(RunStatus::kDiverged).verdict, "DIVERGED");
+  EXPECT_STREQ(facts_of(RunStatus::kLostPath).verdict, "FAIL");  // tracking failed
+  EXPECT_EQ(facts_of(RunStatus::kLostPath).junit, JunitKind::kFailure);
+  EXPECT_EQ(facts_of(RunStatus::kDiverged).junit, JunitKind::kError);
   EXPECT_STREQ(facts_of(RunStatus::kBadInput).verdict, "ERROR");
   // Only runs that reached their end carry metrics for the whole run.
   for (const RunStatus status : kAll) {
-    EXPECT_EQ(facts_of(status).finished,
-              status == RunStatus::kOk || status == RunStatus::kThresholdMissed);
+    EXPECT_EQ(facts_of(status).finished, status == RunStatus::kOk ||
+                                             status == RunStatus::kThresholdMissed ||
+                                             status == RunStatus::kLostPath);
   }
 }
 
