@@ -5,10 +5,16 @@
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  # The MJCF twin's layout, state readout and placement: the replay's and the accuracy
+  # benchmark's (tests/bench/mujoco_plant).
+  add_library(wmr_mujoco_twin STATIC mujoco_robot.cc)
+  target_compile_features(wmr_mujoco_twin PUBLIC cxx_std_20)
+  target_include_directories(wmr_mujoco_twin PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(wmr_mujoco_twin SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(wmr_mujoco_twin PUBLIC ${MUJOCO_LIBRARY} PRIVATE wmrsim_warnings)
+
   add_executable(mujoco_replay mujoco_replay.cc)
-  target_compile_features(mujoco_replay PRIVATE cxx_std_20)
-  target_include_directories(mujoco_replay SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(mujoco_replay PRIVATE ${MUJOCO_LIBRARY} wmrsim_warnings)
+  target_link_libraries(mujoco_replay PRIVATE wmr_mujoco_twin wmrsim_warnings)
 else()
   message(STATUS "wmrsim: no MuJoCo (libmujoco-dev): skipping mujoco_replay (tools/dev/validate)")
 endif()
