@@ -21,6 +21,11 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   add_executable(mujoco_steps mujoco_steps.cc)
   target_include_directories(mujoco_steps SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(mujoco_steps PRIVATE ${MUJOCO_LIBRARY} wmrsim_warnings)
+
+  # The accuracy section's MuJoCo side: a scenario run through wmrsim's loop on the
+  # robot's MJCF twin (tests/validation/mujoco), stepped by MuJoCo.
+  add_executable(mujoco_accuracy mujoco_accuracy.cc mujoco_plant.cc)
+  target_link_libraries(mujoco_accuracy PRIVATE wmr::execution wmr_mujoco_twin wmrsim_warnings)
 else()
   message(STATUS "wmrsim: no MuJoCo (libmujoco-dev): tools/dev/bench skips its MuJoCo figures")
 endif()
