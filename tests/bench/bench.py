@@ -2,7 +2,7 @@
 """wmrsim's performance figures (tests/bench/README.md), each a ratio against a baseline
 measured in the same run, side by side, so that the machine's load hurts both alike.
 
-    tools/dev/bench [startup] [rss] [stepping] [frames] [heavy_mesh] [sweep] [sweep1000] [check]
+    tools/dev/bench [startup] [rss] [stepping] [frames] [heavy_mesh] [sweep] [sweep1000] [check] [accuracy]
 
 Each figure times whole processes (what a user or CI waits for) and keeps the best of
 several interleaved repeats; it prints wall time and CPU time (user + system, which a
@@ -10,6 +10,8 @@ busy neighbour disturbs less). A ratio >= 1 means wmrsim is at least as fast as 
 baseline (heavy_mesh's is a cost ratio: at most 1.5 is its target). MuJoCo (Debian libmujoco-dev) is a benchmark-only dependency: without it the
 MuJoCo figures are skipped with a message.
 """
+import json
+import math
 import os
 import re
 import subprocess
@@ -21,6 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BUILD = os.environ.get("WMRSIM_BUILD_DIR", os.path.join(ROOT, "build", os.environ.get("WMRSIM_PRESET", "release")))
 WMRSIM = os.path.join(BUILD, "tools", "wmrsim")
 MUJOCO = os.path.join(BUILD, "tests", "bench", "mujoco_steps")
+MUJOCO_ACCURACY = os.path.join(BUILD, "tests", "bench", "mujoco_accuracy")
 RENDER_BENCH = os.path.join(BUILD, "tests", "bench", "render_benchmark")
 BENCH = os.path.join(ROOT, "tests", "bench")
 MJCF = os.path.join(BENCH, "paper_wmr.xml")
@@ -251,8 +254,145 @@ def check_scaling(out):
           f"logs {'byte-identical' if logs_same else 'DIFFER'}")
 
 
+# The accuracy section: for each case, each engine's largest physics step whose metrics stay
+# within ACCURACY_TOLERANCE of its own answer at ACCURACY_REFERENCE_DT.
+ACCURACY_REFERENCE_DT = 0.00025  # [s]
+# Steps tried after the reference, increasing: the divisors of the 100 ms control period
+# (controller.period must stay a multiple of dt) from 0.5 to 50 ms [s].
+ACCURACY_STEPS = [0.0005, 0.001, 0.002, 0.0025, 0.004, 0.005, 0.01, 0.02, 0.025, 0.05]
+ACCURACY_TOLERANCE = 0.01  # relative to the reference's value
+SAME_STEP_DT = 0.001  # [s]
+VALIDATION = os.path.join(ROOT, "tests", "validation", "mujoco")
+
+
+def second_half_mean_yaw_rate(log_csv):
+    """The mean of the log's w over t >= half the run [rad/s]: a steady turn's rate."""
+    with open(log_csv) as f:
+        header = f.readline().strip().split(",")
+        t_at, w_at = header.index("t"), header.index("w")
+        rows = [line.split(",") for line in f if line.strip()]
+    end = float(rows[-1][t_at])
+    rates = [float(r[w_at]) for r in rows if float(r[t_at]) >= end / 2]
+    return sum(rates) / len(rates)
+
+
+def heading_turned(log_csv):
+    """How far the ground-truth heading turned over the run [rad]: log.csv's theta is
+    wrapped to (-pi, pi], so the steps between rows are unwrapped and summed."""
+    with open(log_csv) as f:
+        header = f.readline().strip().split(",")
+        at = header.index("theta")
+        headings = [float(line.split(",")[at]) for line in f if line.strip()]
+    return sum(math.remainder(b - a, 2 * math.pi) for a, b in zip(headings, headings[1:]))
+
+
+# name, scenario, MJCF twin, --set settings, metrics: (name, where from: a summary.json metric
+# or a function of log.csv, absolute floor of the tolerance). The floors: 0.5 mm (two encoder
+# counts of wheel travel, 2 pi 0.085 m / 2000 = 0.27 mm each) for positions, 1 mm/s for
+# the lateral velocity, 1 mrad/s and 1 mrad for the turn.
+ACCURACY_CASES = [
+    ("paper circle", os.path.join(ROOT, "scenarios", "paper_circle.yaml"),
+     os.path.join(VALIDATION, "paper_wmr.xml"), [],
+     [("rms_position_error_m", "rms_position_error_m", 5e-4),
+      ("final_position_error_m", "final_position_error_m", 5e-4)]),
+    ("high-speed skid", os.path.join(ROOT, "scenarios", "high_speed_circle.yaml"),
+     os.path.join(VALIDATION, "paper_wmr.xml"), [],
+     [("rms_position_error_m", "rms_position_error_m", 5e-4),
+      ("final_position_error_m", "final_position_error_m", 5e-4),
+      ("max_lateral_velocity_mps", "max_lateral_velocity_mps", 1e-3)]),
+    ("skid-steer turn", os.path.join(VALIDATION, "scenarios", "skid_steer_turn.yaml"),
+     os.path.join(VALIDATION, "skid_steer.xml"), ["log.rate=control"],
+     [("yaw_rate_2nd_half_radps", second_half_mean_yaw_rate, 1e-3),
+      ("heading_turned_rad", heading_turned, 1e-3)]),
+]
+
+
+def accuracy_command(engine, scenario, model, settings, dt, out):
+    settings = settings + [f"physics.dt={dt:g}"]
+    if engine == "wmrsim":
+        command = [WMRSIM, "run", scenario, "--quiet", "--out", out]
+        for setting in settings:
+            command += ["--set", setting]
+        return command
+    return [MUJOCO_ACCURACY, scenario, model, out] + settings
+
+
+def accuracy_run(engine, scenario, model, settings, dt, out, metrics):
+    """One run's metrics {name: value}, or None when it diverged (exit 3)."""
+    command = accuracy_command(engine, scenario, model, settings, dt, out)
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode == 3:
+        return None
+    if done.returncode not in (0, 1):  # 1: the scenario's own expect: missed, a figure still
+        sys.exit(f"bench: {' '.join(command)} exited {done.returncode}: {done.stderr.strip()}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    log_csv = os.path.join(out, "log.csv")
+    return {name: (source(log_csv) if callable(source) else summary["metrics"][source])
+            for name, source, _ in metrics}
+
+
+def accuracy(out):
+    print(f"accuracy: each engine's largest step whose metrics stay within "
+          f"{ACCURACY_TOLERANCE:.0%} of its own {ACCURACY_REFERENCE_DT * 1000:g} ms answer, "
+          f"and its wall time there")
+    if not os.access(MUJOCO_ACCURACY, os.X_OK):
+        print("  (skipped: no MuJoCo; install Debian libmujoco-dev and rebuild for mujoco_accuracy)")
+        return
+    engines = ("wmrsim", "MuJoCo")
+    for case, scenario, model, settings, metrics in ACCURACY_CASES:
+        print(f"  {case} ({os.path.relpath(scenario, ROOT)}; MuJoCo: {os.path.relpath(model, ROOT)}); "
+              f"metrics {', '.join(m[0] for m in metrics)}")
+        largest = {}
+        for engine in engines:
+            folder = os.path.join(out, engine)
+            reference = accuracy_run(engine, scenario, model, settings, ACCURACY_REFERENCE_DT, folder, metrics)
+            if reference is None:
+                sys.exit(f"bench: {engine} diverged on {case} at the reference step")
+            print(f"    {engine:6} {ACCURACY_REFERENCE_DT * 1000:5g} ms: " +
+                  ", ".join(f"{name} {reference[name]:.6g}" for name, _, _ in metrics) + " (reference)")
+            largest[engine] = ACCURACY_REFERENCE_DT
+            within_so_far = True
+            for dt in ACCURACY_STEPS:
+                values = accuracy_run(engine, scenario, model, settings, dt, folder, metrics)
+                if values is None:
+                    print(f"    {engine:6} {dt * 1000:5g} ms: diverged")
+                    break
+                offs = []
+                within = True
+                for name, _, floor in metrics:
+                    off = abs(values[name] - reference[name])
+                    allowed = max(ACCURACY_TOLERANCE * abs(reference[name]), floor)
+                    within = within and off <= allowed
+                    relative = off / abs(reference[name]) if reference[name] != 0 else float("inf")
+                    offs.append(f"{name} {values[name]:.6g} ({relative:+.2%}{'' if off <= allowed else ' OUT'})")
+                within_so_far = within_so_far and within
+                if within_so_far:
+                    largest[engine] = dt
+                print(f"    {engine:6} {dt * 1000:5g} ms: " + ", ".join(offs))
+        commands = {}
+        for engine in engines:
+            for label, dt in (("largest", largest[engine]), ("same", SAME_STEP_DT)):
+                commands[(engine, label)] = accuracy_command(engine, scenario, model, settings, dt,
+                                                             os.path.join(out, f"{engine}_{label}"))
+        keys = list(commands)
+        best = dict(zip(keys, best_of(3, *[commands[k] for k in keys])))
+        for engine in engines:
+            t = best[(engine, "largest")]
+            print(f"    {engine}: largest step within {ACCURACY_TOLERANCE:.0%}: {largest[engine] * 1000:g} ms, "
+                  f"{t.wall * 1000:.1f} ms wall, {t.cpu * 1000:.1f} ms CPU (process, best of 3)")
+        ours, theirs = best[("wmrsim", "largest")], best[("MuJoCo", "largest")]
+        ours_1, theirs_1 = best[("wmrsim", "same")], best[("MuJoCo", "same")]
+        print(f"    ratio MuJoCo / wmrsim at equal accuracy (each at its largest step): "
+              f"{theirs.wall / ours.wall:.2f} wall, {theirs.cpu / ours.cpu:.2f} CPU; "
+              f"at the same step ({SAME_STEP_DT * 1000:g} ms, wmrsim {ours_1.wall * 1000:.1f} ms, "
+              f"MuJoCo {theirs_1.wall * 1000:.1f} ms): {theirs_1.wall / ours_1.wall:.2f} wall, "
+              f"{theirs_1.cpu / ours_1.cpu:.2f} CPU")
+
+
 SECTIONS = {"startup": startup, "rss": rss, "stepping": stepping, "frames": frames, "heavy_mesh": heavy_mesh,
-            "sweep": sweep_scaling, "sweep1000": sweep_1000, "check": check_scaling}
+            "sweep": sweep_scaling, "sweep1000": sweep_1000, "check": check_scaling,
+            "accuracy": accuracy}
 
 
 def main():

@@ -83,7 +83,7 @@ int run(const std::filesystem::path& scenario_file, const std::string& model_fil
   for (const auto& [name, value] : wmr::metric_values(metrics.finish())) {
     char number[64];
     std::snprintf(number, sizeof number, "%.17g", value);
-    summary += separator + ("\"" + std::string(name) + "\": ") + number;
+    summary.append(separator).append("\"").append(name).append("\": ").append(number);
     separator = ", ";
   }
   summary += "}}\n";
