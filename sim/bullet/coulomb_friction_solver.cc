@@ -104,12 +104,44 @@ void CoulombFrictionSolver::apply_impulse(const btMultiBodySolverConstraint& row
   }
 }
 
+void CoulombFrictionSolver::set_up_friction_pairs() {
+  // The multibody world always asks for two rows per contact
+  // (SOLVER_USE_2_FRICTION_DIRECTIONS), stored as consecutive pairs.
+  const int rows = m_multiBodyFrictionContactConstraints.size();
+  pairs_.assign(static_cast<std::size_t>(rows), FrictionPair{});
+  for (int j = 0; j < rows;) {
+    const btMultiBodySolverConstraint& first = m_multiBodyFrictionContactConstraints[j];
+    if (!(j + 1 < rows &&
+          m_multiBodyFrictionContactConstraints[j + 1].m_frictionIndex == first.m_frictionIndex)) {
+      j += 1;  // a lone row
+      continue;
+    }
+    const btMultiBodySolverConstraint& second = m_multiBodyFrictionContactConstraints[j + 1];
+    FrictionPair& pair = pairs_[static_cast<std::size_t>(j)];
+    pairs_[static_cast<std::size_t>(j + 1)].kind = FrictionPair::Kind::kSecond;
+    j += 2;
+    if (first.m_jacDiagABInv == 0.0 || second.m_jacDiagABInv == 0.0) {
+      pair.kind = FrictionPair::Kind::kSingular;
+      continue;
+    }
+    // Constraint-force mixing per row in velocity units per impulse (m_cfm carries a
+    // factor jacDiagABInv), the block K and the targets relative to any target motion
+    // (rhs / jacDiagABInv is target - initial velocity).
+    pair.kind = FrictionPair::Kind::kCoupled;
+    pair.mixing = {first.m_cfm / first.m_jacDiagABInv, second.m_cfm / second.m_jacDiagABInv};
+    pair.block = {coupling(first, first) + pair.mixing.first, coupling(first, second),
+                  coupling(second, second) + pair.mixing.second};
+    pair.target = {first.m_rhs / first.m_jacDiagABInv, second.m_rhs / second.m_jacDiagABInv};
+  }
+}
+
 btScalar CoulombFrictionSolver::solveGroupCacheFriendlySetup(
     btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
     btIDebugDraw* debugDrawer) {
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  set_up_friction_pairs();
   ellipses_.clear();
   // Each anisotropic contact: its point and its axle in the world.
   struct Axled {
@@ -159,29 +191,19 @@ btScalar CoulombFrictionSolver::solveGroupCacheFriendlySetup(
   return result;
 }
 
-btScalar CoulombFrictionSolver::solve_contact_friction(btMultiBodySolverConstraint& first,
+btScalar CoulombFrictionSolver::solve_contact_friction(const FrictionPair& pair,
+                                                       btMultiBodySolverConstraint& first,
                                                        btMultiBodySolverConstraint& second,
                                                        btScalar radius,
                                                        const FrictionEllipse* ellipse) {
   first.m_lowerLimit = second.m_lowerLimit = -radius;
   first.m_upperLimit = second.m_upperLimit = radius;
-  if (first.m_jacDiagABInv == 0.0 || second.m_jacDiagABInv == 0.0) {
-    // Bullet disabled a singular row: nothing to couple, its own update is a no-op.
-    const btScalar a = resolve_row(first), b = resolve_row(second);
-    return a * a + b * b;
-  }
-  // Constraint-force mixing per row in velocity units per impulse (m_cfm carries a
-  // factor jacDiagABInv), then the block K and the end-of-step tangential velocities w
-  // (relative to any target motion: rhs / jacDiagABInv is target - initial velocity).
-  const btScalar mixing1 = first.m_cfm / first.m_jacDiagABInv;
-  const btScalar mixing2 = second.m_cfm / second.m_jacDiagABInv;
-  const FrictionBlock block{coupling(first, first) + mixing1, coupling(first, second),
-                            coupling(second, second) + mixing2};
+  // The end-of-step tangential velocities w relative to any target motion.
+  const FrictionBlock& block = pair.block;
   const btScalar lambda1 = first.m_appliedImpulse, lambda2 = second.m_appliedImpulse;
-  const btScalar w1 =
-      row_velocity_change(first) - first.m_rhs / first.m_jacDiagABInv + mixing1 * lambda1;
+  const btScalar w1 = row_velocity_change(first) - pair.target.first + pair.mixing.first * lambda1;
   const btScalar w2 =
-      row_velocity_change(second) - second.m_rhs / second.m_jacDiagABInv + mixing2 * lambda2;
+      row_velocity_change(second) - pair.target.second + pair.mixing.second * lambda2;
   // Without this contact's own friction impulse: g = w - K lambda.
   const Tangent free_velocity{w1 - (block.k11 * lambda1 + block.k12 * lambda2),
                               w2 - (block.k12 * lambda1 + block.k22 * lambda2)};
@@ -253,27 +275,33 @@ btScalar CoulombFrictionSolver::solveSingleIteration(
       if (body) body->setPosUpdated(false);
     }
   }
-  // Contact friction: the multibody world always asks for two rows per contact
-  // (SOLVER_USE_2_FRICTION_DIRECTIONS), stored as consecutive pairs.
+  // Contact friction, by the pairs found in the setup.
   const int friction_rows = m_multiBodyFrictionContactConstraints.size();
-  for (int j = 0; j < friction_rows;) {
+  for (int j = 0; j < friction_rows; ++j) {
+    const FrictionPair& pair = pairs_[static_cast<std::size_t>(j)];
+    if (pair.kind == FrictionPair::Kind::kSecond) continue;
     btMultiBodySolverConstraint& first = m_multiBodyFrictionContactConstraints[j];
     const btScalar radius = first.m_friction * std::max(btScalar(0.0), normal_impulse(first));
-    if (j + 1 < friction_rows &&
-        m_multiBodyFrictionContactConstraints[j + 1].m_frictionIndex == first.m_frictionIndex) {
+    if (pair.kind == FrictionPair::Kind::kCoupled) {
       const std::optional<FrictionEllipse>* ellipse =
           ellipses_.empty() ? nullptr : &ellipses_[static_cast<std::size_t>(j)];
-      residual = std::max(
-          residual, solve_contact_friction(first, m_multiBodyFrictionContactConstraints[j + 1],
-                                           radius, ellipse && *ellipse ? &**ellipse : nullptr));
-      j += 2;
-    } else {  // a lone row: a segment of the disk, Bullet's update is exact
-      first.m_lowerLimit = -radius;
-      first.m_upperLimit = radius;
-      const btScalar r = resolve_row(first);
-      residual = std::max(residual, r * r);
-      j += 1;
+      residual = std::max(residual, solve_contact_friction(
+                                        pair, first, m_multiBodyFrictionContactConstraints[j + 1],
+                                        radius, ellipse && *ellipse ? &**ellipse : nullptr));
+      continue;
     }
+    // A lone row (a segment of the disk: Bullet's update is exact) or a pair with a row
+    // Bullet disabled (nothing to couple, its own update is a no-op).
+    const int count = pair.kind == FrictionPair::Kind::kSingular ? 2 : 1;
+    btScalar squares = 0.0;
+    for (int k = j; k < j + count; ++k) {
+      btMultiBodySolverConstraint& row = m_multiBodyFrictionContactConstraints[k];
+      row.m_lowerLimit = -radius;
+      row.m_upperLimit = radius;
+      const btScalar r = resolve_row(row);
+      squares += r * r;
+    }
+    residual = std::max(residual, squares);
   }
   return residual;
 }

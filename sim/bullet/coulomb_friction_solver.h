@@ -40,10 +40,14 @@ namespace wmr {
 /// rows keep their directions, the ellipse is expressed in their basis. Every other contact
 /// is solved on the disk as above, to the bit.
 ///
+/// J, M^-1 J^T, the rows' mixing and their targets are fixed during one solve, so each
+/// contact's K and targets are computed once in the setup, not in every sweep.
+///
 /// Deterministic: the same operations in the same order for the same inputs.
 class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
  protected:
-  /// Bullet's setup, then the friction ellipse of each anisotropic contact.
+  /// Bullet's setup, then what stays fixed during the solve of each contact's friction rows
+  /// (FrictionPair) and the friction ellipse of each anisotropic contact.
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
                                         btPersistentManifold** manifolds, int numManifolds,
                                         btTypedConstraint** constraints, int numConstraints,
@@ -56,12 +60,29 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
                                 btIDebugDraw* debugDrawer) override;
 
  private:
+  /// How a friction row is solved, and for the first row of a contact's pair what stays
+  /// fixed during one solve.
+  struct FrictionPair {
+    enum class Kind {
+      kLone,      // one row of its contact: Bullet's update (a segment of the disk) is exact
+      kSingular,  // a pair with a row Bullet disabled: each row's own (no-op) update
+      kCoupled,   // a pair solved together on the disk or ellipse
+      kSecond,    // the second row of a pair, solved with the first
+    };
+    Kind kind{Kind::kLone};
+    FrictionBlock block;  // K = J M^-1 J^T + C of the pair [1/kg]
+    Tangent mixing;       // each row's constraint-force mixing in velocity per impulse [1/kg]
+    Tangent target;       // each row's rhs / jacDiagABInv: target minus initial velocity [m/s]
+  };
+
   /// Solves one contact's two friction rows on the disk of radius `radius` (or on its
   /// `ellipse`); returns the squared norm of the velocity change it made (Bullet's
   /// residual measure).
-  btScalar solve_contact_friction(btMultiBodySolverConstraint& first,
+  btScalar solve_contact_friction(const FrictionPair& pair, btMultiBodySolverConstraint& first,
                                   btMultiBodySolverConstraint& second, btScalar radius,
                                   const FrictionEllipse* ellipse);
+  /// Sorts the friction rows into pairs and computes what stays fixed during their solve.
+  void set_up_friction_pairs();
   /// J Delta v of a row: its relative velocity change so far in this solve [m/s].
   btScalar row_velocity_change(const btMultiBodySolverConstraint& row);
   /// J_a M^-1 J_b^T of two rows of one contact [1/kg].
@@ -71,6 +92,8 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
   /// Bullet's generic row update, with the multibodies' positions marked stale.
   btScalar resolve_row(const btMultiBodySolverConstraint& row);
 
+  // Per contact friction row: how it is solved (the first row of a pair carries the pair).
+  std::vector<FrictionPair> pairs_;
   // Per contact friction row (the first of each pair): its ellipse, if anisotropic; empty
   // when no contact of this solve is.
   std::vector<std::optional<FrictionEllipse>> ellipses_;
