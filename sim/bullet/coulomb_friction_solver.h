@@ -28,7 +28,7 @@ namespace wmr {
 /// the end-of-step slip velocity exactly, with magnitude mu N, whatever the wheel's
 /// inertia, the contact's heading or the mix of longitudinal and lateral slip. On the rim
 /// lambda = -(K + rho I)^-1 g for the rho >= 0 with |lambda| = mu N, found by safeguarded
-/// Newton iteration on 1/mu N - 1/|lambda(rho)| (concave and increasing in rho, so Newton
+/// Newton iteration on 1/mu N - 1/|lambda(rho)| (convex and decreasing in rho, so Newton
 /// from below converges monotonically). The block solves take part in Bullet's
 /// Gauss-Seidel sweeps in place of its cone step; everything else (joint limits, normal
 /// rows, rolling and spinning friction) is Bullet's own.

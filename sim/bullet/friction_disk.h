@@ -23,10 +23,12 @@ struct Tangent {
 /// slides, and lambda = -radius u / |u| with u = K lambda + g the end-of-step slip.
 /// The rim's lambda = -(K + rho I)^-1 g for the rho > 0 with |lambda| = radius: rho is
 /// bracketed by K's eigenvalues, |g| / radius - k_max <= rho <= |g| / radius - k_min,
-/// and found by Newton's method on psi(rho) = 1 / radius - 1 / |lambda(rho)| (concave,
-/// increasing), kept inside the bracket; the result is scaled onto the rim exactly.
-/// Pure and deterministic.
+/// and found by Newton's method on psi(rho) = 1 / radius - 1 / |lambda(rho)| (convex,
+/// decreasing: from below Newton's steps stay below the root), kept inside the bracket;
+/// the result is scaled onto the rim exactly.
+/// `rim_steps`, when given, receives the number of steps the rim's rho took (0 when the
+/// contact sticks or has no friction; at most 100). Pure and deterministic.
 Tangent minimise_on_friction_disk(const FrictionBlock& block, const Tangent& free_velocity,
-                                  double radius);
+                                  double radius, int* rim_steps = nullptr);
 
 }  // namespace wmr

@@ -55,6 +55,40 @@ TEST(FrictionDiskTest, SlidingImpulseOpposesTheEndOfStepSlip) {
   EXPECT_NEAR(std::atan2(cross, -dot), 0.0, 1e-12);  // angle between lambda and -u [rad]
 }
 
+// The rim's rho by Newton's method: psi is convex and decreasing, so from the bracket's
+// bottom each step stays below the root and converges quadratically (3 steps for this
+// wheel to 1e-14 of the radius); halving the bracket to that accuracy would take about
+// 40. Over many sliding blocks up to 1000:1 the steps stay few on average.
+TEST(FrictionDiskTest, TheRimIsFoundInAFewNewtonSteps) {
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6), along = 0.149, across = 0.062;
+  const FrictionBlock k{along * c * c + across * s * s, (along - across) * c * s,
+                        along * s * s + across * c * c};
+  int steps = -1;
+  const Tangent l = minimise_on_friction_disk(k, {0.5, 0.5}, 0.9, &steps);
+  EXPECT_NEAR(std::hypot(l.first, l.second), 0.9, 1e-13);
+  EXPECT_GE(steps, 1);
+  EXPECT_LE(steps, 5);
+
+  std::mt19937_64 random(20261221);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int sliding = 0, total = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const double angle = 2.0 * kPi * unit(random);
+    const double e1 = std::pow(10.0, -3.0 + 4.0 * unit(random));  // 1e-3 .. 10 [1/kg]
+    const double e2 = e1 * std::pow(10.0, -3.0 * unit(random));   // up to 1000:1
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    const FrictionBlock block{e1 * cs * cs + e2 * sn * sn, (e1 - e2) * cs * sn,
+                              e1 * sn * sn + e2 * cs * cs};
+    const Tangent g{2.0 * unit(random) - 1.0, 2.0 * unit(random) - 1.0};
+    minimise_on_friction_disk(block, g, std::pow(10.0, -2.0 + 3.0 * unit(random)), &steps);
+    if (steps == 0) continue;  // it sticks
+    ++sliding;
+    total += steps;
+  }
+  ASSERT_GT(sliding, 500);
+  EXPECT_LT(static_cast<double>(total) / sliding, 6.0);  // measured 3.3 on 100,000 blocks
+}
+
 // Randomised against the optimality conditions and against the best of 20,000 points of
 // the disk (rim and interior): the objective is never beaten by more than the grid's
 // resolution. Seeded; a failure prints its case.
