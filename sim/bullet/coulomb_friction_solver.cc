@@ -85,22 +85,31 @@ btScalar CoulombFrictionSolver::coupling(const btMultiBodySolverConstraint& a,
   return value;
 }
 
-// Bullet's header defines DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS: a row's
-// impulse goes into the solver's velocity changes and into the multibody's own pending
-// change (applyDeltaVeeMultiDof2, applied after the solve), not at write-back.
-void CoulombFrictionSolver::apply_impulse(const btMultiBodySolverConstraint& row,
-                                          btScalar impulse) {
+// Bullet's header defines DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS: its own row
+// updates put an impulse into the solver's velocity changes and into the multibody's own
+// pending change (applyDeltaVeeMultiDof2, applied after the solve). The sweeps read only
+// the former, so the coupled friction rows leave the latter to the finish, once per solve.
+void CoulombFrictionSolver::add_velocity_change(const btMultiBodySolverConstraint& row,
+                                                btScalar impulse) {
   for (const RowSide& side : sides(row)) {
     if (side.multibody) {
-      btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[side.jacobian];
-      applyDeltaVee(unit, impulse, side.velocity, side.multibody->getNumDofs() + 6);
-      side.multibody->applyDeltaVeeMultiDof2(unit, impulse);
-      side.multibody->setPosUpdated(false);
+      applyDeltaVee(&m_data.m_deltaVelocitiesUnitImpulse[side.jacobian], impulse, side.velocity,
+                    side.multibody->getNumDofs() + 6);
     } else if (side.solver_body >= 0) {
       btSolverBody& body = m_tmpSolverBodyPool[side.solver_body];
       body.internalApplyImpulse(*side.normal * body.internalGetInvMass(), *side.angular_component,
                                 impulse);
     }
+  }
+}
+
+void CoulombFrictionSolver::add_multibody_change(const btMultiBodySolverConstraint& row,
+                                                 btScalar impulse) {
+  for (const RowSide& side : sides(row)) {
+    if (!side.multibody) continue;
+    side.multibody->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocitiesUnitImpulse[side.jacobian],
+                                           impulse);
+    side.multibody->setPosUpdated(false);
   }
 }
 
@@ -135,6 +144,51 @@ void CoulombFrictionSolver::set_up_friction_pairs() {
   }
 }
 
+void CoulombFrictionSolver::warm_start(const btContactSolverInfo& info) {
+  // Bullet starts every contact row from zero (and warm-starts the normal rows only with
+  // SOLVER_USE_ARTICULATED_WARMSTARTING, never the friction rows): a wheel rolling or
+  // sticking carries nearly last step's impulses, so starting from those leaves the
+  // sweeps less to do to reach the same residual. The manifold keeps each point's last
+  // impulses (Bullet's finish writes them back), along the same tangents while its normal
+  // stays.
+  const bool normals_started = (info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) != 0;
+  for (int i = 0; i < m_multiBodyNormalContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& normal = m_multiBodyNormalContactConstraints[i];
+    const auto* point = static_cast<const btManifoldPoint*>(normal.m_originalContactPoint);
+    if (!normals_started && point->m_appliedImpulse > 0.0) {
+      normal.m_appliedImpulse = point->m_appliedImpulse;
+      add_velocity_change(normal, point->m_appliedImpulse);
+      add_multibody_change(normal, point->m_appliedImpulse);
+    }
+    const int j = normal.m_frictionIndex;
+    if (j < 0 || j >= m_multiBodyFrictionContactConstraints.size() ||
+        pairs_[static_cast<std::size_t>(j)].kind != FrictionPair::Kind::kCoupled) {
+      continue;
+    }
+    btMultiBodySolverConstraint& first = m_multiBodyFrictionContactConstraints[j];
+    btMultiBodySolverConstraint& second = m_multiBodyFrictionContactConstraints[j + 1];
+    first.m_appliedImpulse = point->m_appliedImpulseLateral1;
+    second.m_appliedImpulse = point->m_appliedImpulseLateral2;
+    add_velocity_change(first, point->m_appliedImpulseLateral1);
+    add_velocity_change(second, point->m_appliedImpulseLateral2);
+  }
+}
+
+btScalar CoulombFrictionSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies,
+                                                              int numBodies,
+                                                              const btContactSolverInfo& info) {
+  // The coupled friction rows' impulses reach the multibodies here, whole (see
+  // add_velocity_change).
+  for (int j = 0; j < m_multiBodyFrictionContactConstraints.size(); ++j) {
+    if (pairs_[static_cast<std::size_t>(j)].kind != FrictionPair::Kind::kCoupled) continue;
+    for (int k = j; k < j + 2; ++k) {
+      const btMultiBodySolverConstraint& row = m_multiBodyFrictionContactConstraints[k];
+      add_multibody_change(row, row.m_appliedImpulse);
+    }
+  }
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
+}
+
 btScalar CoulombFrictionSolver::solveGroupCacheFriendlySetup(
     btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
     btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
@@ -142,6 +196,7 @@ btScalar CoulombFrictionSolver::solveGroupCacheFriendlySetup(
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   set_up_friction_pairs();
+  warm_start(info);
   ellipses_.clear();
   // Each anisotropic contact: its point and its axle in the world.
   struct Axled {
@@ -213,8 +268,8 @@ btScalar CoulombFrictionSolver::solve_contact_friction(const FrictionPair& pair,
   const btScalar delta1 = next.first - lambda1, delta2 = next.second - lambda2;
   first.m_appliedImpulse = next.first;
   second.m_appliedImpulse = next.second;
-  apply_impulse(first, delta1);
-  apply_impulse(second, delta2);
+  add_velocity_change(first, delta1);
+  add_velocity_change(second, delta2);
   const btScalar change1 = block.k11 * delta1 + block.k12 * delta2;
   const btScalar change2 = block.k12 * delta1 + block.k22 * delta2;
   return change1 * change1 + change2 * change2;

@@ -41,7 +41,10 @@ namespace wmr {
 /// is solved on the disk as above, to the bit.
 ///
 /// J, M^-1 J^T, the rows' mixing and their targets are fixed during one solve, so each
-/// contact's K and targets are computed once in the setup, not in every sweep.
+/// contact's K and targets are computed once in the setup, not in every sweep. Each solve
+/// starts every persisting contact's normal and friction rows from the impulses of the
+/// step before (Bullet starts them from zero), and the coupled rows' impulses reach the
+/// multibodies' own velocity change once, in the finish, rather than in every sweep.
 ///
 /// Deterministic: the same operations in the same order for the same inputs.
 class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
@@ -58,6 +61,9 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
                                 btTypedConstraint** constraints, int numConstraints,
                                 const btContactSolverInfo& info,
                                 btIDebugDraw* debugDrawer) override;
+  /// The coupled friction rows' impulses applied to the multibodies, then Bullet's finish.
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
+                                         const btContactSolverInfo& info) override;
 
  private:
   /// How a friction row is solved, and for the first row of a contact's pair what stays
@@ -87,8 +93,13 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
   btScalar row_velocity_change(const btMultiBodySolverConstraint& row);
   /// J_a M^-1 J_b^T of two rows of one contact [1/kg].
   btScalar coupling(const btMultiBodySolverConstraint& a, const btMultiBodySolverConstraint& b);
-  /// Adds `impulse` along `row` to the bodies' velocity changes.
-  void apply_impulse(const btMultiBodySolverConstraint& row, btScalar impulse);
+  /// Starts each contact's normal and coupled friction rows from its impulses of the
+  /// previous step.
+  void warm_start(const btContactSolverInfo& info);
+  /// Adds `impulse` along `row` to the solver's velocity changes of its bodies.
+  void add_velocity_change(const btMultiBodySolverConstraint& row, btScalar impulse);
+  /// Adds `impulse` along `row` to its multibodies' pending velocity change.
+  void add_multibody_change(const btMultiBodySolverConstraint& row, btScalar impulse);
   /// Bullet's generic row update, with the multibodies' positions marked stale.
   btScalar resolve_row(const btMultiBodySolverConstraint& row);
 

@@ -277,7 +277,8 @@ GroundWorld::GroundWorld(const PhysicsConfig& physics) : physics_(physics) {
   // Iterate the contact solver to convergence (residual 1e-10), at most 50 sweeps: with
   // Bullet's fixed 10 a 1 kg robot's wheels creep 0.3-0.9 % against the ground even at
   // 0.0008 N m of torque (its odometry drifted 6 cm on a 20 s circle; converged, 0.9 mm),
-  // while a converged step usually takes fewer than 10 sweeps.
+  // while a converged step started from the previous step's impulses takes about 2 sweeps
+  // (CoulombFrictionSolver's warm start).
   info.m_numIterations = 50;
   info.m_leastSquaresResidualThreshold = 1e-10;
   b.world->getDispatchInfo().m_deterministicOverlappingPairs = true;

@@ -231,6 +231,25 @@ TEST(CoulombFrictionSolverTest, ABoxBelowTheFrictionAngleDoesNotCreep) {
 
 // Above the friction angle the same box slides straight down at g (sin a - mu cos a):
 // with mu = 0.2 on 20 deg, 9.81 (0.342 - 0.188) = 1.511 m/s^2, and no sideways drift.
+// A box at rest on a slope carries the same impulses every step: started from the last
+// step's (normal and friction rows alike), each solve's first sweep changes no velocity
+// by more than the residual allows, so it stops after at most 2 sweeps; started from zero
+// each solve took 15 sweeps to rebuild the four contacts' impulses.
+TEST(CoulombFrictionSolverTest, AResolveAtRestStartsFromTheLastImpulses) {
+  GroundWorld world(slope_ground(0.5));
+  Probe box = box_on_slope(world);
+  for (int i = 0; i < 200; ++i) world.step();  // settle
+  const auto& solver =
+      *static_cast<const btSequentialImpulseConstraintSolver*>(world.world().getConstraintSolver());
+  int most = 0;
+  for (int i = 0; i < 100; ++i) {
+    world.step();
+    most = std::max(most, solver.m_analyticsData.m_numIterationsUsed);
+  }
+  EXPECT_GE(most, 1);
+  EXPECT_LE(most, 2);
+}
+
 TEST(CoulombFrictionSolverTest, ABoxAboveTheFrictionAngleSlidesAtTheCoulombRate) {
   GroundWorld world(slope_ground(0.2));
   Probe box = box_on_slope(world);
