@@ -1,6 +1,7 @@
 # What talks to Bullet: the multibody built from a robot model (urdf_multibody_builder),
 # the ground world with its terrain, obstacles and friction patches (ground_world), the
-# contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk),
+# contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk;
+# the multibodies' mass matrices its contact rows use, multibody_mass_matrix),
 # the fixed casters' sprung mounts (caster_mount)
 # and the physics plant, made of a component per job: the drive train's torques
 # (wheel_actuation), the URDF's joint damping and friction (joint_dynamics), disturbance
@@ -16,6 +17,7 @@ add_library(wmr_bullet
   ground_world.cc
   heading_frame.cc
   joint_dynamics.cc
+  multibody_mass_matrix.cc
   physics_plant.cc
   plant_state_readout.cc
   robot_placement.cc

@@ -1,7 +1,9 @@
 #include "sim/bullet/coulomb_friction_solver.h"
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
 #include <array>
@@ -359,6 +361,242 @@ btScalar CoulombFrictionSolver::solveSingleIteration(
     residual = std::max(residual, squares);
   }
   return residual;
+}
+
+namespace {
+
+/// The multibody side of a manifold's bodies, null for a plain collision object.
+const btMultiBodyLinkCollider* link_collider(const btCollisionObject* object) {
+  return btMultiBodyLinkCollider::upcast(object);
+}
+
+}  // namespace
+
+const MultibodyMassMatrix* CoulombFrictionSolver::mass_matrix(const btMultiBody& body) {
+  for (std::size_t i = 0; i < mass_matrix_count_; ++i) {
+    const BodyMassMatrix& entry = mass_matrices_[i];
+    if (entry.body == &body) return entry.factorised ? &entry.matrix : nullptr;
+  }
+  if (mass_matrix_count_ == mass_matrices_.size()) mass_matrices_.emplace_back();
+  BodyMassMatrix& entry = mass_matrices_[mass_matrix_count_++];
+  entry.body = &body;
+  entry.factorised = entry.matrix.update(body);
+  return entry.factorised ? &entry.matrix : nullptr;
+}
+
+bool CoulombFrictionSolver::is_ground_contact(btPersistentManifold& manifold,
+                                              const btContactSolverInfo& info) {
+  const btCollisionObject* body0 = manifold.getBody0();
+  const btCollisionObject* body1 = manifold.getBody1();
+  const btMultiBodyLinkCollider* link0 = link_collider(body0);
+  const btMultiBodyLinkCollider* link1 = link_collider(body1);
+  if ((link0 == nullptr) == (link1 == nullptr)) return false;
+  const btMultiBodyLinkCollider& link = link0 ? *link0 : *link1;
+  const btCollisionObject& other = link0 ? *body1 : *body0;
+  if (!MultibodyMassMatrix::covers(*link.m_multiBody) || !mass_matrix(*link.m_multiBody)) {
+    return false;
+  }
+  // Fixed: Bullet maps it to its one solver body without an original body.
+  if (btRigidBody::upcast(&other) == nullptr || !other.isStaticObject() ||
+      other.isKinematicObject()) {
+    return false;
+  }
+  const int fixed = getOrInitSolverBody(const_cast<btCollisionObject&>(other), info.m_timeStep);
+  if (m_tmpSolverBodyPool[fixed].m_originalBody != nullptr) return false;
+  if (body0->hasAnisotropicFriction(btCollisionObject::CF_ANISOTROPIC_FRICTION) ||
+      body1->hasAnisotropicFriction(btCollisionObject::CF_ANISOTROPIC_FRICTION)) {
+    return false;
+  }
+  for (int p = 0; p < manifold.getNumContacts(); ++p) {
+    const btManifoldPoint& point = manifold.getContactPoint(p);
+    if (point.m_combinedSpinningFriction > 0 || point.m_combinedRollingFriction > 0 ||
+        (point.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void CoulombFrictionSolver::convertContacts(btPersistentManifold** manifolds, int numManifolds,
+                                            const btContactSolverInfo& info) {
+  // Bullet's own conversion for the solver modes this does not follow.
+  const int mode = info.m_solverMode;
+  if ((mode & SOLVER_USE_ARTICULATED_WARMSTARTING) || !(mode & SOLVER_USE_2_FRICTION_DIRECTIONS) ||
+      (mode & SOLVER_ENABLE_FRICTION_DIRECTION_CACHING)) {
+    btMultiBodyConstraintSolver::convertContacts(manifolds, numManifolds, info);
+    return;
+  }
+  mass_matrix_count_ = 0;
+  for (int i = 0; i < numManifolds; ++i) {
+    btPersistentManifold& manifold = *manifolds[i];
+    if (is_ground_contact(manifold, info)) {
+      convert_ground_contact(manifold, info);
+    } else if (!link_collider(manifold.getBody0()) && !link_collider(manifold.getBody1())) {
+      convertContact(&manifold, info);
+    } else {
+      convertMultiBodyContact(&manifold, info);
+    }
+  }
+  // The rest of Bullet's convertContacts: the multibody constraints' rows, started from
+  // zero (no articulated warm-starting).
+  for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
+    m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
+    m_data.m_fixedBodyId = m_fixedBodyId;
+    m_tmpMultiBodyConstraints[i]->createConstraintRows(m_multiBodyNonContactConstraints, m_data,
+                                                       info);
+  }
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+    m_multiBodyNonContactConstraints[i].m_appliedImpulse = 0;
+  }
+}
+
+void CoulombFrictionSolver::convert_ground_contact(btPersistentManifold& manifold,
+                                                   const btContactSolverInfo& info) {
+  auto* body0 = const_cast<btCollisionObject*>(manifold.getBody0());
+  auto* body1 = const_cast<btCollisionObject*>(manifold.getBody1());
+  const btMultiBodyLinkCollider* link0 = link_collider(body0);
+  const btMultiBodyLinkCollider* link1 = link_collider(body1);
+  const int solver_body0 = link0 ? -1 : getOrInitSolverBody(*body0, info.m_timeStep);
+  const int solver_body1 = link1 ? -1 : getOrInitSolverBody(*body1, info.m_timeStep);
+  // Both sides of a row, as Bullet's convertMultiBodyContact and
+  // addMultiBodyFrictionConstraint set them.
+  const auto sides = [&](btMultiBodySolverConstraint& row, btManifoldPoint& point) {
+    row.m_orgConstraint = nullptr;
+    row.m_orgDofIndex = -1;
+    row.m_solverBodyIdA = solver_body0;
+    row.m_solverBodyIdB = solver_body1;
+    row.m_multiBodyA = link0 ? link0->m_multiBody : nullptr;
+    if (link0) row.m_linkA = link0->m_link;
+    row.m_multiBodyB = link1 ? link1->m_multiBody : nullptr;
+    if (link1) row.m_linkB = link1->m_link;
+    row.m_originalContactPoint = &point;
+  };
+  for (int p = 0; p < manifold.getNumContacts(); ++p) {
+    btManifoldPoint& point = manifold.getContactPoint(p);
+    if (!(point.getDistance() <= manifold.getContactProcessingThreshold())) {
+      point.m_appliedImpulse = 0;  // Bullet resets what warm-starting would read
+      point.m_prevRHS = 0;
+      continue;
+    }
+    const int normal_index = m_multiBodyNormalContactConstraints.size();
+    btMultiBodySolverConstraint& normal =
+        m_multiBodyNormalContactConstraints.expandNonInitializing();
+    sides(normal, point);
+    set_up_ground_row(normal, point.m_normalWorldOnB, point, info, false);
+    normal.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
+    btPlaneSpace1(point.m_normalWorldOnB, point.m_lateralFrictionDir1, point.m_lateralFrictionDir2);
+    point.m_lateralFrictionDir1.normalize();
+    point.m_lateralFrictionDir2.normalize();
+    for (const btVector3* direction :
+         {&point.m_lateralFrictionDir1, &point.m_lateralFrictionDir2}) {
+      btMultiBodySolverConstraint& friction =
+          m_multiBodyFrictionContactConstraints.expandNonInitializing();
+      sides(friction, point);
+      friction.m_frictionIndex = normal_index;
+      set_up_ground_row(friction, *direction, point, info, true);
+    }
+    if (info.m_solverMode & SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION) {
+      point.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
+    }
+  }
+}
+
+void CoulombFrictionSolver::set_up_ground_row(btMultiBodySolverConstraint& row,
+                                              const btVector3& normal, btManifoldPoint& point,
+                                              const btContactSolverInfo& info, bool is_friction) {
+  const btScalar relaxation = info.m_sor;
+  btScalar cfm = is_friction ? info.m_frictionCFM : info.m_globalCfm;
+  btScalar erp = is_friction ? info.m_frictionERP : info.m_erp2;
+  if (!is_friction) {
+    const int flags = point.m_contactPointFlags;
+    if (flags & (BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP)) {
+      if (flags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = point.m_contactCFM;
+      if (flags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = point.m_contactERP;
+    } else if (flags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
+      btScalar denominator =
+          info.m_timeStep * point.m_combinedContactStiffness1 + point.m_combinedContactDamping1;
+      if (denominator < SIMD_EPSILON) denominator = SIMD_EPSILON;
+      cfm = btScalar(1) / denominator;
+      erp = (info.m_timeStep * point.m_combinedContactStiffness1) / denominator;
+    }
+  }
+  cfm *= btScalar(1) / info.m_timeStep;
+
+  // One side is the multibody, the other the fixed body, which adds nothing to the
+  // effective mass or the relative velocity.
+  btScalar effective_inverse_mass = 0, relative_velocity = 0;
+  for (int side = 0; side < 2; ++side) {
+    btMultiBody* body = side == 0 ? row.m_multiBodyA : row.m_multiBodyB;
+    const btVector3& position =
+        side == 0 ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+    const btVector3 direction = side == 0 ? normal : -normal;
+    btVector3 offset;
+    if (body) {
+      const int link = side == 0 ? row.m_linkA : row.m_linkB;
+      offset = position - (link < 0 ? body->getBasePos()
+                                    : body->getLink(link).m_cachedWorldTransform.getOrigin());
+      const int dofs = body->getNumDofs() + 6;
+      int& velocity = side == 0 ? row.m_deltaVelAindex : row.m_deltaVelBindex;
+      velocity = body->getCompanionId();
+      if (velocity < 0) {
+        velocity = m_data.m_deltaVelocities.size();
+        body->setCompanionId(velocity);
+        m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + dofs);
+      }
+      int& jacobian = side == 0 ? row.m_jacAindex : row.m_jacBindex;
+      jacobian = m_data.m_jacobians.size();
+      m_data.m_jacobians.resize(m_data.m_jacobians.size() + dofs);
+      m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+      btScalar* jac = &m_data.m_jacobians[jacobian];
+      btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
+      body->fillContactJacobianMultiDof(link, position, direction, jac, m_data.scratch_r,
+                                        m_data.scratch_v, m_data.scratch_m);
+      mass_matrix(*body)->solve(jac, unit);
+      for (int i = 0; i < dofs; ++i) {
+        effective_inverse_mass += jac[i] * unit[i];
+        relative_velocity += body->getVelocityVector()[i] * jac[i];
+      }
+    } else {
+      const btSolverBody& fixed =
+          m_tmpSolverBodyPool[side == 0 ? row.m_solverBodyIdA : row.m_solverBodyIdB];
+      offset = position - fixed.getWorldTransform().getOrigin();
+      (side == 0 ? row.m_angularComponentA : row.m_angularComponentB).setValue(0, 0, 0);
+    }
+    if (side == 0) {
+      row.m_relpos1CrossNormal = offset.cross(normal);
+      row.m_contactNormal1 = normal;
+    } else {
+      row.m_relpos2CrossNormal = -offset.cross(normal);
+      row.m_contactNormal2 = -normal;
+    }
+  }
+  const btScalar denominator = effective_inverse_mass + cfm;
+  row.m_jacDiagABInv = denominator > SIMD_EPSILON ? relaxation / denominator : btScalar(0);
+
+  row.m_friction = point.m_combinedFriction;
+  btScalar velocity_error = -relative_velocity, positional_error = 0;
+  if (is_friction) {
+    row.m_lowerLimit = -row.m_friction;
+    row.m_upperLimit = row.m_friction;
+  } else {
+    const btScalar restitution =
+        std::max(btScalar(0), restitutionCurve(relative_velocity, point.m_combinedRestitution,
+                                               info.m_restitutionVelocityThreshold));
+    velocity_error += restitution;
+    const btScalar distance = point.getDistance() + info.m_linearSlop;
+    if (distance > 0) {
+      velocity_error -= distance / info.m_timeStep;
+    } else {
+      positional_error = -distance * erp / info.m_timeStep;
+    }
+    row.m_lowerLimit = 0;
+    row.m_upperLimit = 1e10f;
+  }
+  row.m_rhs = positional_error * row.m_jacDiagABInv + velocity_error * row.m_jacDiagABInv;
+  row.m_rhsPenetration = 0;
+  row.m_cfm = cfm * row.m_jacDiagABInv;
+  row.m_appliedImpulse = 0;
+  row.m_appliedPushImpulse = 0;
 }
 
 }  // namespace wmr

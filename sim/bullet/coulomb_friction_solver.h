@@ -2,10 +2,12 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
 #include "sim/bullet/friction_ellipse.h"
+#include "sim/bullet/multibody_mass_matrix.h"
 
 namespace wmr {
 
@@ -46,6 +48,12 @@ namespace wmr {
 /// step before (Bullet starts them from zero), and the coupled rows' impulses reach the
 /// multibodies' own velocity change once, in the finish, rather than in every sweep.
 ///
+/// The rows of a multibody's contacts with a fixed body (the ground) are set up field for
+/// field as Bullet's convertMultiBodyContact sets them, except that each row's
+/// M^-1 J^T comes from one Cholesky factorisation of the multibody's mass matrix a step
+/// (MultibodyMassMatrix) instead of an articulated-body pass a row; every other contact,
+/// and the solver modes this does not follow, take Bullet's own conversion.
+///
 /// Deterministic: the same operations in the same order for the same inputs.
 class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
  protected:
@@ -61,6 +69,11 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
                                 btTypedConstraint** constraints, int numConstraints,
                                 const btContactSolverInfo& info,
                                 btIDebugDraw* debugDrawer) override;
+  /// Bullet's conversion of contacts into solver rows, with each multibody's M^-1 J^T
+  /// from one factorisation of its mass matrix a step (convert_ground_contact) for the
+  /// contacts of a multibody with a fixed body.
+  void convertContacts(btPersistentManifold** manifolds, int numManifolds,
+                       const btContactSolverInfo& info) override;
   /// The coupled friction rows' impulses applied to the multibodies, then Bullet's finish.
   btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
                                          const btContactSolverInfo& info) override;
@@ -87,6 +100,21 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
   btScalar solve_contact_friction(const FrictionPair& pair, btMultiBodySolverConstraint& first,
                                   btMultiBodySolverConstraint& second, btScalar radius,
                                   const FrictionEllipse* ellipse);
+  /// Whether convert_ground_contact handles `manifold` exactly as Bullet would: one side a
+  /// multibody MultibodyMassMatrix covers, the other fixed, no spinning or rolling
+  /// friction, no friction anchors, no Bullet anisotropic friction.
+  bool is_ground_contact(btPersistentManifold& manifold, const btContactSolverInfo& info);
+  /// Bullet's convertMultiBodyContact for such a manifold: a normal row and two friction
+  /// rows per point in reach.
+  void convert_ground_contact(btPersistentManifold& manifold, const btContactSolverInfo& info);
+  /// Bullet's setupMultiBodyContactConstraint for such a row, M^-1 J^T from the
+  /// multibody's MultibodyMassMatrix.
+  void set_up_ground_row(btMultiBodySolverConstraint& row, const btVector3& normal,
+                         btManifoldPoint& point, const btContactSolverInfo& info, bool is_friction);
+  /// The factorised mass matrix of `body` this step, made on first use; null when it has
+  /// none (MultibodyMassMatrix::update).
+  const MultibodyMassMatrix* mass_matrix(const btMultiBody& body);
+
   /// Sorts the friction rows into pairs and computes what stays fixed during their solve.
   void set_up_friction_pairs();
   /// J Delta v of a row: its relative velocity change so far in this solve [m/s].
@@ -103,6 +131,15 @@ class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {
   /// Bullet's generic row update, with the multibodies' positions marked stale.
   btScalar resolve_row(const btMultiBodySolverConstraint& row);
 
+  // The mass matrices of this step's multibodies, the first mass_matrix_count_ in
+  // first-use order (the entries and their buffers are kept from step to step).
+  struct BodyMassMatrix {
+    const btMultiBody* body{nullptr};
+    MultibodyMassMatrix matrix;
+    bool factorised{false};
+  };
+  std::vector<BodyMassMatrix> mass_matrices_;
+  std::size_t mass_matrix_count_{0};
   // Per contact friction row: how it is solved (the first row of a pair carries the pair).
   std::vector<FrictionPair> pairs_;
   // Per contact friction row (the first of each pair): its ellipse, if anisotropic; empty

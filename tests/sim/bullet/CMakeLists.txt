@@ -13,6 +13,7 @@ wmr_add_test(physics_plant_disturbance_test physics_plant_disturbance_test.cc wm
 wmr_add_test(physics_plant_terrain_test physics_plant_terrain_test.cc wmr::execution)
 wmr_add_test(coulomb_friction_solver_test coulomb_friction_solver_test.cc wmr::bullet)
 wmr_add_test(friction_disk_test friction_disk_test.cc wmr::bullet)
+wmr_add_test(multibody_mass_matrix_test multibody_mass_matrix_test.cc wmr::bullet)
 wmr_add_test(joint_dynamics_test joint_dynamics_test.cc wmr::bullet)
 wmr_add_test(friction_ellipse_test friction_ellipse_test.cc wmr::bullet)
 # Runs a scenario (execute_run) to see a failed run's reason.
