@@ -78,31 +78,54 @@ bool MultibodyMassMatrix::update(const btMultiBody& body) {
     }
   }
 
+  // Cholesky, M = L L^T, right-looking (each column's updates are independent of one
+  // another, not one long chain of dependent steps), keeping each pivot's reciprocal.
+  factor_ = mass_;
   for (int j = 0; j < size_; ++j) {
-    double diagonal = mass_[index(j, j)];
-    for (int k = 0; k < j; ++k) diagonal -= factor_[index(j, k)] * factor_[index(j, k)];
+    const double diagonal = factor_[index(j, j)];
     if (!(diagonal > 0.0)) return false;
-    const double pivot = std::sqrt(diagonal);
-    factor_[index(j, j)] = pivot;
+    const double reciprocal = 1.0 / std::sqrt(diagonal);
+    factor_[index(j, j)] = reciprocal;
+    for (int i = j + 1; i < size_; ++i) factor_[index(i, j)] *= reciprocal;
     for (int i = j + 1; i < size_; ++i) {
-      double value = mass_[index(i, j)];
-      for (int k = 0; k < j; ++k) value -= factor_[index(i, k)] * factor_[index(j, k)];
-      factor_[index(i, j)] = value / pivot;
+      const double lij = factor_[index(i, j)];
+      for (int k = j + 1; k <= i; ++k) factor_[index(i, k)] -= lij * factor_[index(k, j)];
     }
+  }
+  // W = L^-1 row by row, all its columns at once; then M^-1 = W^T W. A row's M^-1 J^T is
+  // then one product rather than two triangular solves.
+  lower_inverse_.assign(entries, 0.0);
+  for (int i = 0; i < size_; ++i) {
+    double* row = &lower_inverse_[index(i, 0)];
+    row[i] = 1.0;
+    for (int k = 0; k < i; ++k) {
+      const double lik = factor_[index(i, k)];
+      const double* above = &lower_inverse_[index(k, 0)];
+      for (int c = 0; c <= k; ++c) row[c] -= lik * above[c];
+    }
+    const double reciprocal = factor_[index(i, i)];
+    for (int c = 0; c <= i; ++c) row[c] *= reciprocal;
+  }
+  inverse_.assign(entries, 0.0);
+  for (int i = 0; i < size_; ++i) {
+    const double* row = &lower_inverse_[index(i, 0)];
+    for (int a = 0; a <= i; ++a) {
+      double* out = &inverse_[index(a, 0)];
+      for (int b = 0; b <= a; ++b) out[b] += row[a] * row[b];
+    }
+  }
+  for (int a = 0; a < size_; ++a) {
+    for (int b = 0; b < a; ++b) inverse_[index(b, a)] = inverse_[index(a, b)];
   }
   return true;
 }
 
 void MultibodyMassMatrix::solve(const double* force, double* out) const {
-  for (int i = 0; i < size_; ++i) {  // L y = force
-    double value = force[i];
-    for (int k = 0; k < i; ++k) value -= factor_[index(i, k)] * out[k];
-    out[i] = value / factor_[index(i, i)];
-  }
-  for (int i = size_ - 1; i >= 0; --i) {  // L^T out = y
-    double value = out[i];
-    for (int k = i + 1; k < size_; ++k) value -= factor_[index(k, i)] * out[k];
-    out[i] = value / factor_[index(i, i)];
+  for (int i = 0; i < size_; ++i) {
+    const double* row = &inverse_[index(i, 0)];
+    double value = 0.0;
+    for (int k = 0; k < size_; ++k) value += row[k] * force[k];
+    out[i] = value;
   }
 }
 

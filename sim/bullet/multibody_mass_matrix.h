@@ -26,7 +26,9 @@ namespace wmr {
 ///   w_b += R_j s_top,  v_b += R_j s_bottom + (R_j s_top) x (c_b - c_j),
 /// (s_top, s_bottom) Bullet's motion axis in link j's frame at its centre of mass c_j; the
 /// base's angular velocity moves b's centre by w x (c_b - c_base). M is factorised by
-/// Cholesky's method. Reuses its buffers from step to step.
+/// Cholesky's method and inverted once, so that each row's M^-1 J^T is one product (a
+/// row's two triangular solves were a chain of dependent steps that cost more time than
+/// their arithmetic). Reuses its buffers from step to step.
 class MultibodyMassMatrix {
  public:
   /// Whether `body` is one this covers: a moving base and no kinematic links (Bullet's
@@ -53,7 +55,9 @@ class MultibodyMassMatrix {
 
   int size_{0};
   std::vector<double> mass_;    // M, row-major
-  std::vector<double> factor_;  // L with M = L L^T, lower triangle, row-major
+  std::vector<double> factor_;  // L with M = L L^T, lower, row-major; 1 / L_jj on its diagonal
+  std::vector<double> lower_inverse_;  // L^-1, row-major
+  std::vector<double> inverse_;        // M^-1 = L^-T L^-1, row-major
   // Per body (0 the base, link i at i + 1): rotation into the world, centre of mass.
   std::vector<btMatrix3x3> rotation_;
   std::vector<btVector3> centre_;
