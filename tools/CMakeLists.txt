@@ -14,6 +14,7 @@ add_library(wmr_tools
   cli/mode_option.cc
   cli/plot_script.cc
   cli/process_per_task.cc
+  cli/python_bridge_module.cc
   cli/reference_command.cc
   cli/render_module.cc
   cli/run_command.cc

@@ -1,11 +1,13 @@
 # Scenario and sweep files: the declared schema, the YAML reader, the loaders and the
-# registries of controllers and reference paths, and the loader of controller plugins.
+# registries of controllers and reference paths, the loader of controller plugins and the
+# hook through which Python laws are loaded.
 # yaml-cpp reads them (sim/robot uses it too, for xacro's load_yaml). Heightfield images are decoded with stb_image (Debian
 # libstb-dev, header-only, on the default include path).
 add_library(wmr_scenario
   builtin_controllers.cc
   builtin_trajectories.cc
   controller_plugin_library.cc
+  python_law_bridge.cc
   height_map_file.cc
   scenario.cc
   scenario_loader.cc

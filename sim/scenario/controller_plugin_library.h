@@ -7,6 +7,7 @@
 
 #include "controller/parameter_values.h"
 #include "controller/tracking_controller.h"
+#include "sim/scenario/external_law_factory.h"
 
 namespace wmr {
 
@@ -27,14 +28,15 @@ class PluginLoadError : public std::runtime_error {
 /// Loading the same file twice shares the loader's reference-counted handle. make()
 /// keeps no state of its own; whether laws may be built concurrently is up to the
 /// plugin's constructor.
-class ControllerPluginLibrary : public std::enable_shared_from_this<ControllerPluginLibrary> {
+class ControllerPluginLibrary final : public ExternalLawFactory,
+                                      public std::enable_shared_from_this<ControllerPluginLibrary> {
  public:
   /// Loads `file` (a path; never looked up in the library search path). Throws
   /// PluginLoadError when it does not load, has no `wmrsim_controller_plugin` symbol or
   /// its ABI version is not WMRSIM_CONTROLLER_PLUGIN_ABI_VERSION.
   static std::shared_ptr<const ControllerPluginLibrary> open(const std::filesystem::path& file);
 
-  ~ControllerPluginLibrary();
+  ~ControllerPluginLibrary() override;
   ControllerPluginLibrary(const ControllerPluginLibrary&) = delete;
   ControllerPluginLibrary& operator=(const ControllerPluginLibrary&) = delete;
 
@@ -42,7 +44,7 @@ class ControllerPluginLibrary : public std::enable_shared_from_this<ControllerPl
   /// library loaded. Throws what the constructor throws (anything that is not a
   /// std::exception becomes a std::runtime_error). The law's update() throws what the
   /// plugin's throws, with the same conversion.
-  std::unique_ptr<TrackingController> make(const ParameterValues& parameters) const;
+  std::unique_ptr<TrackingController> make(const ParameterValues& parameters) const override;
 
   const std::filesystem::path& file() const { return file_; }
   /// The C++ class the plugin registered.

@@ -26,7 +26,7 @@
 #include "sim/run/expectations.h"
 #include "sim/run/metrics_config.h"
 #include "sim/run/run_config.h"
-#include "sim/scenario/controller_plugin_library.h"
+#include "sim/scenario/external_law_factory.h"
 #include "sim/scenario/scenario_override.h"
 #include "sim/world/physics_config.h"
 
@@ -50,22 +50,28 @@ struct TrajectoryConfig {
 /// `controller.type` of a law from a plugin library (controller/plugin/wmrsim/
 /// controller_plugin.h) rather than the registry.
 inline constexpr const char* kPluginControllerType = "plugin";
+/// `controller.type` of a law written as a Python class (sim/scenario/python_law_bridge.h).
+inline constexpr const char* kPythonControllerType = "python";
 
-/// A law from a plugin library: `controller: {type: plugin, library: ..., parameters: ...}`.
+/// A law the scenario brings: a plugin library's (`controller: {type: plugin, library:
+/// ..., parameters: ...}`) or a Python class's (`{type: python, module: ..., class: ...,
+/// parameters: ...}`).
 struct PluginControllerConfig {
-  std::filesystem::path library;  // resolved against the scenario's folder
-  ParameterValues parameters;     // controller.parameters, finite numbers in the order written
-  std::shared_ptr<const ControllerPluginLibrary> loaded;  // opened at load, never null
+  std::filesystem::path file;  // the library or the .py module, resolved against the
+                               // scenario's folder
+  std::string class_name;      // type python: the class in the module; empty for a plugin
+  ParameterValues parameters;  // controller.parameters, finite numbers in the order written
+  std::shared_ptr<const ExternalLawFactory> loaded;  // opened at load, never null
   std::string law_name;  // name() of the instance built at load to validate the parameters
 };
 
 /// A tracking law, registered (sim/scenario/controller_registry.h) or from a plugin, and
 /// how it is run.
 struct ControllerConfig {
-  std::string type{"improved_smc"};  // a name in controller_registry(), or "plugin"
+  std::string type{"improved_smc"};  // a name in controller_registry(), "plugin" or "python"
   double period{0.1};     // control period h [s], a positive multiple of physics.dt (paper: 0.1)
   ParameterValues gains;  // the entry's declared gains, defaults filled in; empty for a plugin
-  std::optional<PluginControllerConfig> plugin;  // set exactly when type is "plugin"
+  std::optional<PluginControllerConfig> plugin;  // set exactly when type is "plugin" or "python"
   CommandLimits limits;                          // paper section 3: 1.5 m/s, 1.5 rad/s
   CommandRateLimits rate_limits;                 // acceleration and jerk; none by default
   std::optional<double> wheel_speed_limit;  // [rad/s]; unset: none (the paper limits only v, w)
@@ -123,12 +129,12 @@ RunConfig run_config(const Scenario& scenario);
 /// The scenario's reference and law, built from their registries.
 /// REQUIRES: a validated scenario (its types are registered, its parameters declared).
 std::unique_ptr<ReferenceTrajectory> make_reference_trajectory(const TrajectoryConfig& config);
-/// A plugin's law throws what its constructor throws (validated at load, so only what
+/// A plugin's or Python law throws what its constructor throws (validated at load, so only what
 /// varies between constructions).
 std::unique_ptr<TrackingController> make_controller(const ControllerConfig& config);
 
 /// The name outputs (summary.json, reports, comparisons) give the law: the registered
-/// type, or the plugin law's own name().
+/// type, or the plugin's or Python law's own name().
 std::string controller_name(const ControllerConfig& config);
 
 /// Names used in outputs.

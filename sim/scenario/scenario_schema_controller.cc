@@ -1,5 +1,6 @@
-// The controller's sections: the tracking law (a registered one, or a plugin library's,
-// which is opened here), its limits, and the communication link to the drivers.
+// The controller's sections: the tracking law (a registered one, a plugin library's or a
+// Python class's, which are loaded here), its limits, and the communication link to the
+// drivers.
 
 #include <cmath>
 #include <exception>
@@ -8,7 +9,9 @@
 
 #include "sim/io/input_error.h"
 #include "sim/io/number_text.h"
+#include "sim/scenario/controller_plugin_library.h"
 #include "sim/scenario/controller_registry.h"
+#include "sim/scenario/python_law_bridge.h"
 #include "sim/scenario/scenario_schema.h"
 #include "sim/scenario/scenario_schema_keys.h"
 
@@ -34,25 +37,60 @@ bool is_plain_name(std::string_view name) {
          name.find_first_of("/\\") == std::string_view::npos;
 }
 
+/// Throws the bad input of a law whose constructor refused `parameters` (`who` refused
+/// them, saying `why`), placed at controller.parameters, or at the controller map when
+/// the scenario gives none.
+[[noreturn]] void throw_rejected_parameters(const YamlMap& map,
+                                            const std::optional<YAML::Node>& parameters_node,
+                                            const std::string& who, const std::string& why) {
+  const YAML::Node& at = parameters_node ? *parameters_node : map.node();
+  InputLocation where{map.file(),
+                      0,
+                      0,
+                      map.path_of("parameters"),
+                      "rejected by " + who + ": " + why,
+                      parameters_node ? flow_text(*parameters_node) : "none"};
+  if (!at.Mark().is_null()) {
+    where.line = at.Mark().line + 1;
+    where.column = at.Mark().column + 1;
+  }
+  throw InputError(where);
+}
+
+/// The file a plugin's `library` or a Python law's `module` names must exist as a file.
+void require_regular_file(const YamlMap& map, const YAML::Node& node, const std::string& key,
+                          const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw_at(map.file(), node, map.path_of(key), "no such file: " + path.string());
+  }
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw_at(map.file(), node, map.path_of(key), "not a regular file: " + path.string());
+  }
+}
+
+/// The nodes of a plugin's or Python law's keys, for placing its problems.
+struct ExternalLawNodes {
+  YAML::Node type, file, class_name;  // file: `library` or `module`; class_name: Python's
+  std::optional<YAML::Node> parameters;
+};
+
 /// `library` and `parameters` of a plugin law: the library is opened and one law built
 /// from the parameters, so that a plugin that cannot run them is bad input here.
 /// `map` is the controller map; finish() has already rejected unknown keys.
-void load_plugin(const YamlMap& map, const YAML::Node& library_node,
-                 const std::optional<YAML::Node>& parameters_node, PluginControllerConfig& plugin) {
+void load_plugin(const YamlMap& map, const ExternalLawNodes& nodes,
+                 PluginControllerConfig& plugin) {
   const std::filesystem::path& file = map.file();
+  const YAML::Node& library_node = nodes.file;
   const std::string library_path = map.path_of("library");
-  std::error_code ec;
-  if (!std::filesystem::exists(plugin.library, ec)) {
-    throw_at(file, library_node, library_path, "no such file: " + plugin.library.string());
-  }
-  if (!std::filesystem::is_regular_file(plugin.library, ec)) {
-    throw_at(file, library_node, library_path, "not a regular file: " + plugin.library.string());
-  }
+  require_regular_file(map, library_node, "library", plugin.file);
+  std::shared_ptr<const ControllerPluginLibrary> library;
   try {
-    plugin.loaded = ControllerPluginLibrary::open(plugin.library);
+    library = ControllerPluginLibrary::open(plugin.file);
   } catch (const PluginLoadError& e) {
     throw_at(file, library_node, library_path, e.what());
   }
+  plugin.loaded = library;
   std::optional<std::string> rejected;
   try {
     plugin.law_name = std::string(plugin.loaded->make(plugin.parameters)->name());
@@ -61,24 +99,56 @@ void load_plugin(const YamlMap& map, const YAML::Node& library_node,
     rejected = e.what();
   }
   if (rejected) {
-    const YAML::Node& at = parameters_node ? *parameters_node : map.node();
-    InputLocation where{file,
-                        0,
-                        0,
-                        map.path_of("parameters"),
-                        "rejected by " + plugin.library.filename().string() + ": " + *rejected,
-                        parameters_node ? flow_text(*parameters_node) : "none"};
-    if (!at.Mark().is_null()) {
-      where.line = at.Mark().line + 1;
-      where.column = at.Mark().column + 1;
-    }
-    throw InputError(where);
+    throw_rejected_parameters(map, nodes.parameters, plugin.file.filename().string(), *rejected);
   }
   if (!is_plain_name(plugin.law_name)) {
     throw_at(file, library_node, library_path,
              "its law's name() must be a non-empty name without '/' (it returned \"" +
                  plugin.law_name + "\")");
   }
+}
+
+/// `module`, `class` and `parameters` of a Python law: the bridge imports the module and
+/// builds one object from the parameters, so that a law that cannot run is bad input
+/// here, at the key its problem belongs to.
+void load_python(const YamlMap& map, const ExternalLawNodes& nodes, PluginControllerConfig& law) {
+  const std::filesystem::path& file = map.file();
+  require_regular_file(map, nodes.file, "module", law.file);
+  const PythonLawBridge* bridge = nullptr;
+  try {
+    bridge = &python_law_bridge();
+  } catch (const PythonBridgeUnavailable& e) {
+    throw_at(file, nodes.type, map.path_of("type"), e.what());
+  }
+  PythonLawLoad load = bridge->load(law.file, law.class_name, law.parameters);
+  if (load.problem) {
+    const std::string& message = load.problem->message;
+    switch (load.problem->key) {
+      case PythonLawKey::kType:
+        throw_at(file, nodes.type, map.path_of("type"), message);
+      case PythonLawKey::kModule:
+        throw_at(file, nodes.file, map.path_of("module"), message);
+      case PythonLawKey::kClass:
+        throw_at(file, nodes.class_name, map.path_of("class"), message);
+      case PythonLawKey::kParameters:
+        throw_rejected_parameters(map, nodes.parameters, law.class_name + "()", message);
+    }
+  }
+  law.loaded = std::move(load.factory);
+  law.law_name = std::move(load.law_name);
+}
+
+/// `controller.parameters` of a plugin or Python law: any names, each a finite number.
+void read_law_parameters(const YamlMap& map, const YAML::Node& node, ParameterValues& values) {
+  const std::filesystem::path& file = map.file();
+  YamlMap parameters(node, map.path_of("parameters"), file);
+  for (const auto& entry : node) {
+    const std::string name = entry.first.Scalar();
+    const std::string key_path = parameters.path_of(name);
+    if (name.empty()) throw_at(file, entry.first, key_path, "expected a parameter name");
+    values.set(name, as_finite_number(file, *parameters.optional(name), key_path));
+  }
+  parameters.finish();
 }
 
 }  // namespace
@@ -92,7 +162,9 @@ void read_controller(const YAML::Node& node, const std::string& path,
   const ControllerRegistry& registry = controller_registry();
   std::vector<std::string> types = registry.names();
   types.push_back(kPluginControllerType);
-  const std::size_t type = as_choice(file, map.required("type"), map.path_of("type"), types);
+  types.push_back(kPythonControllerType);
+  const YAML::Node type_node = map.required("type");
+  const std::size_t type = as_choice(file, type_node, map.path_of("type"), types);
   c.type = types[type];
   const YAML::Node period_node = map.required("period");
   c.period = as_finite_number(file, period_node, map.path_of("period"));
@@ -105,20 +177,20 @@ void read_controller(const YAML::Node& node, const std::string& path,
   }
   c.gains = ParameterValues{};
   c.plugin.reset();
-  std::optional<YAML::Node> library_node, parameters_node;
-  if (c.type == kPluginControllerType) {
-    PluginControllerConfig& plugin = c.plugin.emplace();
-    library_node = map.required("library");
-    plugin.library = file.parent_path() / as_string(file, *library_node, map.path_of("library"));
-    if ((parameters_node = map.optional("parameters"))) {
-      YamlMap parameters(*parameters_node, map.path_of("parameters"), file);
-      for (const auto& entry : *parameters_node) {
-        const std::string name = entry.first.Scalar();
-        const std::string key_path = parameters.path_of(name);
-        if (name.empty()) throw_at(file, entry.first, key_path, "expected a parameter name");
-        plugin.parameters.set(name, as_finite_number(file, *parameters.optional(name), key_path));
-      }
-      parameters.finish();
+  const bool is_plugin = c.type == kPluginControllerType;
+  const bool is_python = c.type == kPythonControllerType;
+  ExternalLawNodes law_nodes{type_node, {}, {}, {}};
+  if (is_plugin || is_python) {
+    PluginControllerConfig& law = c.plugin.emplace();
+    const char* file_key = is_plugin ? "library" : "module";
+    law_nodes.file = map.required(file_key);
+    law.file = file.parent_path() / as_string(file, law_nodes.file, map.path_of(file_key));
+    if (is_python) {
+      law_nodes.class_name = map.required("class");
+      law.class_name = as_string(file, law_nodes.class_name, map.path_of("class"));
+    }
+    if ((law_nodes.parameters = map.optional("parameters"))) {
+      read_law_parameters(map, *law_nodes.parameters, law.parameters);
     }
   } else {
     // Every gain left out (or the whole map) takes the law's default: a first scenario
@@ -133,7 +205,8 @@ void read_controller(const YAML::Node& node, const std::string& path,
   }
   if (auto limits = map.optional("limits")) controller_limits_schema().read(*limits, file, c);
   map.finish();
-  if (c.plugin) load_plugin(map, *library_node, parameters_node, *c.plugin);
+  if (is_plugin) load_plugin(map, law_nodes, *c.plugin);
+  if (is_python) load_python(map, law_nodes, *c.plugin);
 }
 
 /// `communication`: its delay a whole number of physics steps, and some commands arriving.
@@ -199,12 +272,13 @@ const StructSchema<CommunicationConfig>& communication_schema() {
 SectionDoc controller_section_doc() {
   std::vector<std::string> types = controller_registry().names();
   types.push_back(kPluginControllerType);
+  types.push_back(kPythonControllerType);
   return {"controller",
           "",
-          "the tracking law: `type` picks a registered law, whose gains follow, or a plugin "
-          "library's law (tools/examples/README.md)",
+          "the tracking law: `type` picks a registered law, whose gains follow, a plugin "
+          "library's law (tools/examples/README.md) or a Python class (tools/python/README.md)",
           {KeyDoc{"type", "choice", "", "required", "one of " + joined(types),
-                  "a registered law, or plugin"},
+                  "a registered law, plugin or python"},
            KeyDoc{"period", "number", "s", "required", "a positive multiple of physics.dt",
                   "control period h (paper: 0.1)"},
            section_key("gains", "controller.gains",
@@ -214,20 +288,28 @@ SectionDoc controller_section_doc() {
            KeyDoc{"library", "string", "", "required for plugin", "",
                   "type plugin: the shared library built with WMRSIM_CONTROLLER_PLUGIN, "
                   "relative to the scenario file"},
+           KeyDoc{"module", "string", "", "required for python", "",
+                  "type python: the .py file defining the class, relative to the scenario "
+                  "file"},
+           KeyDoc{"class", "string", "", "required for python", "",
+                  "type python: the class in `module`, whose objects have update(reference, "
+                  "pose) -> (v, w)"},
            section_key("parameters", "controller.parameters",
-                       "type plugin: the numbers its constructor reads", "map", "none"),
+                       "type plugin or python: the numbers its constructor reads", "map", "none"),
            section_key("limits", "controller.limits", "command limits")}};
 }
 
 SectionDoc controller_parameters_section_doc() {
   SectionDoc doc{"controller.parameters",
-                 kPluginControllerType,
+                 std::string(kPluginControllerType) + " or " + kPythonControllerType,
                  "any names, each a finite number, handed to the plugin's constructor as "
-                 "wmr::PluginParameters in the order written; a missing or unsuitable one is "
-                 "the plugin's to refuse (by throwing), which fails the load",
+                 "wmr::PluginParameters, or to the Python class as keyword arguments (floats), "
+                 "in the order written; a missing or unsuitable one is the law's to refuse (by "
+                 "throwing or raising), which fails the load",
                  {KeyDoc{"NAME", "number", "", "none", "finite",
                          "what the plugin reads with p.number(\"NAME\") or "
-                         "p.number(\"NAME\", default); sweepable as controller.parameters.NAME"}}};
+                         "p.number(\"NAME\", default), or the class's keyword argument NAME; "
+                         "sweepable as controller.parameters.NAME"}}};
   doc.any_key = true;
   return doc;
 }

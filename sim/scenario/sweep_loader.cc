@@ -444,17 +444,18 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& file,
         }
       }
     }
-    // So is a heightfield's grid (read from an image) and a plugin law's library: a
-    // rebuilt plugin computes other numbers. Each distinct one is hashed once.
+    // So is a heightfield's grid (read from an image) and a plugin law's library or a
+    // Python law's module: a rebuilt plugin or an edited module computes other numbers.
+    // Each distinct one is hashed once.
     const std::shared_ptr<const HeightGrid>& heights = scenario.physics.terrain.grid;
     if (heights && grids_seen.insert(heights.get()).second) {
       for (const double h : heights->height)
         fingerprint = fnv1a_field(fingerprint, shortest_text(h));
     }
     if (const auto& plugin = scenario.controller.plugin;
-        plugin && plugins_seen.insert(plugin->library).second) {
-      fingerprint = fnv1a_field(fingerprint, plugin->library.string());
-      fingerprint = fnv1a_field(fingerprint, read_text_file(plugin->library));
+        plugin && plugins_seen.insert(plugin->file).second) {
+      fingerprint = fnv1a_field(fingerprint, plugin->file.string());
+      fingerprint = fnv1a_field(fingerprint, read_text_file(plugin->file));
     }
     // The robot is part of every run too: its URDF and every file it reads, so that a
     // resume after the robot changed is refused rather than mixing rows of two robots.

@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 
 struct CompareOptions {
   fs::path scenario;
-  std::string controllers;  // comma-separated; empty: the scenario's plugin, then the registry
+  std::string controllers;  // comma-separated; empty: the scenario's own law, then the registry
   std::string out;          // empty: out/<scenario name>_compare
   std::optional<PlantMode> mode;  // unset: the scenario's
   bool no_plots{false};
@@ -49,11 +49,11 @@ std::string registered_controllers() {
   return names;
 }
 
-/// What --controllers may name for `scenario`: its own plugin law first, when it has
-/// one, then every registered law.
+/// What --controllers may name for `scenario`: its own plugin or Python law first (as
+/// `plugin` or `python`), when it has one, then every registered law.
 std::vector<std::string> known_controllers(const Scenario& scenario) {
   std::vector<std::string> names;
-  if (scenario.controller.plugin) names.push_back(kPluginControllerType);
+  if (scenario.controller.plugin) names.push_back(scenario.controller.type);
   for (const std::string& name : controller_registry().names()) names.push_back(name);
   return names;
 }
@@ -93,8 +93,8 @@ std::string comparison_intro(const Scenario& scenario,
          to_string(scenario.mode) + " mode, " + to_string(scenario.feedback) +
          " feedback, control period " + period + " s. Gains: the scenario's for " +
          controller_name(scenario.controller) +
-         (scenario.controller.plugin ? std::string(" (plugin ") + code +
-                                           scenario.controller.plugin->library.string() + code + ")"
+         (scenario.controller.plugin ? " (" + scenario.controller.type + " " + code +
+                                           scenario.controller.plugin->file.string() + code + ")"
                                      : std::string()) +
          ", each law's registered defaults for the others (" + code + "default_gains" + code +
          " in " + code + "sim/scenario/builtin_controllers.cc" + code + ")" +
@@ -126,16 +126,16 @@ int compare(const CompareOptions& options) {
     const std::vector<std::string> types = parse_controllers(options.controllers, base);
     const std::vector<std::pair<std::string, std::string>> gains =
         parse_gain_settings(options.gains);
-    // Rows and folders are named by the law: a plugin by its own name().
+    // Rows and folders are named by the law: a plugin or Python law by its own name().
     std::vector<std::string> names;
     for (const std::string& type : types) {
       Scenario scenario = base;
       scenario.controller = comparison_controller(base, type, gains);
       const std::string name = controller_name(scenario.controller);
       if (std::find(names.begin(), names.end(), name) != names.end()) {
-        throw InputError("--controllers: the scenario's plugin law is named " + name +
-                         " like a registered law; list only one of them (got \"" +
-                         options.controllers + "\")");
+        throw InputError(
+            "--controllers: the scenario's " + base.controller.type + " law is named " + name +
+            " like a registered law; list only one of them (got \"" + options.controllers + "\")");
       }
       names.push_back(name);
     }
@@ -241,8 +241,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", options->scenario, "Scenario YAML file")->required();
   cmd->add_option("--controllers", options->controllers,
                   "Comma-separated laws: registered ones (" + registered_controllers() +
-                      "), and plugin for the scenario's own plugin law (default: the "
-                      "scenario's plugin, if any, then every registered law)");
+                      "), and plugin or python for the scenario's own plugin or Python law "
+                      "(default: the scenario's own law, if any, then every registered law)");
   cmd->add_option("--out", options->out, "Output folder (default: out/<scenario name>_compare)");
   add_mode_option(*cmd, options->mode, "Override the scenario's mode");
   add_set_option(*cmd, options->settings);

@@ -14,14 +14,14 @@ namespace wmr {
 /// scenario's own controller, which `wmrsim check` judges. Exit code 0 when the
 /// comparison is written, 2 bad input, 3 when some controller diverged (its row
 /// says so; the rest is still written), 4 when the plots fail. The laws are the
-/// registered ones and, for a scenario whose controller is a plugin, that plugin law
-/// (`plugin` in --controllers, listed first by default), which runs with the scenario's
-/// parameters and is named by its name().
+/// registered ones and, for a scenario whose controller is a plugin or a Python class,
+/// that law (`plugin` or `python` in --controllers, listed first by default), which runs
+/// with the scenario's parameters and is named by its name().
 void add_compare_command(CLI::App& app, int& exit_code);
 
-/// The controller configuration the law `type` (registered, or `plugin`) runs with in a comparison
-/// on `scenario`: the scenario's period and limits; its gains when `type` is the scenario's own
-/// controller, else the law's registered defaults (default_gains in
+/// The controller configuration the law `type` (registered, `plugin` or `python`) runs with in a
+/// comparison on `scenario`: the scenario's period and limits; its gains when `type` is the
+/// scenario's own controller, else the law's registered defaults (default_gains in
 /// sim/scenario/builtin_controllers.cc, which says why each is chosen); then `gains`
 /// (--gains LAW.GAIN=VALUE, each "LAW.GAIN" -> value text) for that law put over them.
 /// Throws InputError for a --gains value the law's schema refuses.

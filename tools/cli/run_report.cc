@@ -50,9 +50,9 @@ std::string run_report_markdown(const Scenario& scenario, const RunOutcome& outc
   md += "| robot | " + scenario.robot.name + " |\n";
   md += std::string("| mode | ") + to_string(scenario.mode) + " |\n";
   md += "| controller | " + controller_name(scenario.controller) +
-        (scenario.controller.plugin
-             ? " (plugin `" + scenario.controller.plugin->library.string() + "`)"
-             : std::string()) +
+        (scenario.controller.plugin ? " (" + scenario.controller.type + " `" +
+                                          scenario.controller.plugin->file.string() + "`)"
+                                    : std::string()) +
         " |\n";
   md += std::string("| feedback | ") + to_string(scenario.feedback) + " |\n";
   md += std::string("| status | **") + to_string(result.status) + "**" +

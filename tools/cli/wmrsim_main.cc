@@ -6,6 +6,7 @@
 #include "tools/cli/check_command.h"
 #include "tools/cli/compare_command.h"
 #include "tools/cli/merge_command.h"
+#include "tools/cli/python_bridge_module.h"
 #include "tools/cli/reference_command.h"
 #include "tools/cli/run_command.h"
 #include "tools/cli/sweep_command.h"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"wmrsim: trajectory-tracking testbed for differential-drive robots"};
   app.require_subcommand(1);
   int exit_code = wmr::kExitBadInput;
+  wmr::set_python_law_bridge_source(&wmr::python_bridge_module);  // for `type: python`
   wmr::add_run_command(app, exit_code);
   wmr::add_check_command(app, exit_code);
   wmr::add_compare_command(app, exit_code);

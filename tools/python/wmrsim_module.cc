@@ -1,6 +1,7 @@
-// The wmrsim Python module (pybind11): load scenarios, run them with their own law or a
-// Python one, read metrics and log columns as numpy arrays, or drive the loop step by
-// step. The package wrapper is tools/python/wmrsim/__init__.py.
+// The wmrsim Python module (pybind11): load scenarios, run them with their own law (a
+// `type: python` one too) or a Python object, read metrics and log columns as numpy
+// arrays, or drive the loop step by step. The package wrapper is
+// tools/python/wmrsim/__init__.py.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -18,42 +19,14 @@
 #include "sim/io/input_error.h"
 #include "sim/outputs/log_recorder.h"
 #include "sim/run/metrics_observer.h"
+#include "sim/scenario/python_law_bridge.h"
 #include "sim/scenario/scenario_loader.h"
+#include "tools/python/python_law.h"
 
 namespace py = pybind11;
 
 namespace wmr {
 namespace {
-
-/// A law written in Python: obj.update(reference, pose) -> (v, w), and obj.reset()
-/// when it has one.
-class PythonController final : public TrackingController {
- public:
-  explicit PythonController(py::object law)
-      : law_(std::move(law)),
-        name_("python " + py::str(py::type::of(law_).attr("__name__")).cast<std::string>()) {}
-
-  ControllerOutput update(const ReferenceSample& reference, const Pose2& pose) override {
-    const py::object answer = law_.attr("update")(reference, pose);
-    ControllerOutput out;
-    try {
-      const auto [v, w] = answer.cast<std::pair<double, double>>();
-      out.command = {v, w};
-    } catch (const py::cast_error&) {
-      throw std::runtime_error("update() must return (v, w) as two numbers, got " +
-                               py::repr(answer).cast<std::string>());
-    }
-    return out;
-  }
-  void reset() override {
-    if (py::hasattr(law_, "reset")) law_.attr("reset")();
-  }
-  std::string_view name() const override { return name_; }
-
- private:
-  py::object law_;
-  std::string name_;
-};
 
 /// What a run gives back to Python.
 struct PythonResult {
@@ -115,7 +88,11 @@ PythonResult run_scenario(const Scenario& scenario, const py::object& controller
   PythonSignalCheck signals;
   RunObserver* observers[] = {log.get(), &signals};
   std::unique_ptr<TrackingController> law;
-  if (!controller.is_none()) law = std::make_unique<PythonController>(controller);
+  if (!controller.is_none()) {
+    law = std::make_unique<PythonController>(
+        controller,
+        "python " + py::str(py::type::of(controller).attr("__name__")).cast<std::string>());
+  }
   PythonResult result;
   result.outcome = execute_run(scenario, out.value_or(std::filesystem::path()), observers,
                                signals.flag(), std::move(law));
@@ -221,26 +198,10 @@ PYBIND11_MODULE(_wmrsim, m) {
   });
   py::register_exception<ControllerError>(m, "ControllerError", PyExc_RuntimeError);
 
-  py::class_<Pose2>(m, "Pose", "A planar pose: x, y [m], theta [rad]")
-      .def(py::init<double, double, double>(), py::arg("x") = 0.0, py::arg("y") = 0.0,
-           py::arg("theta") = 0.0)
-      .def_readonly("x", &Pose2::x)
-      .def_readonly("y", &Pose2::y)
-      .def_readonly("theta", &Pose2::theta)
-      .def("__repr__", [](const Pose2& p) {
-        return "Pose(x=" + std::to_string(p.x) + ", y=" + std::to_string(p.y) +
-               ", theta=" + std::to_string(p.theta) + ")";
-      });
-
-  py::class_<ReferenceSample>(m, "Reference",
-                              "The reference at a control tick: pose, speed u_r [m/s], turn "
-                              "rate w_r [rad/s], acceleration u_r_dot [m/s^2]")
-      .def_property_readonly("x", [](const ReferenceSample& r) { return r.pose.x; })
-      .def_property_readonly("y", [](const ReferenceSample& r) { return r.pose.y; })
-      .def_property_readonly("theta", [](const ReferenceSample& r) { return r.pose.theta; })
-      .def_readonly("u_r", &ReferenceSample::u_r)
-      .def_readonly("w_r", &ReferenceSample::w_r)
-      .def_readonly("u_r_dot", &ReferenceSample::u_r_dot);
+  define_law_argument_types(m, /*module_local=*/false);
+  // A scenario naming a Python law (`type: python`) gets it from this interpreter.
+  set_python_law_bridge_source(
+      []() -> const PythonLawBridge& { return interpreter_python_law_bridge(); });
 
   py::class_<Scenario>(m, "Scenario", "A loaded, validated scenario")
       .def_property_readonly("name", [](const Scenario& s) { return s.name; })
