@@ -12,7 +12,7 @@
 namespace wmr {
 
 /// The `controller` key a Python law's load problem belongs to.
-enum class PythonLawKey { kType, kModule, kClass, kParameters };
+enum class PythonLawKey { kModule, kClass, kParameters };
 
 /// A Python class loaded as a scenario's law (`type: python`), or why it is not.
 struct PythonLawLoad {

@@ -35,7 +35,11 @@ std::string scenario_reference_markdown() {
     const std::string path = section.path.empty() ? "Top level" : code(section.path);
     md += "\n## " + path;
     if (!section.variant.empty()) {
-      md += " for type " + code(section.variant);
+      md += " for type ";
+      for (std::size_t begin = 0, end = 0; end != std::string::npos; begin = end + 1) {
+        end = section.variant.find('|', begin);
+        md += (begin == 0 ? "" : " or ") + code(section.variant.substr(begin, end - begin));
+      }
     }
     md += "\n\n" + sentence(section.doc) + "\n\n";
     if (section.keys.empty()) {

@@ -124,8 +124,6 @@ void load_python(const YamlMap& map, const ExternalLawNodes& nodes, PluginContro
   if (load.problem) {
     const std::string& message = load.problem->message;
     switch (load.problem->key) {
-      case PythonLawKey::kType:
-        throw_at(file, nodes.type, map.path_of("type"), message);
       case PythonLawKey::kModule:
         throw_at(file, nodes.file, map.path_of("module"), message);
       case PythonLawKey::kClass:
@@ -301,7 +299,7 @@ SectionDoc controller_section_doc() {
 
 SectionDoc controller_parameters_section_doc() {
   SectionDoc doc{"controller.parameters",
-                 std::string(kPluginControllerType) + " or " + kPythonControllerType,
+                 std::string(kPluginControllerType) + "|" + kPythonControllerType,
                  "any names, each a finite number, handed to the plugin's constructor as "
                  "wmr::PluginParameters, or to the Python class as keyword arguments (floats), "
                  "in the order written; a missing or unsuitable one is the law's to refuse (by "

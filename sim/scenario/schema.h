@@ -37,7 +37,8 @@ struct KeyDoc {
 /// One section (a YAML map) and its keys in the order the loader reads them.
 struct SectionDoc {
   std::string path{};  // "" for the document root, "physics.friction_patches[]" for a list's maps
-  std::string variant{};  // the controller or trajectory type it belongs to; "" for all
+  std::string variant{};  // the controller or trajectory type it belongs to ("a|b": to
+                          // either); "" for all
   std::string doc{};
   std::vector<KeyDoc> keys{};
   // Keys are free names (a plugin's parameters): every one is like keys[0], whose name

@@ -158,6 +158,60 @@ def test_a_law_must_answer_two_numbers():
         wmrsim.run(wmrsim.load_scenario(CIRCLE), controller=Wrong())
 
 
+PYTHON_KANAYAMA = SOURCE / "scenarios" / "python_kanayama.yaml"
+LAWS = SOURCE / "tests" / "data" / "python_laws" / "laws.py"
+
+
+def test_a_scenario_naming_a_python_law_runs_it_in_this_interpreter():
+    # python_kanayama.yaml is compare_controllers.yaml with its law in Python: the same
+    # equations as the built-in kanayama, so the same run to the last bit.
+    sc = wmrsim.load_scenario(PYTHON_KANAYAMA)
+    assert sc.controller == "python"
+    python = wmrsim.run(sc)
+    built_in = wmrsim.run(wmrsim.load_scenario(COMPARE, overrides=KANAYAMA))
+    assert python.status == "ok"
+    assert python.metrics == built_in.metrics
+    for column in ("x", "y", "theta", "v_cmd", "w_cmd"):
+        assert np.array_equal(python.log[column], built_in.log[column]), column
+    # A parameter reaches the class: a weaker kx tracks differently.
+    weaker = wmrsim.run(wmrsim.load_scenario(PYTHON_KANAYAMA,
+                                             overrides={"controller.parameters.kx": 0.5}))
+    assert weaker.metrics["rms_position_error_m"] != python.metrics["rms_position_error_m"]
+
+
+def test_the_readme_block_is_the_shipped_scenarios():
+    readme = (SOURCE / "tools" / "python" / "README.md").read_text()
+    block = readme.split("## A Python law named by a scenario")[1].split("```yaml\n")[1]
+    assert block.split("```")[0] in PYTHON_KANAYAMA.read_text()
+
+
+def python_law_scenario(tmp_path, class_name, parameters=""):
+    text = CIRCLE.read_text().replace("../robots/", str(SOURCE / "robots") + "/")
+    law = f"  type: python\n  period: 0.1\n  module: {LAWS}\n  class: {class_name}\n{parameters}"
+    start = text.index("controller:\n") + len("controller:\n")
+    end = text.index("expect:")
+    (tmp_path / "law.yaml").write_text(text[:start] + law + text[end:])
+    return tmp_path / "law.yaml"
+
+
+def test_a_scenario_law_that_raises_is_a_controller_error(tmp_path):
+    sc = wmrsim.load_scenario(python_law_scenario(tmp_path, "Raiser"))
+    with pytest.raises(wmrsim.ControllerError) as failure:
+        wmrsim.run(sc)
+    assert str(failure.value) == ("controller Raiser failed at step 200 (t = 0.200000 s): "
+                                  "ZeroDivisionError: float division by zero (laws.py:39)")
+
+
+def test_a_scenario_law_that_cannot_load_is_bad_input(tmp_path):
+    with pytest.raises(wmrsim.InputError, match=r"law\.yaml:\d+:\d+: controller\.class: no such "
+                                                r"class in laws\.py \(it defines Kanayama, "):
+        wmrsim.load_scenario(python_law_scenario(tmp_path, "Kanayma"))
+    with pytest.raises(wmrsim.InputError, match=r"controller\.parameters: rejected by Kanayama\(\): "
+                                                r"ValueError: gains must be >= 0 \(got kx=-1\.0\)"):
+        wmrsim.load_scenario(python_law_scenario(
+            tmp_path, "Kanayama", "  parameters: {kx: -1, ky: 1, ktheta: 2}\n"))
+
+
 def test_the_readme_example_is_the_shipped_one_and_runs():
     example = (SOURCE / "tools" / "python" / "examples" / "kanayama_law.py").read_text()
     assert example in (SOURCE / "tools" / "python" / "README.md").read_text()

@@ -19,10 +19,11 @@ inline std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
-/// What controller.type may be: every registered law, then "plugin".
+/// What controller.type may be: every registered law, then "plugin" and "python".
 inline std::string controller_types() {
   std::vector<std::string> names = controller_registry().names();
   names.push_back(kPluginControllerType);
+  names.push_back(kPythonControllerType);
   return joined(names);
 }
 

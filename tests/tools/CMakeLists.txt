@@ -19,6 +19,13 @@ wmr_add_test(controller_plugin_command_test controller_plugin_command_test.cc wm
   tinyxml2::tinyxml2)
 add_dependencies(controller_plugin_command_test wmrsim)
 wmr_use_test_plugins(controller_plugin_command_test)
+# Python laws named by scenarios, through the bridge the Python build makes.
+if(WMRSIM_PYTHON_MODULE)
+  wmr_add_test(python_law_command_test python_law_command_test.cc tinyxml2::tinyxml2)
+  target_include_directories(python_law_command_test PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(python_law_command_test wmrsim)
+  target_compile_definitions(bad_input_test PRIVATE WMRSIM_PYTHON_BRIDGE=1)
+endif()
 # Baseline comparison and HTML reports (tools/report/).
 wmr_add_test(metric_comparison_test metric_comparison_test.cc wmr::tools)
 wmr_add_test(html_text_test html_text_test.cc wmr::tools)

@@ -64,6 +64,10 @@ void expect_corpus_messages(const fs::path& corpus, const std::string& subcomman
   ASSERT_NE(mkdtemp(pattern.data()), nullptr);
   const fs::path scratch = pattern;
   for (const auto& [file, message] : expected_errors(corpus)) {
+#ifndef WMRSIM_PYTHON_BRIDGE
+    // A build without Python (sanitizers) has no bridge to load the python_* laws.
+    if (file.rfind("python_", 0) == 0) continue;
+#endif
     const fs::path out = scratch / ("out_" + file);
     const std::string command = "cd '" + corpus.string() + "' && '" + WMRSIM_BINARY + "' " +
                                 subcommand + " '" + file + "' --out '" + out.string() + "' > '" +

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -44,6 +46,25 @@ inline std::pair<std::uint32_t, std::uint32_t> png_size(const fs::path& path) {
     return v;
   };
   return {be32(16), be32(20)};
+}
+
+/// Every shared object the dynamic loader opened in a run traced by LD_DEBUG=files with
+/// LD_DEBUG_OUTPUT under `folder`: the files it names ld.*.
+inline std::set<std::string> loaded_objects(const fs::path& folder) {
+  static const std::regex kOpened(R"(file=(\S+) \[0\];\s+(needed by|dynamically loaded by))");
+  std::set<std::string> objects;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().filename().string().rfind("ld.", 0) != 0) continue;
+    std::ifstream log(entry.path());
+    std::string line;
+    std::smatch match;
+    while (std::getline(log, line)) {
+      if (std::regex_search(line, match, kOpened)) {
+        objects.insert(fs::path(match[1].str()).filename().string());
+      }
+    }
+  }
+  return objects;
 }
 
 class CliTest : public ::testing::Test {

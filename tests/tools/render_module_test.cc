@@ -17,24 +17,6 @@ namespace {
 
 const fs::path kReference = kSource / "tests/data/frames";
 
-/// Every shared object the dynamic loader opened in a run traced by LD_DEBUG=files.
-std::set<std::string> loaded_objects(const fs::path& folder) {
-  static const std::regex kOpened(R"(file=(\S+) \[0\];\s+(needed by|dynamically loaded by))");
-  std::set<std::string> objects;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.path().filename().string().rfind("ld.", 0) != 0) continue;
-    std::ifstream log(entry.path());
-    std::string line;
-    std::smatch match;
-    while (std::getline(log, line)) {
-      if (std::regex_search(line, match, kOpened)) {
-        objects.insert(fs::path(match[1].str()).filename().string());
-      }
-    }
-  }
-  return objects;
-}
-
 // The libraries only rendering needs (render/CMakeLists.txt) and the module itself.
 bool is_render_library(const std::string& name) {
   static const std::regex kRender(

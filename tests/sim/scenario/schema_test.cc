@@ -90,7 +90,8 @@ TEST(ScenarioKeyPath, APluginParameterIsANumber) {
   const auto typo = problem({"controller", "parameter", "kx"});
   ASSERT_TRUE(typo);
   EXPECT_EQ(typo->message,
-            "unknown key, expected one of gains, library, limits, parameters, period, type");
+            "unknown key, expected one of class, gains, library, limits, module, parameters, "
+            "period, type");
 }
 
 TEST(ScenarioSchema, PluginParametersAndRobotArgsAreTheSectionsOfFreeNames) {
@@ -100,7 +101,7 @@ TEST(ScenarioSchema, PluginParametersAndRobotArgsAreTheSectionsOfFreeNames) {
     open_sections.push_back(s.path);
     ASSERT_EQ(s.keys.size(), 1u);
     if (s.path == "controller.parameters") {
-      EXPECT_EQ(s.variant, "plugin");
+      EXPECT_EQ(s.variant, "plugin|python");
       EXPECT_EQ(s.keys.front().type, "number");
     } else {
       EXPECT_EQ(s.variant, "");
