@@ -21,14 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using wmr::testing::kSource;
+using wmr::testing::lines;
 using wmr::testing::slurp;
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string line; std::getline(s, line);) out.push_back(line);
-  return out;
-}
 
 /// The "metrics" object of a summary.json, as written.
 std::string metrics_text(const std::string& summary) {
