@@ -9,9 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace wmr::testing {
 
@@ -32,6 +35,14 @@ inline std::string slurp(const fs::path& path) {
   return s.str();
 }
 
+/// The lines of `text`, without their newlines.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
 /// Width and height of a PNG from its IHDR chunk; (0, 0) when it is not a PNG.
 inline std::pair<std::uint32_t, std::uint32_t> png_size(const fs::path& path) {
   const std::string bytes = slurp(path);
@@ -44,6 +55,25 @@ inline std::pair<std::uint32_t, std::uint32_t> png_size(const fs::path& path) {
     return v;
   };
   return {be32(16), be32(20)};
+}
+
+/// Every shared object the dynamic loader opened in a run traced by LD_DEBUG=files with
+/// LD_DEBUG_OUTPUT under `folder`: the files it names ld.*.
+inline std::set<std::string> loaded_objects(const fs::path& folder) {
+  static const std::regex kOpened(R"(file=(\S+) \[0\];\s+(needed by|dynamically loaded by))");
+  std::set<std::string> objects;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().filename().string().rfind("ld.", 0) != 0) continue;
+    std::ifstream log(entry.path());
+    std::string line;
+    std::smatch match;
+    while (std::getline(log, line)) {
+      if (std::regex_search(line, match, kOpened)) {
+        objects.insert(fs::path(match[1].str()).filename().string());
+      }
+    }
+  }
+  return objects;
 }
 
 class CliTest : public ::testing::Test {
