@@ -53,6 +53,23 @@ def test_a_run_gives_the_metrics_the_command_line_writes(tmp_path):
     assert res.steps == summary["steps"]
 
 
+def test_out_writes_the_folder_the_command_line_writes(tmp_path):
+    # wmrsim run without plots, frames or video writes log.csv, summary.json and report.md.
+    wmrsim.run(wmrsim.load_scenario(CIRCLE), out=tmp_path / "py")
+    subprocess.run([BINARY, "run", str(CIRCLE), "--out", str(tmp_path / "cli"), "--quiet"],
+                   check=True)
+    names = sorted(p.name for p in (tmp_path / "cli").iterdir())
+    assert sorted(p.name for p in (tmp_path / "py").iterdir()) == names
+    assert "report.md" in names
+    assert (tmp_path / "py" / "log.csv").read_bytes() == (tmp_path / "cli" / "log.csv").read_bytes()
+
+    def metric_lines(folder):  # wall time aside, the reports state the same figures
+        return [line for line in (folder / "report.md").read_text().splitlines()
+                if line.startswith("| `")]
+    assert metric_lines(tmp_path / "py") == metric_lines(tmp_path / "cli")
+    assert any("rms_position_error_m" in line for line in metric_lines(tmp_path / "py"))
+
+
 def test_the_log_columns_are_numpy_arrays_of_the_log_rows():
     res = wmrsim.run(wmrsim.load_scenario(CIRCLE))
     t = res.log["t"]

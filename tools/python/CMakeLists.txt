@@ -18,7 +18,7 @@ endif()
 
 set(WMRSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/wmrsim)
 pybind11_add_module(wmrsim_python MODULE wmrsim_module.cc python_law.cc)
-target_link_libraries(wmrsim_python PRIVATE wmr::execution)
+target_link_libraries(wmrsim_python PRIVATE wmr::execution wmr::tools)
 set_target_properties(wmrsim_python PROPERTIES
   OUTPUT_NAME _wmrsim
   LIBRARY_OUTPUT_DIRECTORY ${WMRSIM_PYTHON_DIR})

@@ -21,6 +21,7 @@
 #include "sim/run/metrics_observer.h"
 #include "sim/scenario/python_law_bridge.h"
 #include "sim/scenario/scenario_loader.h"
+#include "tools/cli/run_report.h"
 #include "tools/python/python_law.h"
 
 namespace py = pybind11;
@@ -97,6 +98,8 @@ PythonResult run_scenario(const Scenario& scenario, const py::object& controller
   result.outcome = execute_run(scenario, out.value_or(std::filesystem::path()), observers,
                                signals.flag(), std::move(law));
   if (signals.flag()->load()) throw py::error_already_set();  // KeyboardInterrupt, say
+  // The folder `wmrsim run` writes (without plots, frames or video): report.md last.
+  if (out) write_run_report(scenario, result.outcome, *out);
   result.log = log;
   return result;
 }
