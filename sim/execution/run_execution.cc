@@ -1,17 +1,15 @@
 #include "sim/execution/run_execution.h"
 
 #include <chrono>
-#include <cmath>
 #include <memory>
 #include <optional>
 
 #include "sim/execution/drive_joint_limits.h"
 #include "sim/execution/plant_factory.h"
+#include "sim/execution/run_verdict.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/output_folder.h"
 #include "sim/outputs/log_writer.h"
-#include "sim/run/metrics_observer.h"
-#include "sim/run/path_progress.h"
 
 namespace wmr {
 
@@ -61,52 +59,13 @@ RunOutcome execute_run(const Scenario& scenario, const std::filesystem::path& ou
   }
 
   const auto started = std::chrono::steady_clock::now();
+  RunVerdict verdict(scenario);
   std::optional<LogWriter> log;
-  MetricsObserver metrics(scenario.metrics.settling_tolerance);
-  PathProgressObserver progress(scenario.metrics.settling_tolerance,
-                                declares_large_position_error(scenario.expect));
-  UrdfLimitObserver urdf_limits(scenario);
-  std::vector<RunObserver*> observers{&metrics, &progress, &urdf_limits};
+  std::vector<RunObserver*> observers(verdict.observers().begin(), verdict.observers().end());
   if (writes) observers.push_back(&log.emplace(out / "log.csv", scenario.log.rate));
   observers.insert(observers.end(), extra_observers.begin(), extra_observers.end());
 
-  RunOutcome outcome;
-  outcome.result = simulation->run(observers, stop);
-  outcome.metrics = metrics.finish();
-  // A metric that overflowed (a huge dt or reference) cannot be trusted: never ok.
-  if (outcome.result.status == RunStatus::kOk) {
-    for (const auto& [name, value] : metric_values(outcome.metrics)) {
-      if (std::isfinite(value)) continue;
-      outcome.result.status = RunStatus::kDiverged;
-      outcome.result.reason = "metric " + std::string(name) + " is not finite (" +
-                              (std::isnan(value) ? "NaN" : "overflow") + ")";
-      break;
-    }
-  }
-  // A robot that never followed its path gives figures of no tracking at all: never ok.
-  if (outcome.result.status == RunStatus::kOk) {
-    if (std::optional<std::string> problem = progress.problem()) {
-      outcome.result.status = RunStatus::kLostPath;
-      outcome.result.reason = std::move(*problem);
-    }
-  }
-  if (outcome.result.status == RunStatus::kDiverged ||
-      outcome.result.status == RunStatus::kLostPath) {
-    if (const std::string hint = simulation->plant_failure_hint(); !hint.empty()) {
-      outcome.result.reason += "; " + hint;
-    }
-  }
-  outcome.checks = evaluate_expectations(scenario.expect, outcome.metrics);
-  if (outcome.result.status == RunStatus::kOk && !all_passed(outcome.checks)) {
-    outcome.result.status = RunStatus::kThresholdMissed;
-  }
-  // A failed run says whether the URDF's limits held the wheels back: a leftover velocity
-  // limit otherwise shows only as a robot that never reached its path.
-  if (outcome.result.status != RunStatus::kOk && outcome.result.status != RunStatus::kInterrupted) {
-    if (const std::optional<std::string> held = urdf_limits.report()) {
-      outcome.result.reason += (outcome.result.reason.empty() ? "" : "; ") + *held;
-    }
-  }
+  RunOutcome outcome = verdict.conclude(simulation->run(observers, stop), *simulation);
   outcome.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (writes) {

@@ -116,6 +116,27 @@ def test_every_problem_of_a_file_is_in_the_message(tmp_path):
     assert "colour: unknown key" in lines[1]
 
 
+def test_a_law_that_never_reaches_its_path_lost_it_however_the_loop_is_driven():
+    # Feed-forward alone keeps the 0.5 m start offset (error never under half of it while
+    # the reference travels 20 m, forty times that offset): lost_path, as `wmrsim run`
+    # says, whether wmrsim.run or Python's own loop steps it.
+    class FeedForward:
+        def update(self, r, q):
+            return r.u_r, r.w_r
+
+    sc = wmrsim.load_scenario(CIRCLE)
+    whole = wmrsim.run(sc, controller=FeedForward())
+    sim = wmrsim.Simulation(sc)
+    law = FeedForward()
+    while sim.advance():
+        sim.command(*law.update(sim.reference, sim.pose))
+    stepped = sim.result()
+    assert whole.status == stepped.status == "lost_path"
+    assert "never reached its path" in stepped.reason
+    assert stepped.metrics == whole.metrics
+    assert stepped.metrics["final_position_error_m"] == pytest.approx(0.5, abs=0.01)
+
+
 def test_a_python_law_reproduces_the_built_in_law():
     # The same equations in Python and C++: identical to rounding, so the metrics of the
     # 40 s figure eight agree to 1e-9 (measured: identical, also in physics mode).

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "sim/execution/run_execution.h"
+#include "sim/execution/run_verdict.h"
 #include "sim/io/input_error.h"
 #include "sim/outputs/log_recorder.h"
-#include "sim/run/metrics_observer.h"
 #include "sim/scenario/python_law_bridge.h"
 #include "sim/scenario/scenario_loader.h"
 #include "tools/cli/run_report.h"
@@ -108,12 +108,15 @@ PythonResult run_scenario(const Scenario& scenario, const py::object& controller
 /// tick, where the caller reads `reference` and `pose` and answers with command(v, w).
 class Stepper {
  public:
+  Stepper(const Stepper&) = delete;  // verdict_ refers to this object's scenario_
+  Stepper& operator=(const Stepper&) = delete;
   explicit Stepper(const Scenario& scenario)
       : scenario_(scenario),
         simulation_(make_simulation(scenario_)),
-        metrics_(scenario_.metrics.settling_tolerance),
+        verdict_(std::make_unique<RunVerdict>(scenario_)),
         log_(std::make_shared<LogRecorder>(scenario_.log.rate)) {
-    RunObserver* observers[] = {&metrics_, log_.get()};
+    std::vector<RunObserver*> observers(verdict_->observers().begin(), verdict_->observers().end());
+    observers.push_back(log_.get());
     simulation_->start(observers);
   }
 
@@ -161,12 +164,9 @@ class Stepper {
       while (simulation_->advance()) {
       }
       PythonResult r;
-      r.outcome.result = simulation_->finish();
-      r.outcome.metrics = metrics_.finish();
-      r.outcome.checks = evaluate_expectations(scenario_.expect, r.outcome.metrics);
-      if (r.outcome.result.status == RunStatus::kOk && !all_passed(r.outcome.checks)) {
-        r.outcome.result.status = RunStatus::kThresholdMissed;
-      }
+      // As execute_run judges a run: a Python-driven loop never ends ok where `wmrsim run`
+      // would not (an overflowed metric, a robot that lost its path).
+      r.outcome = verdict_->conclude(simulation_->finish(), *simulation_);
       r.log = log_;
       result_ = r;
     }
@@ -176,7 +176,7 @@ class Stepper {
  private:
   Scenario scenario_;
   std::unique_ptr<Simulation> simulation_;
-  MetricsObserver metrics_;
+  std::unique_ptr<RunVerdict> verdict_;  // refers to scenario_
   std::shared_ptr<LogRecorder> log_;
   std::optional<Simulation::Observation> observation_;
   std::optional<PythonResult> result_;
