@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "render/mesh_simplification.h"
 #include "render/render_error.h"
@@ -23,7 +26,39 @@ namespace {
 
 using testing::BoxFile;
 
-class RobotVisualsTest : public testing::ScratchFolderTest {};
+// Writes `mesh` as a binary STL in millimetres, as CAD tools export it.
+void write_binary_stl_mm(const std::filesystem::path& file, const TriangleMesh& mesh) {
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const auto count = static_cast<std::uint32_t>(mesh.corner_count() / 3);
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (std::size_t t = 0; t < count; ++t) {
+    float record[12];
+    for (int k = 0; k < 3; ++k) record[k] = mesh.normals[9 * t + static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < 9; ++k) record[3 + k] = 1000.0f * mesh.positions[9 * t + k];
+    out.write(reinterpret_cast<const char*>(record), sizeof record);
+    const std::uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+}
+
+class RobotVisualsTest : public testing::ScratchFolderTest {
+ protected:
+  /// The visuals of the box robot whose chassis is `mesh`, written to dir_/meshes/NAME in
+  /// millimetres, and the warnings building them gave.
+  std::pair<RobotVisuals, std::vector<std::string>> chassis_visuals(const std::string& name,
+                                                                    const TriangleMesh& mesh) {
+    write_binary_stl_mm(dir_ / "meshes" / name, mesh);
+    const RobotModel model = testing::load_test_robot(
+        dir_, testing::box_robot_urdf(
+                  1.0, "<mesh filename=\"meshes/" + name + "\" scale=\"0.001 0.001 0.001\"/>"));
+    const testing::WarningCapture capture;
+    RobotVisuals built(model);
+    return {std::move(built), capture.lines};
+  }
+};
 
 // The bounds of `part`'s triangles in its link's frame.
 Eigen::AlignedBox3d link_frame_bounds(const VisualPart& part) {
@@ -124,24 +159,6 @@ TEST_F(RobotVisualsTest, RestBoundsOfThePaperRobotSpanItsChassisAndWheels) {
   EXPECT_NEAR(box.max().z(), 0.085 + 0.2225, 1e-6);
 }
 
-// Writes `mesh` as a binary STL in millimetres, as CAD tools export it.
-void write_binary_stl_mm(const std::filesystem::path& file, const TriangleMesh& mesh) {
-  std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  const std::string header(80, ' ');
-  out.write(header.data(), 80);
-  const auto count = static_cast<std::uint32_t>(mesh.corner_count() / 3);
-  out.write(reinterpret_cast<const char*>(&count), 4);
-  for (std::size_t t = 0; t < count; ++t) {
-    float record[12];
-    for (int k = 0; k < 3; ++k) record[k] = mesh.normals[9 * t + static_cast<std::size_t>(k)];
-    for (std::size_t k = 0; k < 9; ++k) record[3 + k] = 1000.0f * mesh.positions[9 * t + k];
-    out.write(reinterpret_cast<const char*>(record), sizeof record);
-    const std::uint16_t attributes = 0;
-    out.write(reinterpret_cast<const char*>(&attributes), 2);
-  }
-}
-
 std::size_t drawn_triangles(const RobotVisuals& visuals) {
   std::size_t total = 0;
   for (const VisualPart& part : visuals.parts()) total += part.mesh.corner_count() / 3;
@@ -152,17 +169,7 @@ TEST_F(RobotVisualsTest, HeavyChassisMeshIsSimplifiedToTheTriangleBudget) {
   // A 0.1 m sphere of 90,000 triangles as the chassis; the two wheel cylinders (40
   // facets: 4 x 40 triangles) and their markers (4 triangles) draw 328 more.
   const double r = 0.1;
-  write_binary_stl_mm(dir_ / "meshes" / "heavy.stl", make_sphere_mesh(r, 300, 150));
-  const RobotModel model = testing::load_test_robot(
-      dir_, testing::box_robot_urdf(
-                1.0, "<mesh filename=\"meshes/heavy.stl\" scale=\"0.001 0.001 0.001\"/>"));
-  std::vector<std::string> warnings;
-  const RobotVisuals visuals = [&] {
-    const testing::WarningCapture capture;
-    RobotVisuals built(model);
-    warnings = capture.lines;
-    return built;
-  }();
+  const auto [visuals, warnings] = chassis_visuals("heavy.stl", make_sphere_mesh(r, 300, 150));
   EXPECT_TRUE(warnings.empty()) << (warnings.empty() ? "" : warnings.front());
   // Down to the budget, and not far below it: the chassis keeps what the wheels leave.
   const std::size_t chassis = visuals.parts()[0].mesh.corner_count() / 3;
@@ -189,17 +196,7 @@ TEST_F(RobotVisualsTest, MeshTheErrorBoundStopsAboveItsShareIsNamedInAWarning) {
     const double bump = 1 + 0.05 * std::sin(60 * std::atan2(d.y(), d.x())) * std::sin(30 * d.z());
     bumpy.add_corner(r * bump * d, d);
   }
-  write_binary_stl_mm(dir_ / "meshes" / "bumpy.stl", bumpy);
-  const RobotModel model = testing::load_test_robot(
-      dir_, testing::box_robot_urdf(
-                1.0, "<mesh filename=\"meshes/bumpy.stl\" scale=\"0.001 0.001 0.001\"/>"));
-  std::vector<std::string> warnings;
-  const RobotVisuals visuals = [&] {
-    const testing::WarningCapture capture;
-    RobotVisuals built(model);
-    warnings = capture.lines;
-    return built;
-  }();
+  const auto [visuals, warnings] = chassis_visuals("bumpy.stl", bumpy);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_TRUE(std::regex_match(
       warnings[0], std::regex(".*/robot\\.urdf: link 'base_link': mesh .*/meshes/bumpy\\.stl: "
