@@ -1,5 +1,7 @@
 # What talks to Bullet: the multibody built from a robot model (urdf_multibody_builder),
-# the ground world with its terrain, obstacles and friction patches (ground_world), the
+# the ground world with its terrain, obstacles and friction patches (ground_world; its
+# robot-against-ground collision detection without the generic pipeline,
+# robot_ground_collision), the
 # contact solver with isotropic Coulomb friction (coulomb_friction_solver, friction_disk;
 # the multibodies' mass matrices its contact rows use, multibody_mass_matrix),
 # the fixed casters' sprung mounts (caster_mount)
@@ -20,6 +22,7 @@ add_library(wmr_bullet
   multibody_mass_matrix.cc
   physics_plant.cc
   plant_state_readout.cc
+  robot_ground_collision.cc
   robot_placement.cc
   support_loads.cc
   urdf_multibody_builder.cc

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "sim/bullet/coulomb_friction_solver.h"
+#include "sim/bullet/robot_ground_collision.h"
 
 namespace wmr {
 namespace {
@@ -49,15 +50,37 @@ GroundBody terrain_body(std::unique_ptr<btCollisionShape> shape, const btTransfo
   return g;
 }
 
-/// The multibody world with one hook: ground contact friction set per point just
-/// before the constraint solver reads it (solveConstraints runs after collision
-/// detection in every internal step).
+/// The multibody world with three hooks:
+/// - ground contact friction set per point just before the constraint solver reads it
+///   (solveConstraints runs after collision detection in every internal step);
+/// - collision detection of the robot against the ground without the generic pipeline
+///   (RobotGroundCollision), whenever the world is one robot on a static ground;
+/// - then no prediction of the multibody's motion before collision detection: Bullet
+///   predicts only the colliders' interpolation poses, which only continuous collision
+///   detection reads (off here) and nothing of this project reads.
 class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
  public:
   PatchFrictionWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
                      btMultiBodyConstraintSolver* solver, btCollisionConfiguration* config,
                      const PhysicsConfig* physics)
       : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config), physics_(physics) {}
+
+  void performDiscreteCollisionDetection() override {
+    if (direct()) {
+      robot_ground_.detect(*this);
+    } else {
+      robot_ground_.clear();
+      btMultiBodyDynamicsWorld::performDiscreteCollisionDetection();
+    }
+  }
+
+  void predictUnconstraintMotion(btScalar time_step) override {
+    if (direct()) {
+      btDiscreteDynamicsWorld::predictUnconstraintMotion(time_step);  // rigid bodies: none move
+    } else {
+      btMultiBodyDynamicsWorld::predictUnconstraintMotion(time_step);
+    }
+  }
 
   void set_ground(const std::vector<GroundBody>* ground) { ground_ = ground; }
   void set_world_from_sim(const btTransform& world_from_sim) { world_from_sim_ = world_from_sim; }
@@ -92,6 +115,11 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
   }
 
  private:
+  bool direct() const {
+    return physics_->collision == CollisionDetection::kDirect &&
+           RobotGroundCollision::covers(*this);
+  }
+
   const GroundBody* ground_body(const btCollisionObject* object) const {
     for (const GroundBody& ground : *ground_) {
       if (ground.body.get() == object) return &ground;
@@ -100,6 +128,7 @@ class PatchFrictionWorld final : public btMultiBodyDynamicsWorld {
   }
 
   const PhysicsConfig* physics_;
+  RobotGroundCollision robot_ground_;  // frees its manifolds while the dispatcher exists
   const std::vector<GroundBody>* ground_{nullptr};
   btTransform world_from_sim_{btTransform::getIdentity()};
 };

@@ -32,6 +32,10 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y);
 /// |(lambda_1 / mu1, lambda_2 / mu2)| <= N instead, its axes along its wheel's rolling
 /// direction and axle; the ground's coefficient scales both.
 ///
+/// The robot's contacts with the ground are found without Bullet's broadphase, a plane's
+/// in closed form (RobotGroundCollision), unless physics.collision asks for Bullet's
+/// generic pipeline; both give the same points.
+///
 /// The contact solver iterates to convergence (residual 1e-10, at most 50 sweeps).
 ///
 /// Determinism: the world, solver and ground are created fresh per instance, solver

@@ -293,7 +293,11 @@ const StructSchema<PhysicsConfig>& physics_schema() {
                       if (mu < 0.0) throw_at(file, entry.second, key, "must be >= 0");
                       physics.link_friction[link] = mu;
                     }
-                  });
+                  })
+          .choice("collision", &PhysicsConfig::collision, {"direct", "bullet"},
+                  "how the robot's contacts with the ground are found: directly (default; a "
+                  "plane's in closed form, no broadphase) or by Bullet's generic pipeline; the "
+                  "same contact points, kept to compare with");
   return schema;
 }
 

@@ -17,6 +17,12 @@ struct FrictionPatch {
   double friction{0.8};  // Coulomb coefficient of the ground there [-], >= 0
 };
 
+/// How the contacts of the robot with the ground are found. Both find the same points:
+/// kDirect skips Bullet's broadphase and pair cache and computes a plane's contacts in
+/// closed form (RobotGroundCollision); kBullet is Bullet's generic pipeline, kept to
+/// compare with.
+enum class CollisionDetection { kDirect, kBullet };
+
 /// The world the robot drives in (dt also paces the kinematic plant).
 struct PhysicsConfig {
   double dt{0.001};                             // physics step [s], > 0
@@ -26,6 +32,7 @@ struct PhysicsConfig {
                                                 // overrides the URDF's, others 1.0
   TerrainConfig terrain;                        // the ground's shape (flat: the plane z = 0)
   std::vector<ObstacleConfig> obstacles;        // static boxes on the ground
+  CollisionDetection collision{CollisionDetection::kDirect};
 };
 
 }  // namespace wmr

@@ -359,7 +359,7 @@ TEST_F(Sweep, BadSweepFilesExitTwoWithFileLineAndColumn) {
        R"(:4:34: grid\.physics\.ground_friction\[1\]: must be >= 0 \(got -1\))"},
       {"name: b\nbase: base.yaml\ngrid:\n  physics.ground_frction: [0.5]\n",
        // Checked against the declared schema before any run is expanded.
-       R"(:4:3: grid\.physics\.ground_frction: unknown key, expected one of dt, )"
+       R"(:4:3: grid\.physics\.ground_frction: unknown key, expected one of collision, dt, )"
        R"(friction_patches, ground_friction, link_friction \(got ground_frction\))"},
       {"name: b\nbase: base.yaml\ngird: {duration: [1.0]}\n",
        R"(:3:1: gird: unknown key, expected one of .* \(got gird\))"},

@@ -18,3 +18,4 @@ wmr_add_test(joint_dynamics_test joint_dynamics_test.cc wmr::bullet)
 wmr_add_test(friction_ellipse_test friction_ellipse_test.cc wmr::bullet)
 # Runs a scenario (execute_run) to see a failed run's reason.
 wmr_add_test(physics_plant_caster_load_test physics_plant_caster_load_test.cc wmr::execution)
+wmr_add_test(robot_ground_collision_test robot_ground_collision_test.cc wmr::bullet)
