@@ -53,9 +53,11 @@ void DisturbanceWrenches::apply(long step, const btTransform& world_from_sim, Ur
     btVector3 in_sim(v[0], v[1], v[2]);
     if (d.frame == DisturbanceConfig::Frame::kBody) {
       // The base link's axes; a link's body's principal axes (its URDF axes when its
-      // inertia tensor is diagonal, urdf_multibody_builder.h).
+      // inertia tensor is diagonal, urdf_multibody_builder.h), from the base pose and the
+      // joints' rotations (the links' cached world transforms are stale after the frame
+      // turned, until Bullet's next step).
       in_sim = (target < 0 ? built.base_link_world_transform().getBasis()
-                           : body.getLink(target).m_cachedWorldTransform.getBasis()) *
+                           : body.localFrameToWorld(target, btMatrix3x3::getIdentity())) *
                in_sim;
     } else {
       in_sim = sim_from_world * in_sim;

@@ -19,7 +19,7 @@ void HeadingFrame::realign(UrdfMultibody& robot, GroundWorld& world) {
   body.setBaseWorldTransform(turn * body.getBaseWorldTransform());
   body.setBaseVel(turn.getBasis() * body.getBaseVel());
   body.setBaseOmega(turn.getBasis() * body.getBaseOmega());
-  robot.update_transforms();
+  robot.update_collider_transforms();  // the next step's collision detection reads them
   world_from_sim_ = world_from_sim_ * turn.inverse();
   world.set_world_from_sim(world_from_sim_);
 }

@@ -607,6 +607,15 @@ void UrdfMultibody::update_transforms() {
   sync_extra_colliders();
 }
 
+void UrdfMultibody::update_collider_transforms() {
+  // Bullet computes the colliders' poses from the base pose and the joints' cached
+  // rotations, not from forwardKinematics' results.
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  body_->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  sync_extra_colliders();
+}
+
 void UrdfMultibody::sync_extra_colliders() {
   for (const auto& [extra, primary] : extra_colliders_) {
     extra->setWorldTransform(primary->getWorldTransform());

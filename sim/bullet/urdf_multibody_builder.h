@@ -148,6 +148,9 @@ class UrdfMultibody {
   /// Recomputes the link and collider transforms after joint positions or the base pose
   /// were set directly.
   void update_transforms();
+  /// Recomputes only the colliders' transforms: enough between steps, as Bullet's next
+  /// step recomputes the links' cached world transforms before it reads them.
+  void update_collider_transforms();
   /// Moves the colliders Bullet does not know belong to a link (a body's second friction
   /// group onwards) onto their link; call after every world step.
   void sync_extra_colliders();
