@@ -11,23 +11,28 @@ namespace wmr {
 
 /// The joint-space mass matrix M of a floating-base btMultiBody, factorised once a step,
 /// so that the velocity change of a unit impulse along a contact row, M^-1 J^T, is two
-/// triangular solves instead of an articulated-body pass
-/// (btMultiBody::calcAccelerationDeltasMultiDof, which Bullet's contact setup calls once
-/// a row, three times a contact point).
+/// products instead of an articulated-body pass (btMultiBody::calcAccelerationDeltasMultiDof,
+/// which Bullet's contact setup calls once a row, three times a contact point).
 ///
 /// Coordinates are Bullet's generalised velocities: the base's angular velocity and the
 /// velocity of its centre of mass, both in the world [rad/s, m/s], then the joints' rates.
-/// With each body's angular velocity w_b = Jw_b qdot and centre-of-mass velocity
-/// v_b = Jv_b qdot in the configuration Bullet cached for its last forward dynamics (the
-/// links' rotations from their parents and the offsets of their centres of mass),
-///   M = sum_b Jw_b^T R_b I_b R_b^T Jw_b + m_b Jv_b^T Jv_b,
-/// m_b, I_b the body's mass and principal inertia, R_b its rotation into the world. A
-/// degree of freedom of link j moves each body b at or below j by
-///   w_b += R_j s_top,  v_b += R_j s_bottom + (R_j s_top) x (c_b - c_j),
-/// (s_top, s_bottom) Bullet's motion axis in link j's frame at its centre of mass c_j; the
-/// base's angular velocity moves b's centre by w x (c_b - c_base). M is factorised by
-/// Cholesky's method and inverted once, so that each row's M^-1 J^T is one product (a
-/// row's two triangular solves were a chain of dependent steps that cost more time than
+/// Every column is a twist in the world, taken at the base's centre of mass c_0 in the
+/// configuration Bullet cached for its last forward dynamics (the links' rotations from
+/// their parents and the offsets of their centres of mass): the base's angular velocity
+/// column k is (e_k, 0), its linear one (0, e_k), and a degree of freedom of link j with
+/// Bullet's motion axis (s_top, s_bottom) in j's frame at j's centre of mass c_j is
+///   a = R_j s_top,  l = R_j s_bottom + a x (c_0 - c_j),
+/// R_j the link's rotation into the world. M comes from the composite-rigid-body algorithm:
+/// with each subtree's spatial inertia at c_0 (mass m, first moment h = sum m_b (c_b - c_0),
+/// rotational inertia J = sum R_b I_b R_b^T + m_b [c_b - c_0]x^T [c_b - c_0]x, accumulated
+/// from the leaves), a column (a, l) of a link meets the momentum
+///   (J a + h x l, m l + a x h)
+/// of the link's subtree, and M_ik is column i's dot product with it for each column i that
+/// moves the link (its ancestors' and the base's). M is factorised as L^T L along the tree
+/// (Featherstone's LTL, no fill-in: L_ki is zero unless column i moves column k's link;
+/// the base's six columns move every link, so they are one dense 6 x 6 block) and L is
+/// inverted once, W = L^-1 with L's pattern, so that M^-1 f = W (W^T f) is two products
+/// (a row's two triangular solves were a chain of dependent steps that cost more time than
 /// their arithmetic). Reuses its buffers from step to step.
 class MultibodyMassMatrix {
  public:
@@ -49,21 +54,35 @@ class MultibodyMassMatrix {
   double entry(int row, int column) const { return mass_[index(row, column)]; }
 
  private:
+  // A subtree's spatial inertia at c_0, in the world.
+  struct Inertia {
+    double mass{0};                                   // [kg]
+    btVector3 moment;                                 // h [kg m]
+    double xx{0}, yy{0}, zz{0}, xy{0}, xz{0}, yz{0};  // J [kg m^2]
+    void add(const Inertia& other);
+  };
+
   std::size_t index(int row, int column) const {
     return static_cast<std::size_t>(row * size_ + column);
   }
 
   int size_{0};
-  std::vector<double> mass_;    // M, row-major
-  std::vector<double> factor_;  // L with M = L L^T, lower, row-major; 1 / L_jj on its diagonal
-  std::vector<double> lower_inverse_;  // L^-1, row-major
-  std::vector<double> inverse_;        // M^-1 = L^-T L^-1, row-major
-  // Per body (0 the base, link i at i + 1): rotation into the world, centre of mass.
+  btVector3 base_centre_;                // c_0 [m]
+  std::vector<double> mass_;             // M, row-major
+  std::vector<double> factor_;           // L with M = L^T L in its lower triangle, row-major
+  std::vector<double> inverse_lower_;    // W = L^-1, lower, row-major
+  double base_factor_[6][6]{};           // the base's block of L
+  double base_inverse_[6][6]{};          // the base's block of W
+  mutable std::vector<double> scratch_;  // W^T of a generalised force
+  // Per column: the column above it in the tree (-1 for the first), its twist (a, l).
+  std::vector<int> parent_;
+  std::vector<btVector3> angular_, linear_;
+  // Per body (0 the base, link i at i + 1): the last column that moves it, its rotation
+  // into the world, its centre of mass and its subtree's inertia.
+  std::vector<int> last_column_;
   std::vector<btMatrix3x3> rotation_;
   std::vector<btVector3> centre_;
-  // The columns of one body's Jacobian that are not zero: index, Jw, Jv, and I Jw.
-  std::vector<int> columns_;
-  std::vector<btVector3> angular_, linear_, inertia_angular_;
+  std::vector<Inertia> subtree_;
 };
 
 }  // namespace wmr
