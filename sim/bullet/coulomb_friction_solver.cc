@@ -545,13 +545,13 @@ void CoulombFrictionSolver::set_up_ground_row(btMultiBodySolverConstraint& row,
       }
       int& jacobian = side == 0 ? row.m_jacAindex : row.m_jacBindex;
       jacobian = m_data.m_jacobians.size();
-      m_data.m_jacobians.resize(m_data.m_jacobians.size() + dofs);
-      m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+      // contact_row writes every entry of both.
+      m_data.m_jacobians.resizeNoInitialize(m_data.m_jacobians.size() + dofs);
+      m_data.m_deltaVelocitiesUnitImpulse.resizeNoInitialize(
+          m_data.m_deltaVelocitiesUnitImpulse.size() + dofs);
       btScalar* jac = &m_data.m_jacobians[jacobian];
       btScalar* unit = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
-      body->fillContactJacobianMultiDof(link, position, direction, jac, m_data.scratch_r,
-                                        m_data.scratch_v, m_data.scratch_m);
-      mass_matrix(*body)->solve(jac, unit);
+      mass_matrix(*body)->contact_row(link, position, direction, jac, unit);
       for (int i = 0; i < dofs; ++i) {
         effective_inverse_mass += jac[i] * unit[i];
         relative_velocity += body->getVelocityVector()[i] * jac[i];

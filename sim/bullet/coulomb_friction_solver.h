@@ -49,10 +49,11 @@ namespace wmr {
 /// multibodies' own velocity change once, in the finish, rather than in every sweep.
 ///
 /// The rows of a multibody's contacts with a fixed body (the ground) are set up field for
-/// field as Bullet's convertMultiBodyContact sets them, except that each row's
-/// M^-1 J^T comes from one Cholesky factorisation of the multibody's mass matrix a step
-/// (MultibodyMassMatrix) instead of an articulated-body pass a row; every other contact,
-/// and the solver modes this does not follow, take Bullet's own conversion.
+/// field as Bullet's convertMultiBodyContact sets them, except that each row's J and
+/// M^-1 J^T come from one factorisation of the multibody's mass matrix a step
+/// (MultibodyMassMatrix::contact_row) instead of Bullet's Jacobian and an articulated-body
+/// pass a row; every other contact, and the solver modes this does not follow, take
+/// Bullet's own conversion.
 ///
 /// Deterministic: the same operations in the same order for the same inputs.
 class CoulombFrictionSolver final : public btMultiBodyConstraintSolver {

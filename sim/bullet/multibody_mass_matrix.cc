@@ -262,4 +262,54 @@ void MultibodyMassMatrix::solve(const double* force, double* out) const {
   }
 }
 
+void MultibodyMassMatrix::contact_row(int link, const btVector3& point, const btVector3& direction,
+                                      double* jacobian, double* unit) const {
+  const int n = size_;
+  // Bullet's own base columns: (point - c_0) x direction, then direction.
+  const btVector3 arm = (point - base_centre_).cross(direction);
+  for (int c = 0; c < 3; ++c) {
+    jacobian[c] = arm[c];
+    jacobian[3 + c] = direction[c];
+  }
+  std::fill(jacobian + 6, jacobian + n, 0.0);
+  const int last = last_column_[at(link + 1)];
+  for (int c = last; c >= 6; c = parent_[at(c)]) {
+    jacobian[c] = direction.dot(linear_[at(c)]) + arm.dot(angular_[at(c)]);
+  }
+  // M^-1 J^T = W (W^T J^T). J is non-zero only on the link's column chain and the base's
+  // six, and W_ic only where c is above i: so g = W^T J^T is non-zero only on the chain
+  // and the base too, and each sum runs over those columns.
+  const double* __restrict w = inverse_lower_.data();
+  double* __restrict g = scratch_.data();  // the joints' part of g; the base's in `base`
+  std::fill(g + 6, g + n, 0.0);
+  double base[6] = {0, 0, 0, 0, 0, 0};
+  for (int i = last; i >= 6; i = parent_[at(i)]) {
+    const double* __restrict row = w + index(i, 0);
+    for (int c = i; c >= 6; c = parent_[at(c)]) g[c] += row[c] * jacobian[i];
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) base[c] += row[c] * jacobian[i];
+  }
+  const Block& block = base_inverse_;
+#pragma GCC unroll 6
+  for (int i = 0; i < 6; ++i) {
+#pragma GCC unroll 6
+    for (int c = 0; c <= i; ++c) base[c] += block[i][c] * jacobian[i];
+  }
+#pragma GCC unroll 6
+  for (int i = 0; i < 6; ++i) {
+    double value = 0.0;
+#pragma GCC unroll 6
+    for (int c = 0; c <= i; ++c) value += block[i][c] * base[c];
+    unit[i] = value;
+  }
+  for (int i = 6; i < n; ++i) {
+    const double* __restrict row = w + index(i, 0);
+    double value = 0.0;
+#pragma GCC unroll 6
+    for (int c = 0; c < 6; ++c) value += row[c] * base[c];
+    for (int c = i; c >= 6; c = parent_[at(c)]) value += row[c] * g[c];
+    unit[i] = value;
+  }
+}
+
 }  // namespace wmr

@@ -33,7 +33,9 @@ namespace wmr {
 /// the base's six columns move every link, so they are one dense 6 x 6 block) and L is
 /// inverted once, W = L^-1 with L's pattern, so that M^-1 f = W (W^T f) is two products
 /// (a row's two triangular solves were a chain of dependent steps that cost more time than
-/// their arithmetic). Reuses its buffers from step to step.
+/// their arithmetic). A contact row's J is non-zero only on the columns that move its link,
+/// an ancestor-closed set, and so is W^T J^T: contact_row makes J from the columns' twists
+/// and sums only over those columns. Reuses its buffers from step to step.
 class MultibodyMassMatrix {
  public:
   /// Whether `body` is one this covers: a moving base and no kinematic links (Bullet's
@@ -47,6 +49,14 @@ class MultibodyMassMatrix {
 
   /// out = M^-1 force, both of length size(). REQUIRES a successful update().
   void solve(const double* force, double* out) const;
+
+  /// The contact row of a unit impulse along the world `direction` at the world `point` on
+  /// `link` (-1 for the base), as btMultiBody::fillContactJacobianMultiDof fills it to
+  /// round-off: J_c = direction . (l_c + a_c x (point - c_0)) for the columns that move the
+  /// link, zero for the others; and unit = M^-1 J^T. Both of length size(). REQUIRES a
+  /// successful update().
+  void contact_row(int link, const btVector3& point, const btVector3& direction, double* jacobian,
+                   double* unit) const;
 
   /// getNumDofs() + 6 of the body last updated.
   int size() const { return size_; }

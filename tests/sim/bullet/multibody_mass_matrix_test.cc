@@ -1,6 +1,7 @@
 // Tests MultibodyMassMatrix, a floating-base multibody's mass matrix: a lone rigid body
 // against its closed form, and a tree of revolute, prismatic and fixed joints against
-// Bullet's articulated-body pass (btMultiBody::calcAccelerationDeltasMultiDof).
+// Bullet's articulated-body pass (btMultiBody::calcAccelerationDeltasMultiDof) and, for
+// contact rows, its contact Jacobian (btMultiBody::fillContactJacobianMultiDof).
 
 #include "sim/bullet/multibody_mass_matrix.h"
 
@@ -109,6 +110,84 @@ TEST(MultibodyMassMatrixTest, ATreeMatchesBulletsArticulatedBodyPass) {
     const auto [worst, largest] = difference(ours, bullets);
     EXPECT_LT(worst, 1e-14 * largest) << "trial " << trial;  // measured 1.1e-15
   }
+}
+
+// The worst differences, relative to each row's largest entry, of contact rows on each
+// link and on the base of `body` (Bullet's forward dynamics run), at random points about
+// the link's centre of mass along random directions, from Bullet's: J against
+// fillContactJacobianMultiDof, M^-1 J^T against the articulated-body pass of that J. The
+// columns that do not move the link must be exactly zero, as in Bullet's row.
+std::pair<double, double> contact_row_differences(btMultiBody& body,
+                                                  btAlignedObjectArray<btScalar>& scratch_r,
+                                                  btAlignedObjectArray<btVector3>& scratch_v,
+                                                  btAlignedObjectArray<btMatrix3x3>& scratch_m) {
+  MultibodyMassMatrix mass;
+  EXPECT_TRUE(MultibodyMassMatrix::covers(body));
+  EXPECT_TRUE(mass.update(body));
+  const auto n = static_cast<std::size_t>(mass.size());
+  std::mt19937_64 random(20261222);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_jacobian = 0.0, worst_unit = 0.0;
+  for (int link = -1; link < body.getNumLinks(); ++link) {
+    const btVector3 centre =
+        link < 0 ? body.getBasePos() : body.getLink(link).m_cachedWorldTransform.getOrigin();
+    for (int trial = 0; trial < 10; ++trial) {
+      const btVector3 point = centre + 0.3 * btVector3(unit(random), unit(random), unit(random));
+      const btVector3 direction = btVector3(unit(random), unit(random), unit(random)).normalized();
+      std::vector<double> jacobian(n), ours(n), bullets_jacobian(n), bullets(n);
+      mass.contact_row(link, point, direction, jacobian.data(), ours.data());
+      body.fillContactJacobianMultiDof(link, point, direction, bullets_jacobian.data(), scratch_r,
+                                       scratch_v, scratch_m);
+      body.calcAccelerationDeltasMultiDof(bullets_jacobian.data(), bullets.data(), scratch_r,
+                                          scratch_v);
+      const auto [jacobian_error, jacobian_size] = difference(jacobian, bullets_jacobian);
+      const auto [unit_error, unit_size] = difference(ours, bullets);
+      worst_jacobian = std::max(worst_jacobian, jacobian_error / jacobian_size);
+      worst_unit = std::max(worst_unit, unit_error / unit_size);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (bullets_jacobian[i] == 0.0) {
+          EXPECT_EQ(jacobian[i], 0.0) << "link " << link << ", column " << i;
+        }
+      }
+    }
+  }
+  return {worst_jacobian, worst_unit};
+}
+
+TEST(MultibodyMassMatrixTest, ContactRowsMatchBulletsJacobianAndPass) {
+  Tree tree;
+  const auto [jacobian, unit] =
+      contact_row_differences(tree.body, tree.scratch_r, tree.scratch_v, tree.scratch_m);
+  EXPECT_LT(jacobian, 4e-15);  // measured 3.8e-16
+  EXPECT_LT(unit, 3e-14);      // measured 3.1e-15
+}
+
+// A planar joint (its rotation's motion has no linear part at the link's centre, which
+// Bullet's contact Jacobian relies on) and a spherical joint under it, moved off rest.
+TEST(MultibodyMassMatrixTest, ContactRowsOfPlanarAndSphericalJointsMatchBullets) {
+  btMultiBody body(2, 5.0, btVector3(0.2, 0.3, 0.4), false, false);
+  body.setupPlanar(0, 0.7, btVector3(0.01, 0.02, 0.03), -1, btQuaternion(btVector3(1, 0, 0), 0.2),
+                   btVector3(0, 0, 1), btVector3(0.1, 0.05, -0.1));
+  body.setupSpherical(1, 0.4, btVector3(0.004, 0.005, 0.006), 0, btQuaternion::getIdentity(),
+                      btVector3(0.05, 0, 0), btVector3(0.02, 0.03, -0.04));
+  body.finalizeMultiDof();
+  body.setBaseWorldTransform(
+      btTransform(btQuaternion(btVector3(0.3, -0.2, 1).normalized(), 0.8), btVector3(1, 2, 0.3)));
+  const double planar[3] = {0.7, 0.05, -0.02};
+  const double spherical[4] = {0.1, -0.2, 0.3, 0.927};  // x, y, z, w
+  body.setJointPosMultiDof(0, planar);
+  const btQuaternion turn(spherical[0], spherical[1], spherical[2], spherical[3]);
+  const double normalised[4] = {turn.normalized().x(), turn.normalized().y(), turn.normalized().z(),
+                                turn.normalized().w()};
+  body.setJointPosMultiDof(1, normalised);
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.001, scratch_r, scratch_v, scratch_m,
+                                                            false, false, false);
+  const auto [jacobian, unit] = contact_row_differences(body, scratch_r, scratch_v, scratch_m);
+  EXPECT_LT(jacobian, 6e-15);  // measured 6.2e-16
+  EXPECT_LT(unit, 3e-14);      // measured 1.6e-15
 }
 
 TEST(MultibodyMassMatrixTest, AFixedBaseIsNotCovered) {
