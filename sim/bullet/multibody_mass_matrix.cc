@@ -99,7 +99,6 @@ bool MultibodyMassMatrix::update(const btMultiBody& body) {
   mass_.resize(entries);
   factor_.resize(entries);
   inverse_lower_.resize(entries);
-  scratch_.resize(at(n));
   parent_.resize(at(n));
   angular_.resize(at(n));
   linear_.resize(at(n));
@@ -247,17 +246,17 @@ bool MultibodyMassMatrix::update(const btMultiBody& body) {
 }
 
 void MultibodyMassMatrix::solve(const double* force, double* out) const {
-  // M^-1 = L^-1 L^-T = W W^T: g = W^T force, then out = W g.
+  // M^-1 = L^-1 L^-T = W W^T: g = W^T force, kept in `out`, then out = W g from the last
+  // row up (row i reads g_c only for c <= i).
   const double* w = inverse_lower_.data();
-  std::vector<double>& g = scratch_;
   for (int c = 0; c < size_; ++c) {
     double value = 0.0;
     for (int i = c; i < size_; ++i) value += w[index(i, c)] * force[i];
-    g[at(c)] = value;
+    out[c] = value;
   }
-  for (int i = 0; i < size_; ++i) {
+  for (int i = size_ - 1; i >= 0; --i) {
     double value = 0.0;
-    for (int c = 0; c <= i; ++c) value += w[index(i, c)] * g[at(c)];
+    for (int c = 0; c <= i; ++c) value += w[index(i, c)] * out[c];
     out[i] = value;
   }
 }
@@ -280,7 +279,9 @@ void MultibodyMassMatrix::contact_row(int link, const btVector3& point, const bt
   // six, and W_ic only where c is above i: so g = W^T J^T is non-zero only on the chain
   // and the base too, and each sum runs over those columns.
   const double* __restrict w = inverse_lower_.data();
-  double* __restrict g = scratch_.data();  // the joints' part of g; the base's in `base`
+  // The joints' part of g is kept in `unit` (overwritten from the last row up, as row i
+  // reads g_c only for c <= i); the base's in `base`.
+  double* g = unit;
   std::fill(g + 6, g + n, 0.0);
   double base[6] = {0, 0, 0, 0, 0, 0};
   for (int i = last; i >= 6; i = parent_[at(i)]) {
@@ -295,19 +296,19 @@ void MultibodyMassMatrix::contact_row(int link, const btVector3& point, const bt
 #pragma GCC unroll 6
     for (int c = 0; c <= i; ++c) base[c] += block[i][c] * jacobian[i];
   }
-#pragma GCC unroll 6
-  for (int i = 0; i < 6; ++i) {
-    double value = 0.0;
-#pragma GCC unroll 6
-    for (int c = 0; c <= i; ++c) value += block[i][c] * base[c];
-    unit[i] = value;
-  }
-  for (int i = 6; i < n; ++i) {
+  for (int i = n - 1; i >= 6; --i) {
     const double* __restrict row = w + index(i, 0);
     double value = 0.0;
 #pragma GCC unroll 6
     for (int c = 0; c < 6; ++c) value += row[c] * base[c];
     for (int c = i; c >= 6; c = parent_[at(c)]) value += row[c] * g[c];
+    g[i] = value;
+  }
+#pragma GCC unroll 6
+  for (int i = 0; i < 6; ++i) {
+    double value = 0.0;
+#pragma GCC unroll 6
+    for (int c = 0; c <= i; ++c) value += block[i][c] * base[c];
     unit[i] = value;
   }
 }

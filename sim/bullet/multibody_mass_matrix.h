@@ -47,14 +47,14 @@ class MultibodyMassMatrix {
   /// for this configuration.
   bool update(const btMultiBody& body);
 
-  /// out = M^-1 force, both of length size(). REQUIRES a successful update().
+  /// out = M^-1 force, both of length size() and apart. REQUIRES a successful update().
   void solve(const double* force, double* out) const;
 
   /// The contact row of a unit impulse along the world `direction` at the world `point` on
   /// `link` (-1 for the base), as btMultiBody::fillContactJacobianMultiDof fills it to
   /// round-off: J_c = direction . (l_c + a_c x (point - c_0)) for the columns that move the
-  /// link, zero for the others; and unit = M^-1 J^T. Both of length size(). REQUIRES a
-  /// successful update().
+  /// link, zero for the others; and unit = M^-1 J^T. Both of length size() and apart.
+  /// REQUIRES a successful update().
   void contact_row(int link, const btVector3& point, const btVector3& direction, double* jacobian,
                    double* unit) const;
 
@@ -77,13 +77,12 @@ class MultibodyMassMatrix {
   }
 
   int size_{0};
-  btVector3 base_centre_;                // c_0 [m]
-  std::vector<double> mass_;             // M, row-major
-  std::vector<double> factor_;           // L with M = L^T L in its lower triangle, row-major
-  std::vector<double> inverse_lower_;    // W = L^-1, lower, row-major
-  double base_factor_[6][6]{};           // the base's block of L
-  double base_inverse_[6][6]{};          // the base's block of W
-  mutable std::vector<double> scratch_;  // W^T of a generalised force
+  btVector3 base_centre_;              // c_0 [m]
+  std::vector<double> mass_;           // M, row-major
+  std::vector<double> factor_;         // L with M = L^T L in its lower triangle, row-major
+  std::vector<double> inverse_lower_;  // W = L^-1, lower, row-major
+  double base_factor_[6][6]{};         // the base's block of L
+  double base_inverse_[6][6]{};        // the base's block of W
   // Per column: the column above it in the tree (-1 for the first), its twist (a, l).
   std::vector<int> parent_;
   std::vector<btVector3> angular_, linear_;
