@@ -139,8 +139,13 @@ def stepping(out):
         print(f"  wmrsim {ours.wall:.3f} s wall, {ours.cpu:.3f} s CPU")
         return
     mujoco = [MUJOCO, MJCF, "60000"] + CIRCLE_WHEEL_SPEEDS
-    ours, theirs = best_of(3, run, mujoco)
+    # What the direct contact detection buys: the same run through Bullet's generic
+    # collision pipeline (the same contact points and log).
+    generic = run + ["--set", "physics.collision=bullet"]
+    ours, theirs, bullet = best_of(3, run, mujoco, generic)
     ratio_line("60 s run", ours, theirs, "MuJoCo", 1.0)
+    print(f"  the same run with Bullet's collision pipeline (physics.collision=bullet): "
+          f"{bullet.wall * 1000:.1f} ms wall; direct contacts buy {bullet.wall / ours.wall:.2f}x")
 
 
 def frames(out):
