@@ -71,7 +71,8 @@ bool RobotGroundCollision::covers(const btCollisionWorld& world) {
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* object = objects[i];
     if (const btMultiBody* body = robot_of(object)) {
-      if (robot != nullptr && body != robot) return false;
+      // Pairs between the robot's own links are not made here.
+      if ((robot != nullptr && body != robot) || body->hasSelfCollision()) return false;
       robot = body;
     } else if (is_ground(object)) {
       ground = true;
@@ -192,14 +193,13 @@ void RobotGroundCollision::collide_plane(btCollisionWorld& world, Pair& pair) {
   }
 
   // First the points of every child's manifold moved to this step's poses.
-  btManifoldArray manifolds;
   for (PlaneChild& child : pair.children) {
     if (child.algorithm) {
-      manifolds.resize(0);
-      child.algorithm->getAllContactManifolds(manifolds);
-      for (int m = 0; m < manifolds.size(); ++m) {
-        if (manifolds[m]->getNumContacts() == 0) continue;
-        result.setPersistentManifold(manifolds[m]);
+      manifolds_.resize(0);
+      child.algorithm->getAllContactManifolds(manifolds_);
+      for (int m = 0; m < manifolds_.size(); ++m) {
+        if (manifolds_[m]->getNumContacts() == 0) continue;
+        result.setPersistentManifold(manifolds_[m]);
         result.refreshContactPoints();
       }
     } else if (child.manifold && child.manifold->getNumContacts() > 0) {

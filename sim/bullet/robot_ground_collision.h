@@ -1,5 +1,7 @@
 #pragma once
 
+#include <LinearMath/btAlignedObjectArray.h>
+
 #include <vector>
 
 class btCollisionAlgorithm;
@@ -38,7 +40,8 @@ class RobotGroundCollision {
   RobotGroundCollision& operator=(const RobotGroundCollision&) = delete;
 
   /// Whether `world` is one this handles: every collision object a static rigid body or a
-  /// link collider of one and the same multibody, with at least one of each.
+  /// link collider of one and the same multibody without self-collision, with at least
+  /// one of each.
   static bool covers(const btCollisionWorld& world);
 
   /// This step's contacts of every robot-ground pair of `world`, into the dispatcher's
@@ -73,6 +76,7 @@ class RobotGroundCollision {
   btCollisionWorld* world_{nullptr};
   std::vector<const btCollisionObject*> objects_;  // the world's objects the pairs were made for
   std::vector<Pair> pairs_;
+  btAlignedObjectArray<btPersistentManifold*> manifolds_;  // scratch: a child algorithm's
 };
 
 }  // namespace wmr
