@@ -33,8 +33,8 @@ double ground_friction_at(const PhysicsConfig& physics, double x, double y);
 /// direction and axle; the ground's coefficient scales both.
 ///
 /// The robot's contacts with the ground are found without Bullet's broadphase, a plane's
-/// in closed form (RobotGroundCollision), unless physics.collision asks for Bullet's
-/// generic pipeline; both give the same points.
+/// and a sphere's on a heightfield in closed form (RobotGroundCollision), unless
+/// physics.collision asks for Bullet's generic pipeline; both give the same points.
 ///
 /// The contact solver iterates to convergence (residual 1e-10, at most 50 sweeps).
 ///

@@ -13,21 +13,29 @@ namespace wmr {
 
 /// Collision detection for a world of one robot on a static ground, without Bullet's
 /// generic pipeline: no broadphase AABB updates, overlapping-pair cache or dispatcher walk,
-/// and no compound algorithm between a robot's collider and a plane.
+/// no compound algorithm, and no collision algorithm made and freed per heightfield triangle.
 ///
 /// The pairs are fixed: every robot collider with every ground body, in the order Bullet's
-/// deterministic pair cache visits them (by broadphase proxy id). For a plane (the level
-/// ground, a slope, the plane around a heightfield) each child of a robot's compound that
-/// is an implicit convex shape (sphere, cylinder, capsule, cone) gets its contact in closed
-/// form, the point of the child deepest below the plane, as btConvexPlaneCollisionAlgorithm
-/// finds it (support vertex with margin; no perturbed extra points, which Bullet gives only
-/// polyhedral shapes), into one manifold per child that is refreshed before and after, as
-/// btCompoundCollisionAlgorithm and that algorithm do. A polyhedral or mesh child keeps
-/// Bullet's own algorithm for it. A heightfield or the obstacles' compound takes Bullet's
-/// algorithm for the whole pair, run while the two bounding boxes (grown by the contact
-/// breaking threshold, as the broadphase grows them) overlap and freed, with its manifolds,
-/// when they stop, as the pair cache would. Every point goes through btManifoldResult, so
-/// the manifolds hold what Bullet's pipeline would put in them: the same points, combined
+/// deterministic pair cache visits them (by broadphase proxy id). A robot compound's
+/// children against a plane (the level ground, a slope, the plane around a heightfield) or
+/// a heightfield are taken one by one, as btCompoundCollisionAlgorithm takes them: each
+/// child's manifold refreshed first, then each child whose bounding box meets the ground's
+/// collided, then the children that no longer meet it dropped with their manifolds. In
+/// closed form:
+/// - an implicit convex child (sphere, cylinder, capsule, cone) on a plane: its support
+///   point below the plane, as btConvexPlaneCollisionAlgorithm finds it (Bullet perturbs
+///   only polyhedral shapes for extra points);
+/// - a sphere on a heightfield: the heightfield's triangles under the sphere's bounding box
+///   (btHeightfieldTerrainShape::processAllTriangles, the sample heights), those the
+///   sphere's centre lies within its radius and the breaking threshold of, each through
+///   Bullet's closed-form SphereTriangleDetector, as btConvexConcaveCollisionAlgorithm and
+///   btSphereTriangleCollisionAlgorithm find them.
+/// Every other child keeps Bullet's own algorithm for it, and every other ground body (the
+/// obstacles' compound) Bullet's algorithm for the whole pair. A heightfield's or the
+/// obstacles' pair exists while the two bounding boxes (grown by the contact breaking
+/// threshold, as the broadphase grows them) overlap and is freed, with its manifolds, when
+/// they stop, as the pair cache would. Every point goes through btManifoldResult, so the
+/// manifolds hold what Bullet's pipeline would put in them: the same points, combined
 /// friction and contact flags, and the same manifold order in the dispatcher.
 ///
 /// Robot colliders' broadphase bounding boxes are not kept up to date (nothing queries
@@ -53,25 +61,33 @@ class RobotGroundCollision {
   void clear();
 
  private:
-  /// A child of a robot's compound against a plane.
-  struct PlaneChild {
+  /// What a child of a robot's compound is collided by, against a plane or heightfield.
+  struct Child {
+    bool made{false};                          // Bullet would hold an algorithm for it now
     btPersistentManifold* manifold{nullptr};   // closed form: its own manifold (or none)
     btCollisionAlgorithm* algorithm{nullptr};  // otherwise Bullet's for the child
   };
+  enum class Ground { kPlane, kHeightfield, kOther };
   struct Pair {
     btCollisionObject* first{nullptr};   // the lower proxy id: body 0 of Bullet's pair
     btCollisionObject* second{nullptr};  // the higher
     bool robot_first{false};
-    bool plane{false};  // children in closed form where they can be, else the whole pair
-    std::vector<PlaneChild> children;
+    Ground ground{Ground::kOther};  // kOther: Bullet's algorithm for the whole pair
+    bool exists{false};             // the broadphase would hold the pair (boxes overlap)
+    std::vector<Child> children;
     int compound_revision{-1};  // the robot compound's update revision the children were made for
-    btCollisionAlgorithm* algorithm{nullptr};  // the whole pair's, while its boxes overlap
+    btCollisionAlgorithm* algorithm{nullptr};  // kOther: the whole pair's
   };
 
   void make_pairs(btCollisionWorld& world);
-  void free_children(btCollisionWorld& world, Pair& pair);
-  void collide_plane(btCollisionWorld& world, Pair& pair);
-  void collide_generic(btCollisionWorld& world, Pair& pair);
+  /// Whether the robot's collider and the ground's boxes overlap as the broadphase holds
+  /// them (always for a plane).
+  static bool boxes_overlap(const Pair& pair);
+  void make_child(btCollisionWorld& world, const Pair& pair, int index, Child& child);
+  void free_child(btCollisionWorld& world, Child& child);
+  void free_pair(btCollisionWorld& world, Pair& pair);
+  void collide_children(btCollisionWorld& world, Pair& pair);
+  void collide_whole_pair(btCollisionWorld& world, Pair& pair);
 
   btCollisionWorld* world_{nullptr};
   std::vector<const btCollisionObject*> objects_;  // the world's objects the pairs were made for

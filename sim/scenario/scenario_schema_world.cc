@@ -296,8 +296,8 @@ const StructSchema<PhysicsConfig>& physics_schema() {
                   })
           .choice("collision", &PhysicsConfig::collision, {"direct", "bullet"},
                   "how the robot's contacts with the ground are found: directly (default; a "
-                  "plane's in closed form, no broadphase) or by Bullet's generic pipeline; the "
-                  "same contact points, kept to compare with");
+                  "plane's and a sphere's on a heightfield in closed form, no broadphase) or by "
+                  "Bullet's generic pipeline; the same contact points, kept to compare with");
   return schema;
 }
 

@@ -18,9 +18,9 @@ struct FrictionPatch {
 };
 
 /// How the contacts of the robot with the ground are found. Both find the same points:
-/// kDirect skips Bullet's broadphase and pair cache and computes a plane's contacts in
-/// closed form (RobotGroundCollision); kBullet is Bullet's generic pipeline, kept to
-/// compare with.
+/// kDirect skips Bullet's broadphase and pair cache and computes a plane's contacts, and a
+/// sphere's on a heightfield, in closed form (RobotGroundCollision); kBullet is Bullet's
+/// generic pipeline, kept to compare with.
 enum class CollisionDetection { kDirect, kBullet };
 
 /// The world the robot drives in (dt also paces the kinematic plant).
