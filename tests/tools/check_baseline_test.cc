@@ -5,7 +5,6 @@
 // scenarios are listed; bad --baseline input is exit 2 with nothing written.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <tinyxml2.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 
 #include "sim/run/metrics.h"
 #include "tests/tools/cli_test_support.h"
+#include "tests/tools/junit_file.h"
 #include "tools/report/metric_direction.h"
 
 namespace wmr {
@@ -65,11 +65,10 @@ TEST_F(CheckBaseline, RegressionIsReportedEverywhereAndFailsTheCheck) {
   EXPECT_EQ(r.out.find("  pass     alpha "), std::string::npos) << r.out;
 
   // JUnit: alpha fails as a regression naming metric and change; every metric is a property.
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* c = doc.FirstChildElement("testsuites")
-                      ->FirstChildElement("testsuite")
-                      ->FirstChildElement("testcase");
+  const wmr::testing::JunitFile junit(dir_ / "junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  const auto* c = junit.first_case();
+  ASSERT_NE(c, nullptr);
   ASSERT_STREQ(c->Attribute("name"), "alpha");
   const auto* failure = c->FirstChildElement("failure");
   ASSERT_NE(failure, nullptr);

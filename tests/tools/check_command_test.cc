@@ -3,7 +3,6 @@
 #include "tools/cli/check_command.h"
 
 #include <gtest/gtest.h>
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +15,7 @@
 #include "sim/run/metrics.h"
 #include "sim/run/run_status.h"
 #include "tests/tools/cli_test_support.h"
+#include "tests/tools/junit_file.h"
 
 namespace wmr {
 namespace {
@@ -84,12 +84,12 @@ TEST_F(CheckCommand, MissedThresholdExitsOneWithJunitFailure) {
   EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 scenarios: 0 passed, 1 failed"), std::string::npos) << r.out;
 
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* suites = doc.FirstChildElement("testsuites");
-  EXPECT_EQ(suites->IntAttribute("tests"), 1);
-  EXPECT_EQ(suites->IntAttribute("failures"), 1);
-  const auto* test_case = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  const wmr::testing::JunitFile junit(dir_ / "junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  EXPECT_EQ(junit.total("tests"), 1);
+  EXPECT_EQ(junit.total("failures"), 1);
+  const auto* test_case = junit.first_case();
+  ASSERT_NE(test_case, nullptr);
   EXPECT_STREQ(test_case->Attribute("name"), "tight");
   EXPECT_GT(test_case->DoubleAttribute("time"), 0.0);
   const auto* failure = test_case->FirstChildElement("failure");
@@ -112,13 +112,13 @@ TEST_F(CheckCommand, FolderRunsItsYamlSortedAndBadInputOutranksAMiss) {
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("wmrsim: error: suite/c_bad.yaml:"), std::string::npos) << r.err;
 
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* suites = doc.FirstChildElement("testsuites");
-  EXPECT_EQ(suites->IntAttribute("tests"), 3);
-  EXPECT_EQ(suites->IntAttribute("failures"), 1);
-  EXPECT_EQ(suites->IntAttribute("errors"), 1);
-  const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  const wmr::testing::JunitFile junit(dir_ / "junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  EXPECT_EQ(junit.total("tests"), 3);
+  EXPECT_EQ(junit.total("failures"), 1);
+  EXPECT_EQ(junit.total("errors"), 1);
+  const auto* c = junit.first_case();
+  ASSERT_NE(c, nullptr);
   EXPECT_STREQ(c->Attribute("name"), "a_miss");
   EXPECT_NE(c->FirstChildElement("failure"), nullptr);
   c = c->NextSiblingElement("testcase");
@@ -182,11 +182,10 @@ TEST_F(CheckCommand, AStableLawThatNeverReachesItsPathLostItsPathAndDidNotDiverg
       << r.out;
   EXPECT_NE(r.out.find("1 scenarios: 0 passed, 1 failed, 0 diverged, 0 errors"), std::string::npos)
       << r.out;
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "o/junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* c = doc.FirstChildElement("testsuites")
-                      ->FirstChildElement("testsuite")
-                      ->FirstChildElement("testcase");
+  const wmr::testing::JunitFile junit(dir_ / "o/junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  const auto* c = junit.first_case();
+  ASSERT_NE(c, nullptr);
   ASSERT_NE(c->FirstChildElement("failure"), nullptr);
   EXPECT_STREQ(c->FirstChildElement("failure")->Attribute("type"), "lost_path");
   EXPECT_NE(slurp(dir_ / "o/check.md").find("1 lost their path, 0 regressed, 0 diverged"),

@@ -106,22 +106,31 @@ class CliTest : public ::testing::Test {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir_ / "stdout"),
             slurp(dir_ / "stderr")};
   }
-  /// The paper's kinematic circle, `duration` seconds long, with `expect` (YAML flow
-  /// map text) as its thresholds, written to dir_/name.
-  fs::path circle_scenario(const std::string& name, double duration, const std::string& expect) {
+  /// A scenario of the paper robot written to dir_/name: its name (the file's stem), the
+  /// robot, then `body` (the rest of the file, whole lines), then `expect` (YAML flow map
+  /// text) as its thresholds when given.
+  fs::path paper_scenario(const std::string& name, const std::string& body,
+                          const std::string& expect = "") {
     std::ostringstream text;
     text << "name: " << fs::path(name).stem().string() << "\n"
          << "robot: " << (kSource / "robots/paper_wmr/paper_wmr.urdf").string() << "\n"
-         << "mode: kinematic\nduration: " << duration << "\nphysics: {dt: 0.001}\n"
-         << "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}\n"
-         << "initial_pose: [0.0, -0.5, 0.0]\n"
-         << "controller:\n  type: improved_smc\n  period: 0.1\n"
-         << "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}\n";
+         << body;
     if (!expect.empty()) text << "expect: " << expect << "\n";
     const fs::path path = dir_ / name;
     fs::create_directories(path.parent_path());
     std::ofstream(path) << text.str();
     return path;
+  }
+  /// The paper's kinematic circle, `duration` seconds long, with `expect` (YAML flow
+  /// map text) as its thresholds, written to dir_/name.
+  fs::path circle_scenario(const std::string& name, double duration, const std::string& expect) {
+    std::ostringstream body;
+    body << "mode: kinematic\nduration: " << duration << "\nphysics: {dt: 0.001}\n"
+         << "trajectory: {type: circle, speed: 1.0, angular_speed: 1.0}\n"
+         << "initial_pose: [0.0, -0.5, 0.0]\n"
+         << "controller:\n  type: improved_smc\n  period: 0.1\n"
+         << "  gains: {c: 1.0, k: 1.0, eps1: 1.0, eps2: 1.0, h1: 1.0, h2: 1.0}\n";
+    return paper_scenario(name, body.str(), expect);
   }
   fs::path dir_;
 };

@@ -5,7 +5,6 @@
 // sweep; compare runs the plugin beside the registered laws; sweeps set its parameters;
 // the plugin guide (tools/examples/README.md) shows the example plugin that CI builds as it is.
 #include <gtest/gtest.h>
-#include <tinyxml2.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +14,7 @@
 
 #include "tests/support/registered_names.h"
 #include "tests/tools/cli_test_support.h"
+#include "tests/tools/junit_file.h"
 
 namespace {
 
@@ -171,12 +171,12 @@ TEST_F(PluginCommand, AnUpdateThatThrowsIsAJunitErrorInCheckAndTheOthersStillRun
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
   EXPECT_NE(r.out.find("1 passed"), std::string::npos) << r.out;
 
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* suites = doc.FirstChildElement("testsuites");
-  EXPECT_EQ(suites->IntAttribute("tests"), 2);
-  EXPECT_EQ(suites->IntAttribute("errors"), 1);
-  const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+  const wmr::testing::JunitFile junit(dir_ / "junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  EXPECT_EQ(junit.total("tests"), 2);
+  EXPECT_EQ(junit.total("errors"), 1);
+  const auto* c = junit.first_case();
+  ASSERT_NE(c, nullptr);
   EXPECT_STREQ(c->Attribute("name"), "a_throws");
   const auto* error = c->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
@@ -218,12 +218,12 @@ TEST_F(PluginCommand, ACheckWhosePluginExitsOrCrashesReportsItAndChecksTheRest) 
               std::string::npos)
         << r.out;
 
-    tinyxml2::XMLDocument doc;
-    ASSERT_EQ(doc.LoadFile((dir_ / "o/junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-    const auto* suites = doc.FirstChildElement("testsuites");
-    EXPECT_EQ(suites->IntAttribute("tests"), 3);
-    EXPECT_EQ(suites->IntAttribute("errors"), 2);
-    const auto* c = suites->FirstChildElement("testsuite")->FirstChildElement("testcase");
+    const wmr::testing::JunitFile junit(dir_ / "o/junit.xml");
+    ASSERT_TRUE(junit.loaded());
+    EXPECT_EQ(junit.total("tests"), 3);
+    EXPECT_EQ(junit.total("errors"), 2);
+    const auto* c = junit.first_case();
+    ASSERT_NE(c, nullptr);
     ASSERT_NE(c->FirstChildElement("error"), nullptr);
     EXPECT_STREQ(c->FirstChildElement("error")->Attribute("type"), "crashed");
     EXPECT_TRUE(fs::is_regular_file(dir_ / "o/index.html"));

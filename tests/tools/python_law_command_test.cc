@@ -4,7 +4,6 @@
 // the run as a plugin's throw does (exit 4, a JUnit error, an `error` row); sweeps with
 // --jobs 1 and 2 agree; load problems that the corpus (tests/data/bad) does not pin.
 #include <gtest/gtest.h>
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "tests/tools/cli_test_support.h"
+#include "tests/tools/junit_file.h"
 
 namespace {
 
@@ -44,18 +44,11 @@ class PythonLawCommand : public wmr::testing::CliTest {
   /// controller block, written to dir_/name.
   fs::path scenario(const std::string& name, const std::string& controller,
                     const std::string& mode = "kinematic", const std::string& expect = "") {
-    std::ostringstream text;
-    text << "name: " << fs::path(name).stem().string() << "\n"
-         << "robot: " << (kSource / "robots/paper_wmr/paper_wmr.urdf").string() << "\n"
-         << "mode: " << mode << "\nduration: 4.0\nphysics: {dt: 0.001}\n"
-         << "trajectory: {type: figure_eight, half_width: 2.0, period: 20.0}\n"
-         << "initial_pose: [0.0, -0.5, 0.5]\n"
-         << "controller:\n"
-         << controller;
-    if (!expect.empty()) text << "expect: " << expect << "\n";
-    fs::create_directories((dir_ / name).parent_path());
-    std::ofstream(dir_ / name) << text.str();
-    return dir_ / name;
+    return paper_scenario(name,
+                          "mode: " + mode + "\nduration: 4.0\nphysics: {dt: 0.001}\n" +
+                              "trajectory: {type: figure_eight, half_width: 2.0, period: 20.0}\n" +
+                              "initial_pose: [0.0, -0.5, 0.5]\ncontroller:\n" + controller,
+                          expect);
   }
   static std::string python_block(const std::string& module, const std::string& class_name,
                                   const std::string& parameters = "") {
@@ -124,14 +117,12 @@ TEST_F(PythonLawCommand, ALawThatRaisesIsAControllerErrorInRunAndCheck) {
   const auto c = wmrsim("check suite --junit junit.xml --out c");
   EXPECT_EQ(c.exit_code, 4) << c.out << c.err;
   EXPECT_NE(c.out.find("1 passed"), std::string::npos) << c.out;
-  tinyxml2::XMLDocument doc;
-  ASSERT_EQ(doc.LoadFile((dir_ / "junit.xml").c_str()), tinyxml2::XML_SUCCESS);
-  const auto* suites = doc.FirstChildElement("testsuites");
-  EXPECT_EQ(suites->IntAttribute("tests"), 2);
-  EXPECT_EQ(suites->IntAttribute("errors"), 1);
-  const auto* error = suites->FirstChildElement("testsuite")
-                          ->FirstChildElement("testcase")
-                          ->FirstChildElement("error");
+  const wmr::testing::JunitFile junit(dir_ / "junit.xml");
+  ASSERT_TRUE(junit.loaded());
+  EXPECT_EQ(junit.total("tests"), 2);
+  EXPECT_EQ(junit.total("errors"), 1);
+  ASSERT_NE(junit.first_case(), nullptr);
+  const auto* error = junit.first_case()->FirstChildElement("error");
   ASSERT_NE(error, nullptr);
   EXPECT_STREQ(error->Attribute("type"), "controller_error");
 }

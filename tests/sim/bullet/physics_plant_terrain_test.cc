@@ -138,21 +138,8 @@ TEST(PhysicsPlantTerrain, StartsRestingOnAHeightfieldAndDrivesOverIt) {
   // The robot starts above the highest point under it and settles before t = 0: its axle
   // ground point then lies on the terrain (within 1 cm: the wheels touch beside the axle
   // centre's point), and it drives 1 m over the bumps without tipping.
-  auto grid = std::make_shared<HeightGrid>();
-  grid->columns = grid->rows = 201;
-  grid->height.resize(201 * 201);
-  for (std::size_t j = 0; j < 201; ++j) {
-    for (std::size_t i = 0; i < 201; ++i) {
-      const double x = -5.0 + 0.05 * static_cast<double>(i),
-                   y = -5.0 + 0.05 * static_cast<double>(j);
-      grid->height[j * 201 + i] = 0.015 * (1 - std::cos(2 * std::numbers::pi * x / 1.25)) *
-                                  (1 - std::cos(2 * std::numbers::pi * y / 1.25)) / 2;
-    }
-  }
   PhysicsPlantConfig config = physics_test::paper_plant_config(0.9);
-  config.physics.terrain.type = TerrainConfig::Type::kHeightfield;
-  config.physics.terrain.grid = grid;
-  config.physics.terrain.size = {10.0, 10.0};
+  config.physics.terrain = physics_test::cosine_bumps(201, 0.015);
   config.initial_pose = {0.3, 0.4, 0.3};
   PhysicsPlant plant(config);
   const PlantState& s = plant.state();

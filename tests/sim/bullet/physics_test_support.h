@@ -5,7 +5,10 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
+#include <memory>
+#include <numbers>
 #include <string>
 
 #include "sim/bullet/physics_plant.h"
@@ -30,6 +33,29 @@ inline PhysicsPlantConfig paper_plant_config(double mu = 0.9) {
   config.physics.dt = 0.001;
   config.physics.ground_friction = mu;
   return config;
+}
+
+/// A heightfield terrain of `points` x `points` samples 0.05 m apart, centred on the
+/// origin, with bumps h = amplitude (1 - cos(2 pi x / 1.25)) (1 - cos(2 pi y / 1.25)) / 2
+/// (peaks 2 amplitude [m] high, 1.25 m apart).
+inline TerrainConfig cosine_bumps(std::size_t points, double amplitude) {
+  auto grid = std::make_shared<HeightGrid>();
+  grid->columns = grid->rows = points;
+  grid->height.resize(points * points);
+  const double half = 0.05 * static_cast<double>(points - 1) / 2.0;
+  for (std::size_t j = 0; j < points; ++j) {
+    for (std::size_t i = 0; i < points; ++i) {
+      const double x = -half + 0.05 * static_cast<double>(i),
+                   y = -half + 0.05 * static_cast<double>(j);
+      grid->height[j * points + i] = amplitude * (1 - std::cos(2 * std::numbers::pi * x / 1.25)) *
+                                     (1 - std::cos(2 * std::numbers::pi * y / 1.25)) / 2;
+    }
+  }
+  TerrainConfig terrain;
+  terrain.type = TerrainConfig::Type::kHeightfield;
+  terrain.grid = grid;
+  terrain.size = {2.0 * half, 2.0 * half};
+  return terrain;
 }
 
 /// The shipped example robots (robots/).

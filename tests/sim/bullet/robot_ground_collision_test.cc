@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <numbers>
 #include <vector>
 
 #include "sim/bullet/ground_world.h"
@@ -82,24 +81,11 @@ TEST(RobotGroundCollision, ASlopeGivesBulletsPhysicsToTheBit) {
 }
 
 TEST(RobotGroundCollision, AHeightfieldGivesBulletsPhysicsToTheBit) {
-  // Bumps of 2 cm, h = 0.01 (1 - cos(2 pi x / 1.25)) (1 - cos(2 pi y / 1.25)) / 2: the
-  // wheels' contacts are with the heightfield's triangles (Bullet's algorithm for the
-  // pair, run without the broadphase).
-  auto grid = std::make_shared<HeightGrid>();
-  grid->columns = grid->rows = 101;
-  grid->height.resize(101 * 101);
-  for (std::size_t j = 0; j < 101; ++j) {
-    for (std::size_t i = 0; i < 101; ++i) {
-      const double x = -2.5 + 0.05 * static_cast<double>(i),
-                   y = -2.5 + 0.05 * static_cast<double>(j);
-      grid->height[j * 101 + i] = 0.01 * (1 - std::cos(2 * std::numbers::pi * x / 1.25)) *
-                                  (1 - std::cos(2 * std::numbers::pi * y / 1.25)) / 2;
-    }
-  }
+  // Bumps of 2 cm on a 5 m square: the wheels' contacts are with the heightfield's
+  // triangles (each sphere's through Bullet's sphere-triangle detector, run without the
+  // broadphase and the compound algorithm).
   PhysicsPlantConfig config = physics_test::paper_plant_config(0.9);
-  config.physics.terrain.type = TerrainConfig::Type::kHeightfield;
-  config.physics.terrain.grid = grid;
-  config.physics.terrain.size = {5.0, 5.0};
+  config.physics.terrain = physics_test::cosine_bumps(101, 0.01);
   expect_same_physics(config);
 }
 

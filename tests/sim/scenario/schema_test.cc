@@ -50,7 +50,8 @@ TEST(ScenarioKeyPath, NamesTheFirstWrongComponent) {
   const auto typo = problem({"physics", "ground_frction"});
   ASSERT_TRUE(typo);
   EXPECT_EQ(typo->message,
-            "unknown key, expected one of collision, dt, friction_patches, ground_friction, link_friction");
+            "unknown key, expected one of collision, dt, friction_patches, ground_friction, "
+            "link_friction");
   EXPECT_EQ(typo->component, "ground_frction");
 
   const auto metric = problem({"expect", "rms_error", "max"});
